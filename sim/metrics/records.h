@@ -1,0 +1,44 @@
+// What the closed loop records each tick, and what a scenario run adds at its end; the input
+// of every closed-loop figure in METRICS.md.
+#pragma once
+
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "sim/world/types.h"
+
+namespace invd {
+
+struct CollisionEvent {
+  double time = 0;
+  std::string agent_id;
+  AgentClass agent_class = AgentClass::car;
+  bool at_fault = true;
+  std::string kind;  // nuPlan's type: stopped_ego, stopped_track, active_front, active_rear, active_lateral
+};
+
+// One tick of the closed loop, after the infraction checks.
+struct TickRecord {
+  double time = 0;
+  Pose2 ego_pose;  // rear axle
+  double speed = 0;
+  double route_progress = 0;  // m along the route path
+  double speed_limit = 13.9;
+  bool off_road = false;  // some corner more than 0.3 m outside the drivable area
+  bool red_light_crossed = false;
+  double ttc = std::numeric_limits<double>::infinity();  // s, constant-velocity projection
+  std::vector<CollisionEvent> new_collisions;           // events that began this tick
+};
+
+struct RunRecord {
+  std::vector<TickRecord> ticks;
+  double dt = 0.1;
+  double duration = 0;         // scenario duration limit, s
+  double route_length = 0;     // m
+  double expert_progress = -1; // m reached by sumo-expert on this scenario and seed; < 0 unknown
+  bool route_completed = false;
+  std::vector<double> planner_ms;  // wall time of each planning call
+};
+
+}  // namespace invd

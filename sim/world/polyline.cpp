@@ -1,0 +1,117 @@
+#include "sim/world/polyline.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace invd {
+
+std::vector<double> arcLengths(const Polyline& line) {
+  std::vector<double> s(line.size(), 0.0);
+  for (size_t i = 1; i < line.size(); ++i) s[i] = s[i - 1] + (line[i] - line[i - 1]).norm();
+  return s;
+}
+
+double length(const Polyline& line) {
+  double total = 0;
+  for (size_t i = 1; i < line.size(); ++i) total += (line[i] - line[i - 1]).norm();
+  return total;
+}
+
+Projection project(const Polyline& line, const std::vector<double>& s, const Vec2& p,
+                   size_t first, size_t last) {
+  Projection best;
+  if (line.size() < 2) {
+    if (!line.empty()) best.lateral = (p - line[0]).norm();
+    return best;
+  }
+  if (last == 0 || last > line.size() - 1) last = line.size() - 1;
+  double best_d2 = std::numeric_limits<double>::infinity();
+  for (size_t i = first; i < last; ++i) {
+    const Vec2 a = line[i], d = line[i + 1] - a;
+    const double len2 = d.squaredNorm();
+    double t = len2 > 1e-12 ? (p - a).dot(d) / len2 : 0.0;
+    t = std::clamp(t, 0.0, 1.0);
+    const Vec2 foot = a + t * d;
+    const double d2 = (p - foot).squaredNorm();
+    if (d2 < best_d2) {
+      best_d2 = d2;
+      best.segment = i;
+      best.s = s[i] + t * std::sqrt(len2);
+      const double cross = d.x() * (p - a).y() - d.y() * (p - a).x();
+      best.lateral = std::copysign(std::sqrt(d2), cross);
+    }
+  }
+  return best;
+}
+
+static size_t segmentAt(const std::vector<double>& s, double at) {
+  auto it = std::upper_bound(s.begin(), s.end(), at);
+  size_t i = it == s.begin() ? 0 : size_t(it - s.begin()) - 1;
+  return std::min(i, s.size() - 2);
+}
+
+Vec2 pointAt(const Polyline& line, const std::vector<double>& s, double at) {
+  if (line.size() == 1) return line[0];
+  const size_t i = segmentAt(s, at);
+  const double len = s[i + 1] - s[i];
+  const double t = len > 1e-12 ? std::clamp((at - s[i]) / len, 0.0, 1.0) : 0.0;
+  if (at > s.back()) {  // extrapolate along the last segment
+    const Vec2 d = (line[i + 1] - line[i]) / std::max(len, 1e-12);
+    return line.back() + (at - s.back()) * d;
+  }
+  return line[i] + t * (line[i + 1] - line[i]);
+}
+
+double headingAt(const Polyline& line, const std::vector<double>& s, double at) {
+  if (line.size() < 2) return 0;
+  size_t i = segmentAt(s, at);
+  while (i + 1 < line.size() && (line[i + 1] - line[i]).squaredNorm() < 1e-12) ++i;
+  if (i + 1 >= line.size()) i = line.size() - 2;
+  const Vec2 d = line[i + 1] - line[i];
+  return std::atan2(d.y(), d.x());
+}
+
+Polyline offset(const Polyline& line, double distance) {
+  Polyline out;
+  if (line.size() < 2) return line;
+  out.reserve(line.size());
+  for (size_t i = 0; i < line.size(); ++i) {
+    Vec2 d_prev = i > 0 ? (line[i] - line[i - 1]).normalized() : Vec2::Zero();
+    Vec2 d_next = i + 1 < line.size() ? (line[i + 1] - line[i]).normalized() : Vec2::Zero();
+    Vec2 d = d_prev + d_next;
+    if (d.squaredNorm() < 1e-12) d = d_next.squaredNorm() > 0 ? d_next : d_prev;
+    d.normalize();
+    const Vec2 n(-d.y(), d.x());
+    // Keep the offset distance at mitred corners (bounded for sharp turns).
+    double scale = 1.0;
+    if (i > 0 && i + 1 < line.size()) {
+      const Vec2 n_next(-d_next.y(), d_next.x());
+      scale = 1.0 / std::max(0.5, n.dot(n_next));
+    }
+    out.push_back(line[i] + distance * scale * n);
+  }
+  return out;
+}
+
+Polyline resample(const Polyline& line, size_t n) {
+  Polyline out;
+  if (line.empty() || n == 0) return out;
+  const std::vector<double> s = arcLengths(line);
+  for (size_t k = 0; k < n; ++k) {
+    const double at = n == 1 ? 0.0 : s.back() * double(k) / double(n - 1);
+    out.push_back(pointAt(line, s, at));
+  }
+  return out;
+}
+
+double curvatureAt(const Polyline& line, const std::vector<double>& s, double at, double ds) {
+  const double h0 = headingAt(line, s, std::max(0.0, at - 0.5 * ds));
+  const double h1 = headingAt(line, s, std::min(s.back(), at + 0.5 * ds));
+  double d = h1 - h0;
+  while (d > 3.14159265358979) d -= 2 * 3.14159265358979;
+  while (d < -3.14159265358979) d += 2 * 3.14159265358979;
+  return d / ds;
+}
+
+}  // namespace invd

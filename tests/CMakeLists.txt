@@ -1,0 +1,16 @@
+include(GoogleTest)
+# One test executable per unit: invd_test(<name> <source> <libs...>)
+function(invd_test name source)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE ${ARGN} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE INVD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                             INVD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
+endfunction()
+
+add_subdirectory(world)
+add_subdirectory(traffic)
+add_subdirectory(collision)
+add_subdirectory(metrics)
+add_subdirectory(loop)
+add_subdirectory(planner)

@@ -1,0 +1,2 @@
+invd_test(test_frames frames_test.cpp invd_world)
+invd_test(test_polyline polyline_test.cpp invd_world)

@@ -1,0 +1,1 @@
+invd_library(invd_planner SOURCES baselines.cpp DEPS invd_world)

@@ -1,0 +1,3 @@
+invd_library(invd_loop
+  SOURCES vehicle_model.cpp config.cpp scenario_runner.cpp results.cpp suite_runner.cpp
+  DEPS invd_traffic invd_collision invd_metrics invd_planner yaml-cpp nlohmann_json::nlohmann_json)

@@ -1,0 +1,5 @@
+invd_test(test_collision_checker collision_checker_test.cpp invd_collision)
+invd_test(test_ttc ttc_test.cpp invd_collision)
+invd_test(test_drivable_area drivable_area_test.cpp invd_collision)
+invd_test(test_red_light red_light_test.cpp invd_collision)
+invd_test(test_infractions infractions_test.cpp invd_collision)

@@ -1,0 +1,4 @@
+invd_test(test_motion_profile motion_profile_test.cpp invd_metrics)
+invd_test(test_scenario_metrics scenario_metrics_test.cpp invd_metrics)
+invd_test(test_suite_metrics suite_metrics_test.cpp invd_metrics)
+invd_test(test_compare compare_test.cpp invd_metrics)

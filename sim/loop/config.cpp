@@ -1,0 +1,244 @@
+#include "sim/loop/config.h"
+
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <glob.h>
+#include <set>
+
+namespace invd {
+namespace fs = std::filesystem;
+namespace {
+
+// Reads one YAML mapping, remembering which keys were used so unknown ones can be refused.
+class Reader {
+ public:
+  Reader(const YAML::Node& node, std::string file, std::string prefix)
+      : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
+    if (!node.IsMap()) fail(node, prefix_.empty() ? "(top level)" : prefix_, "must be a mapping");
+  }
+  [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
+                         const std::string& what) const {
+    const auto m = at.Mark();
+    throw ConfigError(file_ + ":" + std::to_string(m.line + 1) + ":" +
+                      std::to_string(m.column + 1) + ": " + key + ": " + what);
+  }
+  std::string key(const std::string& k) const { return prefix_.empty() ? k : prefix_ + "." + k; }
+  bool has(const std::string& k) {
+    used_.insert(k);
+    return bool(node_[k]);
+  }
+  YAML::Node get(const std::string& k) {
+    used_.insert(k);
+    return node_[k];
+  }
+  template <typename T>
+  T value(const std::string& k, const T& fallback, bool required = false) {
+    const YAML::Node n = get(k);
+    if (!n) {
+      if (required) fail(node_, key(k), "is required");
+      return fallback;
+    }
+    try {
+      return n.as<T>();
+    } catch (const YAML::Exception&) {
+      fail(n, key(k), "has the wrong type");
+    }
+  }
+  double number(const std::string& k, double fallback, double lo, double hi,
+                bool required = false) {
+    const double v = value<double>(k, fallback, required);
+    if (v < lo || v > hi)
+      fail(node_[k], key(k), "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
+                                 "], got " + std::to_string(v));
+    return v;
+  }
+  void finish() const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!used_.count(k)) fail(kv.first, key(k), "unknown key");
+    }
+  }
+  const std::string& file() const { return file_; }
+
+ private:
+  YAML::Node node_;
+  std::string file_, prefix_;
+  std::set<std::string> used_;
+};
+
+YAML::Node parseFile(const std::string& path) {
+  if (!fs::exists(path)) throw ConfigError(path + ": no such file");
+  try {
+    return YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
+                      std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
+  }
+}
+
+RouteSpec readRoute(Reader& r, const std::string& owner) {
+  RouteSpec route;
+  if (r.has("route")) {
+    route.edges = r.value<std::vector<std::string>>("route", {});
+    if (route.edges.empty()) r.fail(r.get("route"), r.key("route"), "must list edges");
+  }
+  route.from = r.value<std::string>("from", "");
+  route.to = r.value<std::string>("to", "");
+  if (!route.edges.empty() && !route.from.empty())
+    r.fail(r.get("from"), r.key("from"), "give either route or from/to, not both");
+  if (route.from.empty() != route.to.empty())
+    r.fail(r.get(route.from.empty() ? "to" : "from"), r.key("from"), "needs both from and to");
+  (void)owner;
+  return route;
+}
+
+}  // namespace
+
+ScenarioSpec loadScenario(const std::string& path) {
+  const YAML::Node root = parseFile(path);
+  Reader r(root, path, "");
+  ScenarioSpec s;
+  s.file = path;
+  s.name = r.value<std::string>("name", "", true);
+  const std::string map = r.value<std::string>("map", "", true);
+  s.map_path = (fs::path(path).parent_path() / map).lexically_normal().string();
+  if (!fs::exists(s.map_path)) r.fail(r.get("map"), "map", "no such file: " + s.map_path);
+  s.duration = r.number("duration", 0, 0.1, 3600, true);
+  s.seed = r.value<int>("seed", 0);
+  {
+    if (!r.has("ego")) r.fail(root, "ego", "is required");
+    Reader e(r.get("ego"), path, "ego");
+    s.ego.route = readRoute(e, "ego");
+    if (s.ego.route.edges.empty() && s.ego.route.from.empty())
+      e.fail(r.get("ego"), "ego.route", "is required (or from/to)");
+    s.ego.depart_pos = e.number("depart_pos", 0, 0, 1e6);
+    s.ego.depart_lane = e.value<int>("depart_lane", 0);
+    s.ego.depart_speed = e.number("depart_speed", 0, 0, 70);
+    e.finish();
+  }
+  if (r.has("traffic")) {
+    Reader t(r.get("traffic"), path, "traffic");
+    s.traffic.vehicles_per_hour = t.number("vehicles_per_hour", 0, 0, 20000);
+    s.traffic.initial_vehicles = int(t.number("initial_vehicles", 0, 0, 2000));
+    s.traffic.pedestrians_per_hour = t.number("pedestrians_per_hour", 0, 0, 20000);
+    s.traffic.spawn_radius = t.number("spawn_radius", 300, 10, 1e5);
+    t.finish();
+  }
+  if (r.has("actors")) {
+    const YAML::Node list = r.get("actors");
+    if (!list.IsSequence()) r.fail(list, "actors", "must be a list");
+    for (size_t i = 0; i < list.size(); ++i) {
+      Reader a(list[i], path, "actors[" + std::to_string(i) + "]");
+      ActorSpec actor;
+      actor.id = a.value<std::string>("id", "", true);
+      if (actor.id == "ego") a.fail(list[i], a.key("id"), "'ego' is reserved");
+      for (const auto& other : s.actors)
+        if (other.id == actor.id) a.fail(list[i], a.key("id"), "duplicate id '" + actor.id + "'");
+      actor.type = a.value<std::string>("type", "car");
+      const std::vector<std::string> types{"car", "truck", "bus", "bicycle", "motorcycle"};
+      if (std::find(types.begin(), types.end(), actor.type) == types.end())
+        a.fail(a.get("type"), a.key("type"), "must be car, truck, bus, bicycle or motorcycle");
+      actor.route = readRoute(a, actor.id);
+      actor.depart_pos = a.number("depart_pos", 0, 0, 1e6);
+      actor.depart_lane = a.value<int>("depart_lane", 0);
+      actor.depart_speed = a.number("depart_speed", 0, 0, 70);
+      actor.max_speed = a.number("max_speed", -1, -1, 70);
+      a.finish();
+      s.actors.push_back(actor);
+    }
+  }
+  if (r.has("events")) {
+    const YAML::Node list = r.get("events");
+    if (!list.IsSequence()) r.fail(list, "events", "must be a list");
+    for (size_t i = 0; i < list.size(); ++i) {
+      Reader e(list[i], path, "events[" + std::to_string(i) + "]");
+      EventSpec ev;
+      ev.at = e.number("at", 0, 0, 3600, true);
+      ev.type = e.value<std::string>("type", "", true);
+      if (ev.type == "brake" || ev.type == "cut_in") {
+        ev.target = e.value<std::string>("target", "", true);
+        if (ev.type == "brake") ev.decel = e.number("decel", 6.0, 0.5, 12.0);
+      } else if (ev.type == "pedestrian_crossing") {
+        ev.crossing = e.value<std::string>("crossing", "auto");
+        ev.speed = e.number("speed", 1.4, 0.2, 4.0);
+      } else {
+        e.fail(e.get("type"), e.key("type"), "must be brake, cut_in or pedestrian_crossing");
+      }
+      e.finish();
+      s.events.push_back(ev);
+    }
+  }
+  if (r.has("render")) {
+    Reader e(r.get("render"), path, "render");
+    s.render.sun_elevation = e.number("sun_elevation", 45, -10, 90);
+    s.render.sun_azimuth = e.number("sun_azimuth", 135, -360, 360);
+    s.render.fog = e.number("fog", 0, 0, 1);
+    s.render.brightness = e.number("brightness", 1, 0, 2);
+    e.finish();
+  }
+  r.finish();
+  return s;
+}
+
+bool isSuiteFile(const std::string& path) {
+  const YAML::Node root = parseFile(path);
+  return root.IsMap() && root["scenarios"];
+}
+
+SuiteSpec loadSuite(const std::string& path) {
+  const YAML::Node root = parseFile(path);
+  Reader r(root, path, "");
+  SuiteSpec s;
+  s.file = path;
+  s.name = r.value<std::string>("name", "", true);
+  const auto patterns = r.value<std::vector<std::string>>("scenarios", {}, true);
+  s.seeds = r.value<std::vector<int>>("seeds", {});
+  r.finish();
+  const fs::path dir = fs::path(path).parent_path();
+  for (const auto& pattern : patterns) {
+    const std::string full = (dir / pattern).lexically_normal().string();
+    glob_t g{};
+    std::vector<std::string> found;
+    if (glob(full.c_str(), 0, nullptr, &g) == 0)
+      for (size_t i = 0; i < g.gl_pathc; ++i) found.push_back(g.gl_pathv[i]);
+    globfree(&g);
+    if (found.empty()) r.fail(r.get("scenarios"), "scenarios", "'" + pattern + "' matches no file");
+    std::sort(found.begin(), found.end());
+    for (auto& f : found)
+      if (std::find(s.scenario_files.begin(), s.scenario_files.end(), f) == s.scenario_files.end())
+        s.scenario_files.push_back(f);
+  }
+  return s;
+}
+
+LoopConfig loadLoopConfig(const std::string& path) {
+  const YAML::Node root = parseFile(path);
+  Reader r(root, path, "");
+  LoopConfig c;
+  c.replan_period = r.number("replan_period", c.replan_period, 0.1, 5.0);
+  c.timeout_factor = r.number("timeout_factor", c.timeout_factor, 1, 1000);
+  c.min_timeout = r.number("min_timeout", c.min_timeout, 1, 1e5);
+  if (r.has("controller")) {
+    Reader k(r.get("controller"), path, "controller");
+    c.controller.lookahead_min = k.number("lookahead_min", c.controller.lookahead_min, 0.5, 50);
+    c.controller.lookahead_time = k.number("lookahead_time", c.controller.lookahead_time, 0, 5);
+    c.controller.speed_gain = k.number("speed_gain", c.controller.speed_gain, 0, 20);
+    c.controller.position_gain = k.number("position_gain", c.controller.position_gain, 0, 20);
+    c.controller.integral_gain = k.number("integral_gain", c.controller.integral_gain, 0, 20);
+    k.finish();
+  }
+  if (r.has("limits")) {
+    Reader k(r.get("limits"), path, "limits");
+    c.limits.max_steer = k.number("max_steer", c.limits.max_steer, 0.05, 1.2);
+    c.limits.max_steer_rate = k.number("max_steer_rate", c.limits.max_steer_rate, 0.05, 10);
+    c.limits.max_accel = k.number("max_accel", c.limits.max_accel, 0.1, 10);
+    c.limits.max_decel = k.number("max_decel", c.limits.max_decel, 0.1, 15);
+    k.finish();
+  }
+  r.finish();
+  return c;
+}
+
+}  // namespace invd

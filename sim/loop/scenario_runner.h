@@ -1,0 +1,40 @@
+// Runs one scenario in closed loop in this process: SUMO traffic, the planner every replan
+// period, the controller and bicycle model every tick, infraction checks, and the run record.
+#pragma once
+
+#include <functional>
+#include <string>
+
+#include "planner/planner.h"
+#include "sim/loop/config.h"
+#include "sim/metrics/records.h"
+#include "sim/traffic/map_extraction.h"
+
+namespace invd {
+
+// Called after every tick with the scene and the latest plan (videos, logs, datasets).
+using TickObserver = std::function<void(const Scene&, const Plan*, const TickRecord&)>;
+
+struct ScenarioRun {
+  RunRecord record;
+  std::string status = "ok";  // ok | error
+  std::string error;
+};
+
+struct RunContext {
+  const ScenarioSpec& spec;
+  const RoadNetwork& net;
+  const ExtractedMap& map;
+  int seed = 0;
+  const LoopConfig& loop;
+  bool scene_map = false;  // fill Scene::map every tick
+};
+
+// Runs the scenario with the planner. Throws std::runtime_error on SUMO or planner failure.
+RunRecord runClosedLoop(const RunContext& ctx, Planner& planner, const TickObserver& observer = {});
+
+// The whole job of a child process: expert reference (unless the planner is the expert),
+// then the planner's run; errors become status "error".
+ScenarioRun runScenario(const RunContext& ctx, Planner& planner, const TickObserver& observer = {});
+
+}  // namespace invd

@@ -1,0 +1,155 @@
+#include "sim/loop/suite_runner.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <thread>
+
+namespace invd {
+namespace fs = std::filesystem;
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+struct Running {
+  size_t job;
+  pid_t pid;
+  Clock::time_point start;
+  double timeout;
+};
+
+std::string jobStem(const SuiteJob& job) { return job.name + "__s" + std::to_string(job.seed); }
+
+std::string logPath(const std::string& dir, const SuiteJob& job) {
+  return dir + "/logs/" + jobStem(job) + ".log";
+}
+
+std::string tail(const std::string& path, size_t max_chars = 600) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string s = ss.str();
+  while (!s.empty() && (s.back() == '\n' || s.back() == ' ')) s.pop_back();
+  if (s.size() > max_chars) s = "..." + s.substr(s.size() - max_chars);
+  return s;
+}
+
+pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
+  std::vector<std::string> args{o.program, "run-one", job.scenario_file, "--seed",
+                                std::to_string(job.seed), "--out", jobResultPath(o.out_dir, job)};
+  args.insert(args.end(), o.child_args.begin(), o.child_args.end());
+  const std::string log = logPath(o.out_dir, job);
+  const pid_t pid = fork();
+  if (pid < 0) throw std::runtime_error("fork failed");
+  if (pid == 0) {
+    const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    if (fd >= 0) {
+      dup2(fd, 1);
+      dup2(fd, 2);
+      close(fd);
+    }
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(argv[0], argv.data());
+    _exit(127);
+  }
+  return pid;
+}
+
+nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int status,
+                          bool timed_out) {
+  const std::string path = jobResultPath(o.out_dir, job);
+  const std::string log = logPath(o.out_dir, job);
+  if (timed_out) return errorResult(job.name, job.seed, "timeout; log: " + tail(log));
+  if (WIFSIGNALED(status))
+    return errorResult(job.name, job.seed,
+                       "crashed with signal " + std::to_string(WTERMSIG(status)) + "; log: " +
+                           tail(log));
+  if (fs::exists(path)) {
+    try {
+      std::ifstream in(path);
+      return nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      return errorResult(job.name, job.seed, "unreadable result: " + std::string(e.what()));
+    }
+  }
+  return errorResult(job.name, job.seed,
+                     "exit code " + std::to_string(WEXITSTATUS(status)) + "; log: " + tail(log));
+}
+
+}  // namespace
+
+std::string jobResultPath(const std::string& out_dir, const SuiteJob& job) {
+  return out_dir + "/scenarios/" + jobStem(job) + ".json";
+}
+
+std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
+                                         const SuiteRunOptions& o) {
+  fs::create_directories(o.out_dir + "/scenarios");
+  fs::create_directories(o.out_dir + "/logs");
+  std::vector<nlohmann::json> results(jobs.size());
+  std::vector<size_t> todo;
+  for (size_t i = 0; i < jobs.size(); ++i) {
+    const std::string path = jobResultPath(o.out_dir, jobs[i]);
+    if (o.resume && fs::exists(path)) {
+      std::ifstream in(path);
+      try {
+        results[i] = nlohmann::json::parse(in);
+        continue;
+      } catch (const std::exception&) {
+      }
+    }
+    fs::remove(path);
+    todo.push_back(i);
+  }
+  std::vector<Running> running;
+  size_t next = 0, done = 0;
+  const auto start = Clock::now();
+  while (done < todo.size()) {
+    while (next < todo.size() && int(running.size()) < std::max(1, o.workers)) {
+      const SuiteJob& job = jobs[todo[next]];
+      const double timeout = std::max(o.min_timeout, o.timeout_factor * job.duration);
+      running.push_back({todo[next], spawn(job, o), Clock::now(), timeout});
+      ++next;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    for (size_t k = 0; k < running.size();) {
+      Running& r = running[k];
+      int status = 0;
+      const pid_t got = waitpid(r.pid, &status, WNOHANG);
+      const double elapsed = std::chrono::duration<double>(Clock::now() - r.start).count();
+      bool timed_out = false;
+      if (got == 0 && elapsed > r.timeout) {
+        kill(r.pid, SIGKILL);
+        waitpid(r.pid, &status, 0);
+        timed_out = true;
+      } else if (got == 0) {
+        ++k;
+        continue;
+      }
+      const SuiteJob& job = jobs[r.job];
+      results[r.job] = readResult(job, o, status, timed_out);
+      ++done;
+      if (!o.quiet) {
+        const double wall = std::chrono::duration<double>(Clock::now() - start).count();
+        const double rate = done / std::max(wall, 1e-9);
+        std::fprintf(stderr, "[%zu/%zu] %-40s seed %-4d %-5s %6.1fs | %.2f scen/s, ETA %.0fs\n",
+                     done, todo.size(), job.name.c_str(), job.seed,
+                     results[r.job].value("status", "?").c_str(), elapsed, rate,
+                     (todo.size() - done) / std::max(rate, 1e-9));
+      }
+      running.erase(running.begin() + long(k));
+    }
+  }
+  return results;
+}
+
+}  // namespace invd

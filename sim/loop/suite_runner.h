@@ -1,0 +1,36 @@
+// Runs a suite: each (scenario, seed) in its own child process (`invdrive run-one`), several at
+// a time; a crash, SUMO error or timeout in one is recorded and the suite goes on.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/loop/results.h"
+
+namespace invd {
+
+struct SuiteJob {
+  std::string scenario_file;
+  std::string name;
+  int seed = 0;
+  double duration = 0;
+};
+
+struct SuiteRunOptions {
+  std::string program;                 // the invdrive binary
+  std::vector<std::string> child_args; // after `run-one FILE --seed S --out F`: planner etc.
+  std::string out_dir;
+  int workers = 1;
+  bool resume = false;
+  double timeout_factor = 20, min_timeout = 120;  // wall s per job: max(min, factor * duration)
+  bool quiet = false;
+};
+
+// The result file of a job inside out_dir/scenarios/.
+std::string jobResultPath(const std::string& out_dir, const SuiteJob& job);
+
+// Runs the jobs and returns their results in job order.
+std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
+                                         const SuiteRunOptions& options);
+
+}  // namespace invd

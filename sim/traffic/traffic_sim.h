@@ -1,0 +1,69 @@
+// The SUMO bridge: one running libsumo simulation of a scenario. Spawns background traffic,
+// pedestrians and scripted actors, runs scripted events, injects (or lets SUMO drive) the ego
+// and exposes a world-frame Scene each tick. libsumo allows one of these per process.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <string>
+
+#include "sim/traffic/map_extraction.h"
+#include "sim/traffic/route_path.h"
+#include "sim/traffic/scenario.h"
+
+namespace invd {
+
+struct TrafficOptions {
+  double step = 0.1;            // s
+  bool sumo_drives_ego = false; // the sumo-expert planner
+  bool scene_map = false;       // fill Scene::map (rendering, dataset)
+  double agent_radius = 120;    // m around the ego within which agents enter the Scene
+  double map_radius = 45;       // m around the ego for Scene::map
+};
+
+class TrafficSim {
+ public:
+  // Starts SUMO on the scenario's network. `spec` must have passed resolveAndCheck.
+  TrafficSim(const ScenarioSpec& spec, const RoadNetwork& net, const ExtractedMap& map, int seed,
+             const TrafficOptions& options);
+  ~TrafficSim();
+  TrafficSim(const TrafficSim&) = delete;
+  TrafficSim& operator=(const TrafficSim&) = delete;
+
+  const Scene& scene() const { return scene_; }
+  const LaidOutRoute& route() const { return route_; }
+  // Advances one step. With an ego pose (closed loop), SUMO's ego is moved there first;
+  // without (sumo-expert), SUMO drives it. Returns false once the ego has left the network.
+  bool step(const EgoState* ego_next);
+  double egoFrontProgress() const;  // arc length of the ego front along the route path
+
+ private:
+  void spawnBackground(bool initial);
+  void spawnPedestrian();
+  void runEvents();
+  void eventBrake(const EventSpec& ev);
+  void eventCutIn(const EventSpec& ev);
+  void eventPedestrianCrossing(const EventSpec& ev);
+  void readScene();
+  void readAgents();
+  void readLights();
+  void trackProgress();
+  double uniform();  // [0, 1), identical on every platform
+
+  const ScenarioSpec& spec_;
+  const RoadNetwork& net_;
+  const ExtractedMap& map_;
+  TrafficOptions options_;
+  LaidOutRoute route_;
+  Scene scene_;
+  std::mt19937_64 rng_;
+  double t0_ = 0;
+  double next_vehicle_time_ = 0, next_pedestrian_time_ = 0;
+  size_t next_event_ = 0;
+  std::vector<EventSpec> events_;
+  int spawned_ = 0;
+  size_t progress_segment_ = 0;
+  std::vector<std::string> spawn_edges_, walk_edges_;
+};
+
+}  // namespace invd

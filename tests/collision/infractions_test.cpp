@@ -1,0 +1,95 @@
+#include "sim/collision/infractions.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <random>
+
+#include "test_scene.h"
+
+namespace invd {
+namespace {
+
+using testing_scene::car;
+using testing_scene::egoScene;
+
+DrivableArea twoLaneRoad() {
+  DrivableArea a;
+  a.lanes = {{{-500, 0}, {500, 0}, {500, 3.5}, {-500, 3.5}},
+             {{-500, 3.5}, {500, 3.5}, {500, 7}, {-500, 7}}};
+  return a;
+}
+
+TEST(InfractionChecker, QuietTick) {
+  InfractionChecker checker(twoLaneRoad());
+  Scene s = egoScene(0, 1.75, 0, 10.0);
+  s.agents = {car("lead", 40, 1.75, 0, 10.0)};
+  TickRecord rec;
+  checker.check(s, 2.0, 3.0, rec);
+  EXPECT_FALSE(rec.off_road);
+  EXPECT_FALSE(rec.red_light_crossed);
+  EXPECT_TRUE(std::isinf(rec.ttc));
+  EXPECT_TRUE(rec.new_collisions.empty());
+}
+
+TEST(InfractionChecker, FillsEveryField) {
+  InfractionChecker checker(twoLaneRoad());
+  Scene s = egoScene(0, -0.5, 0.0, 10.0);  // right corners 1.4 m off the road
+  s.stop_lines = {StopLine{3.5, Vec2(3.5, 1.75), LightState::red}};
+  s.agents = {car("oncoming", 30, -0.5, kPi, 10.0), car("side", 1.3, 1.2, 0, 10.0, 3.8)};
+  TickRecord rec;
+  checker.check(s, 3.0, 4.0, rec);
+  EXPECT_TRUE(rec.off_road);
+  EXPECT_TRUE(rec.red_light_crossed);
+  EXPECT_NEAR(rec.ttc, 1.3, 1e-9);  // gap 24.658 m at 20 m/s
+  ASSERT_EQ(rec.new_collisions.size(), 1u);
+  EXPECT_EQ(rec.new_collisions[0].kind, "active_lateral");
+  EXPECT_TRUE(rec.new_collisions[0].at_fault);  // not fully inside one lane
+  TickRecord next;
+  checker.check(s, 4.0, 5.0, next);
+  EXPECT_FALSE(next.red_light_crossed);
+  EXPECT_TRUE(next.new_collisions.empty());
+}
+
+TEST(InfractionChecker, LateralHitInsideLaneIsNotAtFault) {
+  InfractionChecker checker(twoLaneRoad());
+  Scene s = egoScene(0, 1.75, 0, 10.0);  // centred in lane 0
+  s.agents = {car("merging", 1.3, 3.45, -0.02, 10.0, 3.8)};  // cutting in from lane 1
+  TickRecord rec;
+  checker.check(s, 0, 1, rec);
+  ASSERT_EQ(rec.new_collisions.size(), 1u);
+  EXPECT_EQ(rec.new_collisions[0].kind, "active_lateral");
+  EXPECT_FALSE(rec.new_collisions[0].at_fault);
+}
+
+// Cost of one check() with 100 agents around the ego on a network of 2000 lanes.
+TEST(InfractionChecker, CostPerTick) {
+  DrivableArea area;
+  for (int i = 0; i < 2000; ++i) {
+    const double y = 3.5 * (i % 20), x = 200.0 * (i / 20);
+    area.lanes.push_back({{x, y}, {x + 200, y}, {x + 200, y + 3.5}, {x, y + 3.5}});
+  }
+  InfractionChecker checker(area);
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<double> dx(-60, 60), lane(0, 20), v(0, 15);
+  std::vector<Scene> scenes;
+  for (int k = 0; k < 200; ++k) {
+    Scene s = egoScene(1000 + 0.1 * k, 36.75, 0.01, 12.0);
+    for (int j = 0; j < 100; ++j) {
+      const double y = 3.5 * std::floor(lane(rng)) + 1.75;
+      s.agents.push_back(car("a" + std::to_string(j), 1000 + dx(rng), y, 0, v(rng)));
+    }
+    scenes.push_back(std::move(s));
+  }
+  TickRecord rec;
+  const auto t0 = std::chrono::steady_clock::now();
+  for (const Scene& s : scenes) checker.check(s, 0, 0, rec);
+  const double us = std::chrono::duration<double, std::micro>(
+                        std::chrono::steady_clock::now() - t0).count() / scenes.size();
+  std::printf("InfractionChecker::check: %.1f us per tick (100 agents, 2000 lanes)\n", us);
+  EXPECT_LT(us, 1000.0);  // target 100 us; loose so a loaded machine does not fail it
+}
+
+}  // namespace
+}  // namespace invd

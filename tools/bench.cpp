@@ -1,0 +1,124 @@
+// invdrive bench: Google Benchmark cases, reported as Google Benchmark tables or one JSON object
+// of named figures. Area sim: closed-loop simulation speed without rendering or learned planner.
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "planner/baselines.h"
+#include "sim/loop/scenario_runner.h"
+#include "tools/commands.h"
+
+namespace invd {
+namespace fs = std::filesystem;
+namespace {
+
+// Collects every run's counters so --json can print named figures.
+class CollectingReporter : public benchmark::ConsoleReporter {
+ public:
+  explicit CollectingReporter(bool quiet) : quiet_(quiet) {}
+  bool ReportContext(const Context& c) override {
+    return quiet_ ? true : benchmark::ConsoleReporter::ReportContext(c);
+  }
+  void ReportRuns(const std::vector<Run>& runs) override {
+    for (const auto& r : runs)
+      for (const auto& [k, v] : r.counters) figures[r.benchmark_name() + "/" + k] = v.value;
+    if (!quiet_) benchmark::ConsoleReporter::ReportRuns(runs);
+  }
+  std::map<std::string, double> figures;
+
+ private:
+  bool quiet_;
+};
+
+std::string sourceDir() {
+  for (fs::path p = fs::current_path(); !p.empty() && p != p.root_path(); p = p.parent_path())
+    if (fs::exists(p / "scenarios/suites/default.yaml")) return p.string();
+  return ".";
+}
+
+void registerSim(const std::string& program) {
+  const std::string root = sourceDir();
+  const std::string suite = root + "/scenarios/suites/default.yaml";
+  auto jobs = std::make_shared<std::vector<SuiteJob>>(planJobs(suite, 0, nullptr));
+  // One worker, in process: simulated seconds per wall second over the default suite.
+  benchmark::RegisterBenchmark("sim/idm_default_suite", [jobs](benchmark::State& st) {
+    double sim_s = 0, wall_s = 0;
+    for (auto _ : st) {
+      for (const auto& job : *jobs) {
+        ScenarioSpec spec = loadScenario(job.scenario_file);
+        const RoadNetwork net = RoadNetwork::load(spec.map_path);
+        resolveAndCheck(spec, net);
+        const ExtractedMap map = extractMap(net);
+        const LoopConfig loop;
+        IdmPlanner planner;
+        const auto t0 = std::chrono::steady_clock::now();
+        const RunRecord rec = runClosedLoop({spec, net, map, job.seed, loop, false}, planner);
+        wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        sim_s += rec.ticks.size() * rec.dt;
+      }
+    }
+    st.counters["sim_realtime_factor"] = sim_s / std::max(wall_s, 1e-9);
+    st.counters["sim_seconds"] = sim_s;
+  })->Iterations(1)->Unit(benchmark::kSecond);
+  // The suite through child processes with one and with two workers.
+  for (int workers : {1, 2}) {
+    benchmark::RegisterBenchmark(
+        ("sim/suite_workers_" + std::to_string(workers)).c_str(),
+        [jobs, program, workers](benchmark::State& st) {
+          for (auto _ : st) {
+            SuiteRunOptions o;
+            o.program = program;
+            o.child_args = {"--planner", "idm"};
+            o.out_dir = (fs::temp_directory_path() / ("invd_bench_" + std::to_string(getpid()) +
+                                                      "_" + std::to_string(workers))).string();
+            o.workers = workers;
+            o.quiet = true;
+            const auto t0 = std::chrono::steady_clock::now();
+            runSuiteJobs(*jobs, o);
+            const double wall =
+                std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            st.SetIterationTime(wall);
+            st.counters["wall_s"] = wall;
+            fs::remove_all(o.out_dir);
+          }
+        })->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+  }
+}
+
+}  // namespace
+
+int cmdBench(const std::string& area, bool json, const std::string& program,
+             const std::vector<std::string>& benchmark_args) {
+  std::vector<std::string> args{"invdrive-bench"};
+  args.insert(args.end(), benchmark_args.begin(), benchmark_args.end());
+  std::vector<char*> argv;
+  for (auto& a : args) argv.push_back(a.data());
+  int argc = int(argv.size());
+  benchmark::Initialize(&argc, argv.data());
+  if (area == "sim") registerSim(program);
+  CollectingReporter reporter(json);
+  benchmark::RunSpecifiedBenchmarks(&reporter);
+  benchmark::Shutdown();
+  if (json) {
+    nlohmann::json out;
+    const auto& f = reporter.figures;
+    auto get = [&f](const std::string& k) { return f.count(k) ? f.at(k) : -1.0; };
+    out["sim_realtime_factor"] = get("sim/idm_default_suite/sim_realtime_factor");
+    out["sim_seconds"] = get("sim/idm_default_suite/sim_seconds");
+    const double w1 = get("sim/suite_workers_1/manual_time/wall_s");
+    const double w2 = get("sim/suite_workers_2/manual_time/wall_s");
+    out["suite_wall_s_1_worker"] = w1;
+    out["suite_wall_s_2_workers"] = w2;
+    out["suite_speedup_2_workers"] = w2 > 0 ? w1 / w2 : -1.0;
+    std::printf("%s\n", out.dump(2).c_str());
+  }
+  return 0;
+}
+
+}  // namespace invd

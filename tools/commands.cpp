@@ -1,0 +1,177 @@
+#include "tools/commands.h"
+
+#include <spdlog/spdlog.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <memory>
+
+#include "planner/baselines.h"
+#include "sim/loop/results.h"
+#include "sim/metrics/compare.h"
+#include "sim/traffic/map_extraction.h"
+#include "sim/traffic/route_path.h"
+
+namespace invd {
+namespace fs = std::filesystem;
+
+std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite) {
+  std::vector<std::string> files;
+  std::vector<int> seeds;
+  if (isSuiteFile(target)) {
+    const SuiteSpec s = loadSuite(target);
+    files = s.scenario_files;
+    seeds = s.seeds;
+    if (suite) *suite = s.name;
+  } else {
+    files = {target};
+  }
+  if (seed_override >= 0) seeds = {seed_override};
+  std::map<std::string, std::unique_ptr<RoadNetwork>> nets;
+  std::vector<SuiteJob> jobs;
+  std::map<std::string, std::string> names;
+  for (const auto& f : files) {
+    ScenarioSpec spec = loadScenario(f);
+    if (names.count(spec.name))
+      throw ConfigError(f + ": name: '" + spec.name + "' is also the name of " + names[spec.name]);
+    names[spec.name] = f;
+    auto& net = nets[spec.map_path];
+    if (!net) net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
+    resolveAndCheck(spec, *net);
+    layOutRoute(*net, spec.ego.route.edges, spec.ego.depart_lane);
+    for (int seed : seeds.empty() ? std::vector<int>{spec.seed} : seeds)
+      jobs.push_back({f, spec.name, seed, spec.duration});
+  }
+  if (suite && suite->empty()) *suite = jobs.empty() ? "" : jobs.front().name;
+  return jobs;
+}
+
+LoopConfig loopConfigFrom(const std::string& path) {
+  return path.empty() ? LoopConfig{} : loadLoopConfig(path);
+}
+
+int cmdRun(const RunArgs& a, const std::string& program) {
+  std::string suite;
+  std::vector<SuiteJob> jobs;
+  LoopConfig loop;
+  try {
+    makeBaselinePlanner(a.planner);
+    loop = loopConfigFrom(a.loop_config);
+    jobs = planJobs(a.target, a.seed, &suite);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  fs::create_directories(a.out);
+  SuiteRunOptions o;
+  o.program = program;
+  o.out_dir = a.out;
+  o.workers = a.workers;
+  o.resume = a.resume;
+  o.timeout_factor = loop.timeout_factor;
+  o.min_timeout = loop.min_timeout;
+  o.child_args = {"--planner", a.planner};
+  if (!a.loop_config.empty()) o.child_args.insert(o.child_args.end(), {"--loop-config", a.loop_config});
+  if (a.log) o.child_args.push_back("--log");
+  spdlog::info("{}: {} runs with {} on {} worker(s) -> {}", suite, jobs.size(), a.planner,
+               a.workers, a.out);
+  SuiteReport report{suite, a.planner, "", runSuiteJobs(jobs, o)};
+  writeSuiteOutputs(report, a.out);
+  int errors = 0;
+  for (const auto& r : report.scenarios) errors += r["status"] != "ok";
+  spdlog::info("report: {}/report.md ({} ok, {} errors)", a.out, jobs.size() - errors, errors);
+  return 0;
+}
+
+namespace {
+
+void writeLogLine(std::ofstream& log, const Scene& s, const TickRecord& t) {
+  nlohmann::json j;
+  j["t"] = std::round(s.time * 1000) / 1000;
+  j["ego"] = {s.ego.pose.x, s.ego.pose.y, s.ego.pose.yaw, s.ego.speed};
+  j["progress"] = t.route_progress;
+  j["off_road"] = t.off_road;
+  nlohmann::json agents = nlohmann::json::array();
+  for (const auto& a : s.agents)
+    agents.push_back({a.id, toString(a.cls), a.box.x, a.box.y, a.box.yaw, a.box.length,
+                      a.box.width, a.speed});
+  j["agents"] = agents;
+  for (const auto& c : t.new_collisions) j["collisions"].push_back({c.agent_id, c.at_fault, c.kind});
+  log << j.dump() << "\n";
+}
+
+}  // namespace
+
+int cmdRunOne(const RunArgs& a) {
+  ScenarioSpec spec;
+  std::unique_ptr<RoadNetwork> net;
+  std::unique_ptr<Planner> planner;
+  LoopConfig loop;
+  try {
+    planner = makeBaselinePlanner(a.planner);
+    loop = loopConfigFrom(a.loop_config);
+    spec = loadScenario(a.target);
+    net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
+    resolveAndCheck(spec, *net);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  const int seed = a.seed >= 0 ? a.seed : spec.seed;
+  const ExtractedMap map = extractMap(*net);
+  RunContext ctx{spec, *net, map, seed, loop, false};
+  std::ofstream log;
+  TickObserver observer;
+  if (a.log) {
+    const fs::path dir = fs::path(a.out).parent_path().parent_path() / "logs";
+    fs::create_directories(dir);
+    log.open(dir / (spec.name + "__s" + std::to_string(seed) + ".jsonl"));
+    observer = [&log](const Scene& s, const Plan*, const TickRecord& t) { writeLogLine(log, s, t); };
+  }
+  const ScenarioRun run = runScenario(ctx, *planner, observer);
+  const nlohmann::json result = scenarioResult(spec.name, seed, run);
+  if (!a.out.empty()) {
+    if (fs::path(a.out).has_parent_path()) fs::create_directories(fs::path(a.out).parent_path());
+    writeFileAtomically(a.out, result.dump(2) + "\n");
+  } else {
+    std::printf("%s\n", result.dump(2).c_str());
+  }
+  if (run.status != "ok") spdlog::error("{}: {}", spec.name, run.error);
+  return run.status == "ok" ? 0 : 1;
+}
+
+int cmdCompare(const std::string& a, const std::string& b, const std::string& out) {
+  auto load = [](const std::string& path) {
+    std::ifstream in(path);
+    if (!in) throw ConfigError(path + ": no such file");
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      throw ConfigError(path + ": not JSON: " + e.what());
+    }
+    std::vector<RunEntry> entries;
+    for (const auto& s : j.at("scenarios"))
+      if (s.value("status", "") == "ok")
+        entries.push_back({s["name"], s["seed"], s["metrics"]});
+    return entries;
+  };
+  nlohmann::json cmp;
+  try {
+    cmp = compareRuns(load(a), load(b));
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  const std::string md = compareMarkdown(cmp);
+  std::printf("%s", md.c_str());
+  if (!out.empty()) {
+    fs::create_directories(out);
+    writeFileAtomically(out + "/compare.json", cmp.dump(2) + "\n");
+    writeFileAtomically(out + "/compare.md", md);
+  }
+  return 0;
+}
+
+}  // namespace invd

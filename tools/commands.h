@@ -1,0 +1,34 @@
+// The invdrive subcommands; each returns the process exit code (2 = bad input).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "sim/loop/config.h"
+#include "sim/loop/suite_runner.h"
+
+namespace invd {
+
+struct RunArgs {
+  std::string target;  // scenario or suite YAML
+  std::string planner = "idm";
+  std::string out;
+  std::string loop_config;
+  int workers = 1;
+  int seed = -1;  // overrides every seed when >= 0
+  bool resume = false;
+  bool log = false;
+};
+
+// Loads and checks every scenario of a scenario or suite file against its network: the jobs.
+// Throws ConfigError / std::runtime_error on bad input.
+std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite);
+LoopConfig loopConfigFrom(const std::string& path);
+
+int cmdRun(const RunArgs& args, const std::string& program);
+int cmdRunOne(const RunArgs& args);
+int cmdCompare(const std::string& a, const std::string& b, const std::string& out);
+int cmdBench(const std::string& area, bool json, const std::string& program,
+             const std::vector<std::string>& benchmark_args);
+
+}  // namespace invd

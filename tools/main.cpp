@@ -1,0 +1,79 @@
+// invdrive: the command line of InvDrive (run suites, run one scenario, compare, bench).
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
+#include <climits>
+
+#include "planner/baselines.h"
+#include "tools/commands.h"
+
+namespace {
+
+std::string selfPath() {
+  char buf[PATH_MAX];
+  const ssize_t n = readlink("/proc/self/exe", buf, sizeof buf - 1);
+  return n > 0 ? std::string(buf, size_t(n)) : "invdrive";
+}
+
+void addRunOptions(CLI::App* cmd, invd::RunArgs& a) {
+  cmd->add_option("--planner", a.planner, "planner: sumo-expert, idm, constant-velocity")
+      ->check(CLI::IsMember(invd::baselinePlannerNames()));
+  cmd->add_option("--seed", a.seed, "override every seed")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--loop-config", a.loop_config, "closed-loop settings YAML")
+      ->check(CLI::ExistingFile);
+  cmd->add_flag("--log", a.log, "write logs/NAME__sSEED.jsonl, one line per tick");
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"InvDrive: closed-loop driving simulation with SUMO traffic"};
+  app.require_subcommand(1);
+  invd::RunArgs run;
+  auto* run_cmd = app.add_subcommand("run", "run a scenario or a suite, one child process each");
+  run_cmd->add_option("target", run.target, "scenario or suite YAML")->required()
+      ->check(CLI::ExistingFile);
+  run_cmd->add_option("--out", run.out, "output folder")->required();
+  run_cmd->add_option("--workers", run.workers, "parallel scenarios")->check(CLI::Range(1, 64));
+  run_cmd->add_flag("--resume", run.resume, "skip scenarios whose result is already written");
+  addRunOptions(run_cmd, run);
+
+  invd::RunArgs one;
+  auto* one_cmd = app.add_subcommand("run-one", "run one scenario in this process");
+  one_cmd->add_option("scenario", one.target, "scenario YAML")->required()
+      ->check(CLI::ExistingFile);
+  one_cmd->add_option("--out", one.out, "result JSON (default: print)");
+  addRunOptions(one_cmd, one);
+
+  std::string cmp_a, cmp_b, cmp_out;
+  auto* cmp_cmd = app.add_subcommand("compare", "paired comparison of two results.json files");
+  cmp_cmd->add_option("a", cmp_a, "baseline results.json")->required()->check(CLI::ExistingFile);
+  cmp_cmd->add_option("b", cmp_b, "other results.json")->required()->check(CLI::ExistingFile);
+  cmp_cmd->add_option("--out", cmp_out, "folder for compare.json and compare.md");
+
+  std::string area;
+  bool bench_json = false;
+  std::vector<std::string> bench_args;
+  auto* bench_cmd = app.add_subcommand("bench", "benchmarks (Google Benchmark)");
+  bench_cmd->add_option("area", area, "sim")->required()->check(CLI::IsMember({"sim"}));
+  bench_cmd->add_flag("--json", bench_json, "print one JSON object of named figures");
+  bench_cmd->add_option("--benchmark-args", bench_args, "passed to Google Benchmark");
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int rc = app.exit(e);
+    return rc == 0 ? 0 : 2;
+  }
+  try {
+    if (*run_cmd) return invd::cmdRun(run, selfPath());
+    if (*one_cmd) return invd::cmdRunOne(one);
+    if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);
+    if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 1;
+  }
+  return 0;
+}

@@ -86,7 +86,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
 
 namespace {
 
-void writeLogLine(std::ofstream& log, const Scene& s, const TickRecord& t) {
+void writeLogLine(std::ofstream& log, const Scene& s, const Plan* plan, const TickRecord& t) {
   nlohmann::json j;
   j["t"] = std::round(s.time * 1000) / 1000;
   j["ego"] = {s.ego.pose.x, s.ego.pose.y, s.ego.pose.yaw, s.ego.speed};
@@ -97,6 +97,9 @@ void writeLogLine(std::ofstream& log, const Scene& s, const TickRecord& t) {
     agents.push_back({a.id, toString(a.cls), a.box.x, a.box.y, a.box.yaw, a.box.length,
                       a.box.width, a.speed});
   j["agents"] = agents;
+  j["command"] = toString(s.command);
+  if (plan && !plan->modes.empty())
+    for (const auto& p : plan->best().points) j["plan"].push_back({p.x(), p.y()});
   for (const auto& c : t.new_collisions) j["collisions"].push_back({c.agent_id, c.at_fault, c.kind});
   log << j.dump() << "\n";
 }
@@ -127,7 +130,9 @@ int cmdRunOne(const RunArgs& a) {
     const fs::path dir = fs::path(a.out).parent_path().parent_path() / "logs";
     fs::create_directories(dir);
     log.open(dir / (spec.name + "__s" + std::to_string(seed) + ".jsonl"));
-    observer = [&log](const Scene& s, const Plan*, const TickRecord& t) { writeLogLine(log, s, t); };
+    observer = [&log](const Scene& s, const Plan* p, const TickRecord& t) {
+      writeLogLine(log, s, p, t);
+    };
   }
   const ScenarioRun run = runScenario(ctx, *planner, observer);
   const nlohmann::json result = scenarioResult(spec.name, seed, run);

@@ -20,4 +20,4 @@ actors:
     depart_speed: 8
     max_speed: 9
 events:
-  - {at: 3.0, type: brake, target: lead, decel: 6.0}
+  - {at: 3.0, type: brake, target: lead, decel: 6.0, hold: 2.0}

@@ -20,4 +20,4 @@ actors:
     depart_speed: 10
     max_speed: 11
 events:
-  - {at: 5.0, type: brake, target: lead, decel: 6.0}
+  - {at: 5.0, type: brake, target: lead, decel: 6.0, hold: 2.0}

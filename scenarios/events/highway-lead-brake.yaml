@@ -20,4 +20,4 @@ actors:
     depart_speed: 22
     max_speed: 22
 events:
-  - {at: 6.0, type: brake, target: lead, decel: 6.0}
+  - {at: 6.0, type: brake, target: lead, decel: 6.0, hold: 2.0}

@@ -20,4 +20,4 @@ actors:
     depart_speed: 16
     max_speed: 16
 events:
-  - {at: 10.0, type: brake, target: lead, decel: 5.0}
+  - {at: 10.0, type: brake, target: lead, decel: 5.0, hold: 2.0}

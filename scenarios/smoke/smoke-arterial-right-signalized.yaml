@@ -6,6 +6,7 @@ seed: 3
 ego:
   route: [eb1, s2_out]
   depart_pos: 205
+  arrival_pos: 45
   depart_lane: 0
   depart_speed: 8
 traffic:

@@ -116,6 +116,7 @@ ScenarioSpec loadScenario(const std::string& path) {
     s.ego.depart_pos = e.number("depart_pos", 0, 0, 1e6);
     s.ego.depart_lane = e.value<int>("depart_lane", 0);
     s.ego.depart_speed = e.number("depart_speed", 0, 0, 70);
+    s.ego.arrival_pos = e.number("arrival_pos", -1, -1, 1e6);
     e.finish();
   }
   if (r.has("traffic")) {
@@ -159,7 +160,10 @@ ScenarioSpec loadScenario(const std::string& path) {
       ev.type = e.value<std::string>("type", "", true);
       if (ev.type == "brake" || ev.type == "cut_in") {
         ev.target = e.value<std::string>("target", "", true);
-        if (ev.type == "brake") ev.decel = e.number("decel", 6.0, 0.5, 12.0);
+        if (ev.type == "brake") {
+          ev.decel = e.number("decel", 6.0, 0.5, 12.0);
+          ev.hold = e.number("hold", -1, -1, 3600);
+        }
       } else if (ev.type == "pedestrian_crossing") {
         ev.crossing = e.value<std::string>("crossing", "auto");
         ev.speed = e.number("speed", 1.4, 0.2, 4.0);

@@ -78,7 +78,7 @@ RunRecord runClosedLoop(const RunContext& ctx, Planner& planner, const TickObser
     checker.check(scene, front_before, front_after, t);
     rec.ticks.push_back(t);
     if (observer) observer(scene, have_plan ? &plan : nullptr, rec.ticks.back());
-    if (remaining < 1.0) {
+    if (remaining < 1.0 + scene.ego.speed * ctx.loop.step) {  // the next step would overshoot
       rec.route_completed = true;
       break;
     }

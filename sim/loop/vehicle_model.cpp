@@ -37,6 +37,22 @@ void PlanTracker::setPlan(const Plan& plan, const EgoState& at, double time) {
   plan_time_ = time;
   dt_ = plan.dt;
   has_plan_ = world_.size() >= 2;
+  // Segment k's mean speed belongs to its mid-time; the plan starts at the current speed.
+  speed_t_ = {0.0};
+  speed_v_ = {at.speed};
+  for (size_t k = 0; k + 1 < s_.size(); ++k) {
+    speed_t_.push_back((double(k) + 0.5) * dt_);
+    speed_v_.push_back((s_[k + 1] - s_[k]) / dt_);
+  }
+}
+
+std::pair<double, double> PlanTracker::speedProfile(double tau) const {
+  if (speed_t_.size() < 2) return {speed_v_.empty() ? 0.0 : speed_v_[0], 0.0};
+  if (tau >= speed_t_.back()) return {speed_v_.back(), 0.0};
+  size_t i = 0;
+  while (i + 2 < speed_t_.size() && speed_t_[i + 1] <= tau) ++i;
+  const double slope = (speed_v_[i + 1] - speed_v_[i]) / (speed_t_[i + 1] - speed_t_[i]);
+  return {speed_v_[i] + slope * (tau - speed_t_[i]), slope};
 }
 
 Control PlanTracker::control(const EgoState& now, double time, double dt) {
@@ -54,16 +70,12 @@ Control PlanTracker::control(const EgoState& now, double time, double dt) {
     return s_[i] + f * (s_[i + 1] - s_[i]);
   };
   const double horizon = dt_ * double(s_.size() - 1);
-  double v_ref;
-  if (tau + 0.1 < horizon)
-    v_ref = (posAt(tau + 0.1) - posAt(tau)) / 0.1;
-  else
-    v_ref = (s_[s_.size() - 1] - s_[s_.size() - 2]) / dt_;
+  const auto [v_ref, a_ff] = speedProfile(tau + dt);
   const auto here = project(world_, s_, now.pose.position());
   const double pos_err = std::clamp(posAt(std::min(tau, horizon)) - here.s, -5.0, 5.0);
   const double speed_err = v_ref - now.speed;
   integral_ = std::clamp(integral_ + speed_err * dt, -5.0, 5.0);
-  c.accel = config_.speed_gain * speed_err + config_.position_gain * pos_err +
+  c.accel = a_ff + config_.speed_gain * speed_err + config_.position_gain * pos_err +
             config_.integral_gain * integral_;
   if (v_ref < 0.05 && now.speed < 0.3) c.accel = -now.speed / std::max(dt, 1e-3);  // hold still
   // Lateral: pure pursuit towards the point one lookahead ahead along the plan.

@@ -39,10 +39,17 @@ class PlanTracker {
   Control control(const EgoState& now, double time, double dt);
 
  private:
+  // Planned speed and its slope at time tau after the plan was made.
+  std::pair<double, double> speedProfile(double tau) const;
+
+ public:
+
+ private:
   ControllerConfig config_;
   double wheelbase_;
   Polyline world_;            // the planned pose at plan time first
   std::vector<double> s_;     // arc lengths of world_
+  std::vector<double> speed_t_, speed_v_;  // the plan's speed profile: (time, speed) knots
   double plan_time_ = 0, dt_ = 0.5;
   double integral_ = 0;
   bool has_plan_ = false;

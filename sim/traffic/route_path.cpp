@@ -129,6 +129,21 @@ LaidOutRoute layOutRoute(const RoadNetwork& net, const std::vector<std::string>&
   return out;
 }
 
+void trimPath(RoutePath& path, double s_end) {
+  if (s_end >= path.length() || path.points.size() < 2) return;
+  const Vec2 end = pointAt(path.points, path.s, s_end);
+  size_t keep = 1;
+  while (keep < path.s.size() && path.s[keep] < s_end) ++keep;
+  path.points.resize(keep);
+  path.s.resize(keep);
+  path.speed_limit.resize(keep);
+  path.turn_sign.resize(keep);
+  path.points.push_back(end);
+  path.s.push_back(s_end);
+  path.speed_limit.push_back(path.speed_limit.back());
+  path.turn_sign.push_back(0.0);
+}
+
 Command commandAt(const RoutePath& path, double s, double lookahead) {
   for (size_t i = 0; i + 1 < path.points.size(); ++i) {
     if (path.s[i + 1] < s) continue;

@@ -26,6 +26,9 @@ struct LaidOutRoute {
 LaidOutRoute layOutRoute(const RoadNetwork& net, const std::vector<std::string>& edges,
                          int depart_lane);
 
+// Cuts the path at arc length s_end (no-op beyond its end).
+void trimPath(RoutePath& path, double s_end);
+
 // The driving command at arc length s: the turn of the next junction passage that starts within
 // `lookahead` metres (left / right), else straight. The closed loop and the dataset share it.
 Command commandAt(const RoutePath& path, double s, double lookahead);

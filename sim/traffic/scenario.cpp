@@ -43,6 +43,13 @@ void checkDeparture(const ScenarioSpec& s, const std::string& key, const RouteSp
 void resolveAndCheck(ScenarioSpec& s, const RoadNetwork& net) {
   resolveRoute(s, "ego.route", s.ego.route, net);
   checkDeparture(s, "ego", s.ego.route, s.ego.depart_pos, s.ego.depart_lane, net);
+  const double last_length = net.edge(s.ego.route.edges.back())->length();
+  if (s.ego.arrival_pos > last_length)
+    fail(s, "ego.arrival_pos", "must not exceed the last edge's length " +
+                                   std::to_string(last_length));
+  if (s.ego.route.edges.size() == 1 && s.ego.arrival_pos >= 0 &&
+      s.ego.arrival_pos <= s.ego.depart_pos)
+    fail(s, "ego.arrival_pos", "must lie beyond depart_pos on a one-edge route");
   for (size_t i = 0; i < s.actors.size(); ++i) {
     auto& a = s.actors[i];
     const std::string key = "actors[" + std::to_string(i) + "]";

@@ -19,6 +19,7 @@ struct EgoSpec {
   double depart_pos = 0;  // m along the first edge (front bumper, as SUMO)
   int depart_lane = 0;
   double depart_speed = 0;
+  double arrival_pos = -1;  // m along the last edge where the route ends; < 0: its end
 };
 
 struct TrafficSpec {
@@ -43,6 +44,7 @@ struct EventSpec {
   std::string type;    // brake, cut_in, pedestrian_crossing
   std::string target;  // actor id or "lead" (brake, cut_in)
   double decel = 6.0;  // brake
+  double hold = -1;    // brake: seconds to stay stopped before driving on; < 0: for good
   std::string crossing = "auto";  // pedestrian_crossing: crossing edge id or auto
   double speed = 1.4;             // pedestrian_crossing walking speed
 };

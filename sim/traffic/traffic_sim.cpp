@@ -74,6 +74,10 @@ TrafficSim::TrafficSim(const ScenarioSpec& spec, const RoadNetwork& net, const E
     : spec_(spec), net_(net), map_(map), options_(options), rng_(uint64_t(seed) * 7919 + 17) {
   if (g_running) throw std::logic_error("one TrafficSim per process (libsumo)");
   route_ = layOutRoute(net, spec.ego.route.edges, spec.ego.depart_lane);
+  if (spec.ego.arrival_pos >= 0) {
+    const double last = net.edge(spec.ego.route.edges.back())->length();
+    trimPath(route_.path, route_.path.length() - last + spec.ego.arrival_pos);
+  }
   scene_.route = &route_.path;
   events_ = spec.events;
   std::stable_sort(events_.begin(), events_.end(),
@@ -101,7 +105,8 @@ TrafficSim::TrafficSim(const ScenarioSpec& spec, const RoadNetwork& net, const E
     defineTypes();
     libsumo::Route::add("ego_route", route_.path.edges);
     libsumo::Vehicle::add(kEgo, "ego_route", kEgo, "now", std::to_string(spec.ego.depart_lane),
-                          num(spec.ego.depart_pos), num(spec.ego.depart_speed));
+                          num(spec.ego.depart_pos), num(spec.ego.depart_speed), "current",
+                          spec.ego.arrival_pos >= 0 ? num(spec.ego.arrival_pos) : "max");
     for (const auto& a : spec.actors) {
       libsumo::Route::add("route_" + a.id, a.route.edges);
       libsumo::Vehicle::add(a.id, "route_" + a.id, a.type, "now", std::to_string(a.depart_lane),
@@ -203,6 +208,16 @@ bool TrafficSim::step(const EgoState* ego_next) {
       next_pedestrian_time_ += -std::log(1.0 - uniform()) * mean_ped_gap;
     }
     runEvents();
+    for (auto it = resumes_.begin(); it != resumes_.end();) {
+      if (it->first > scene_.time + 1e-9) {
+        ++it;
+        continue;
+      }
+      const auto ids = libsumo::Vehicle::getIDList();
+      if (std::find(ids.begin(), ids.end(), it->second) != ids.end())
+        libsumo::Vehicle::setSpeed(it->second, -1);  // back to SUMO's own driving
+      it = resumes_.erase(it);
+    }
     if (ego_next) {
       const EgoGeometry& g = scene_.ego_geometry;
       const Vec2 front = egoToWorld(ego_next->pose, Vec2(g.frontOffset(), 0));
@@ -237,10 +252,10 @@ void TrafficSim::eventBrake(const EventSpec& ev) {
   if (target.empty() || std::find(ids.begin(), ids.end(), target) == ids.end()) return;
   libsumo::Vehicle::setDecel(target, ev.decel);
   libsumo::Vehicle::setEmergencyDecel(target, std::max(ev.decel, 9.0));
-  libsumo::Vehicle::setSpeedMode(target, 0);  // brake at decel regardless of followers
   const double v = libsumo::Vehicle::getSpeed(target);
   libsumo::Vehicle::slowDown(target, 0.0, std::max(0.1, v / ev.decel));
   libsumo::Vehicle::setSpeed(target, 0.0);
+  if (ev.hold >= 0) resumes_.push_back({scene_.time + v / ev.decel + ev.hold, target});
 }
 
 void TrafficSim::eventCutIn(const EventSpec& ev) {

@@ -61,6 +61,7 @@ class TrafficSim {
   double next_vehicle_time_ = 0, next_pedestrian_time_ = 0;
   size_t next_event_ = 0;
   std::vector<EventSpec> events_;
+  std::vector<std::pair<double, std::string>> resumes_;  // (time, vehicle) braked with a hold
   int spawned_ = 0;
   size_t progress_segment_ = 0;
   std::vector<std::string> spawn_edges_, walk_edges_;

@@ -106,8 +106,14 @@ Polyline resample(const Polyline& line, size_t n) {
 }
 
 double curvatureAt(const Polyline& line, const std::vector<double>& s, double at, double ds) {
-  const double h0 = headingAt(line, s, std::max(0.0, at - 0.5 * ds));
-  const double h1 = headingAt(line, s, std::min(s.back(), at + 0.5 * ds));
+  // Turning angle between the chords before and after `at`, over half the window each.
+  const double a = std::max(0.0, at - 0.5 * ds), b = std::min(s.back(), at + 0.5 * ds);
+  if (b - a < 1e-6) return 0.0;
+  const double m = 0.5 * (a + b);
+  const Vec2 pa = pointAt(line, s, a), pm = pointAt(line, s, m), pb = pointAt(line, s, b);
+  const double h0 = std::atan2(pm.y() - pa.y(), pm.x() - pa.x());
+  const double h1 = std::atan2(pb.y() - pm.y(), pb.x() - pm.x());
+  ds = 0.5 * (b - a);
   double d = h1 - h0;
   while (d > 3.14159265358979) d -= 2 * 3.14159265358979;
   while (d < -3.14159265358979) d += 2 * 3.14159265358979;

@@ -1,0 +1,5 @@
+invd_test(test_config config_test.cpp invd_loop)
+invd_test(test_vehicle_model vehicle_model_test.cpp invd_loop)
+invd_test(test_closed_loop closed_loop_test.cpp invd_loop)
+invd_test(test_suite_runner suite_runner_test.cpp invd_loop)
+add_dependencies(test_suite_runner invdrive)

@@ -1,0 +1,1 @@
+invd_test(test_baselines baselines_test.cpp invd_planner)

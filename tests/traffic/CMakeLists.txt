@@ -1,0 +1,5 @@
+invd_test(test_network network_test.cpp invd_traffic)
+invd_test(test_route_path route_path_test.cpp invd_traffic)
+invd_test(test_map_extraction map_extraction_test.cpp invd_traffic)
+invd_test(test_scenario_check scenario_test.cpp invd_traffic)
+invd_test(test_traffic_sim traffic_sim_test.cpp invd_traffic)

@@ -1,0 +1,88 @@
+#include "sim/loop/config.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace invd {
+namespace {
+namespace fs = std::filesystem;
+
+// Writes a scenario next to a copy-free reference to the committed arterial map.
+std::string writeScenario(const std::string& name, const std::string& body) {
+  const fs::path dir = fs::path(testing::TempDir()) / "invd_config_test";
+  fs::create_directories(dir);
+  const fs::path p = dir / (name + ".yaml");
+  std::ofstream(p) << body;
+  return p.string();
+}
+
+const std::string kMap = "map: " + std::string(INVD_SOURCE_DIR) + "/maps/arterial.net.xml\n";
+
+std::string errorOf(const std::string& path) {
+  try {
+    loadScenario(path);
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Config, LoadsAScenarioWithDefaults) {
+  const auto p = writeScenario("ok", "name: ok\n" + kMap +
+                                         "duration: 12\nego: {route: [eb1, eb2], depart_pos: 5}\n");
+  const ScenarioSpec s = loadScenario(p);
+  EXPECT_EQ(s.name, "ok");
+  EXPECT_DOUBLE_EQ(s.duration, 12);
+  EXPECT_EQ(s.ego.route.edges.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.traffic.vehicles_per_hour, 0);
+  EXPECT_DOUBLE_EQ(s.render.sun_elevation, 45);
+}
+
+TEST(Config, UnknownKeyNamesFileLineAndKey) {
+  const auto p = writeScenario("unknown", "name: u\n" + kMap +
+                                              "duration: 12\nego:\n  route: [eb1]\n  speeed: 3\n");
+  const std::string e = errorOf(p);
+  EXPECT_NE(e.find("unknown.yaml:6:"), std::string::npos) << e;
+  EXPECT_NE(e.find("ego.speeed: unknown key"), std::string::npos) << e;
+}
+
+TEST(Config, MalformedYamlNegativeDurationMissingMap) {
+  EXPECT_NE(errorOf(writeScenario("bad", "name: [unclosed\n")).find("malformed YAML"),
+            std::string::npos);
+  const std::string neg = errorOf(writeScenario("neg", "name: n\n" + kMap +
+                                                           "duration: -3\nego: {route: [eb1]}\n"));
+  EXPECT_NE(neg.find("duration: must lie in"), std::string::npos) << neg;
+  const std::string map = errorOf(writeScenario("nomap", "name: n\nmap: nowhere.net.xml\n"
+                                                         "duration: 3\nego: {route: [eb1]}\n"));
+  EXPECT_NE(map.find("map: no such file"), std::string::npos) << map;
+  const std::string type = errorOf(writeScenario("type", "name: n\n" + kMap +
+                                                            "duration: soon\nego: {route: [eb1]}\n"));
+  EXPECT_NE(type.find("duration: has the wrong type"), std::string::npos) << type;
+  const std::string ev = errorOf(writeScenario(
+      "ev", "name: n\n" + kMap + "duration: 3\nego: {route: [eb1]}\nevents: [{at: 1, type: boom}]\n"));
+  EXPECT_NE(ev.find("events[0].type"), std::string::npos) << ev;
+}
+
+TEST(Config, SuitesExpandGlobsInOrder) {
+  const std::string suite =
+      std::string(INVD_SOURCE_DIR) + "/scenarios/suites/smoke.yaml";
+  const SuiteSpec s = loadSuite(suite);
+  EXPECT_EQ(s.name, "smoke");
+  EXPECT_EQ(s.scenario_files.size(), 3u);
+  EXPECT_TRUE(std::is_sorted(s.scenario_files.begin(), s.scenario_files.end()));
+  EXPECT_TRUE(isSuiteFile(suite));
+  EXPECT_FALSE(isSuiteFile(s.scenario_files[0]));
+}
+
+TEST(Config, EveryCommittedScenarioLoads) {
+  for (const auto& suite : {"default", "train", "eval"}) {
+    const SuiteSpec s =
+        loadSuite(std::string(INVD_SOURCE_DIR) + "/scenarios/suites/" + suite + ".yaml");
+    for (const auto& f : s.scenario_files) EXPECT_NO_THROW(loadScenario(f)) << f;
+  }
+}
+
+}  // namespace
+}  // namespace invd

@@ -1,0 +1,101 @@
+// The invdrive binary end to end: suites in child processes, errors recorded, resume, exit codes.
+#include "sim/loop/suite_runner.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+namespace invd {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kInvdrive = std::string(INVD_BINARY_DIR) + "/tools/invdrive";
+const std::string kSource = INVD_SOURCE_DIR;
+
+int sh(const std::string& cmd) {
+  const int rc = std::system((cmd + " >/dev/null 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+nlohmann::json readJson(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+fs::path freshDir(const std::string& name) {
+  const fs::path d = fs::path(testing::TempDir()) / name;
+  fs::remove_all(d);
+  fs::create_directories(d);
+  return d;
+}
+
+TEST(SuiteRunner, SmokeSuiteWithTwoWorkersWritesEveryOutput) {
+  const fs::path out = freshDir("invd_suite_smoke");
+  ASSERT_EQ(sh(kInvdrive + " run " + kSource + "/scenarios/suites/smoke.yaml --planner idm "
+                           "--workers 2 --out " + out.string()), 0);
+  const auto j = readJson(out / "results.json");
+  EXPECT_EQ(j["suite"], "smoke");
+  EXPECT_EQ(j["planner"], "idm");
+  ASSERT_EQ(j["scenarios"].size(), 3u);
+  for (const auto& s : j["scenarios"]) EXPECT_EQ(s["status"], "ok") << s.dump();
+  EXPECT_TRUE(fs::exists(out / "results.csv"));
+  EXPECT_TRUE(fs::exists(out / "report.md"));
+  EXPECT_EQ(j["aggregate"]["scenarios_ok"], 3);
+}
+
+TEST(SuiteRunner, AFailingScenarioIsRecordedAndTheSuiteGoesOn) {
+  // A network that reads as XML but that SUMO refuses (a junction is missing): valid input to
+  // the checks, a SUMO error at run time.
+  const fs::path dir = freshDir("invd_suite_fail");
+  fs::create_directories(dir / "s");
+  std::ifstream in(kSource + "/maps/arterial.net.xml");
+  std::ofstream broken(dir / "broken.net.xml");
+  for (std::string line; std::getline(in, line);)
+    if (line.find("<junction id=\"E\"") == std::string::npos) broken << line << "\n";
+  broken.close();
+  std::ofstream(dir / "s/a_broken.yaml")
+      << "name: broken\nmap: ../broken.net.xml\nduration: 5\nego: {route: [eb1], depart_pos: 50}\n";
+  std::ofstream(dir / "s/b_fine.yaml") << "name: fine\nmap: " << kSource
+                                       << "/maps/arterial.net.xml\nduration: 3\n"
+                                       << "ego: {route: [eb1], depart_pos: 20}\n";
+  std::ofstream(dir / "suite.yaml") << "name: mixed\nscenarios: ['s/*.yaml']\nseeds: [0]\n";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(sh(kInvdrive + " run " + (dir / "suite.yaml").string() + " --out " + out.string()), 0);
+  const auto j = readJson(out / "results.json");
+  ASSERT_EQ(j["scenarios"].size(), 2u);
+  EXPECT_EQ(j["scenarios"][0]["name"], "broken");
+  EXPECT_EQ(j["scenarios"][0]["status"], "error");
+  EXPECT_FALSE(j["scenarios"][0]["error"].get<std::string>().empty());
+  EXPECT_EQ(j["scenarios"][1]["status"], "ok");
+  EXPECT_EQ(j["aggregate"]["scenarios_error"], 1);
+
+  // --resume keeps what was written: the ok result file is not rewritten.
+  const fs::path done = out / "scenarios/fine__s0.json";
+  const auto before = fs::last_write_time(done);
+  ASSERT_EQ(sh(kInvdrive + " run " + (dir / "suite.yaml").string() + " --resume --out " +
+               out.string()), 0);
+  EXPECT_EQ(fs::last_write_time(done), before);
+}
+
+TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {
+  const fs::path dir = freshDir("invd_suite_bad");
+  std::ofstream(dir / "bad.yaml") << "name: bad\nmap: " << kSource
+                                  << "/maps/arterial.net.xml\nduration: 5\n"
+                                  << "ego: {route: [eb1, not_an_edge]}\n";
+  const fs::path out = dir / "out";
+  EXPECT_EQ(sh(kInvdrive + " run " + (dir / "bad.yaml").string() + " --out " + out.string()), 2);
+  EXPECT_FALSE(fs::exists(out / "results.json"));
+  EXPECT_EQ(sh(kInvdrive + " run " + (dir / "bad.yaml").string()), 2);  // --out missing
+  EXPECT_EQ(sh(kInvdrive + " run " + kSource + "/scenarios/suites/smoke.yaml --out " +
+               out.string() + " --planner nope"), 2);
+  EXPECT_EQ(sh(kInvdrive + " run " + kSource + "/scenarios/suites/smoke.yaml --out " +
+               out.string() + " --workers 0"), 2);
+  EXPECT_EQ(sh(kInvdrive + " frobnicate"), 2);
+  EXPECT_EQ(sh(kInvdrive + " run --help"), 0);
+}
+
+}  // namespace
+}  // namespace invd

@@ -108,11 +108,20 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
   if (json) {
     nlohmann::json out;
     const auto& f = reporter.figures;
-    auto get = [&f](const std::string& k) { return f.count(k) ? f.at(k) : -1.0; };
+    // Google Benchmark appends "/iterations:1" etc. to names: match "<name>/.../<counter>".
+    auto get = [&f](const std::string& k) {
+      const std::string name = k.substr(0, k.find('/', k.find('/') + 1));
+      const std::string counter = k.substr(k.rfind('/'));
+      for (const auto& [key, v] : f)
+        if (key.rfind(name + "/", 0) == 0 && key.size() >= counter.size() &&
+            key.compare(key.size() - counter.size(), counter.size(), counter) == 0)
+          return v;
+      return -1.0;
+    };
     out["sim_realtime_factor"] = get("sim/idm_default_suite/sim_realtime_factor");
     out["sim_seconds"] = get("sim/idm_default_suite/sim_seconds");
-    const double w1 = get("sim/suite_workers_1/manual_time/wall_s");
-    const double w2 = get("sim/suite_workers_2/manual_time/wall_s");
+    const double w1 = get("sim/suite_workers_1/wall_s");
+    const double w2 = get("sim/suite_workers_2/wall_s");
     out["suite_wall_s_1_worker"] = w1;
     out["suite_wall_s_2_workers"] = w2;
     out["suite_speedup_2_workers"] = w2 > 0 ? w1 / w2 : -1.0;

@@ -146,6 +146,46 @@ int cmdRunOne(const RunArgs& a) {
   return run.status == "ok" ? 0 : 1;
 }
 
+int cmdTable(const std::vector<std::string>& results) {
+  const std::vector<std::string> cols{"driving_score", "route_completion", "success_rate",
+                                      "collisions",    "at_fault_collisions", "collisions_per_km",
+                                      "off_road",      "red_light",           "progress_ratio",
+                                      "min_ttc",       "comfort",             "cls"};
+  std::string md = "| planner | suite | scenarios |";
+  for (const auto& c : cols) md += " " + c + " |";
+  md += " planner_ms_mean |\n|---|---|---|";
+  for (size_t i = 0; i <= cols.size(); ++i) md += "---|";
+  md += "\n";
+  for (const auto& path : results) {
+    std::ifstream in(path);
+    nlohmann::json j;
+    try {
+      j = nlohmann::json::parse(in);
+    } catch (const std::exception& e) {
+      spdlog::error("{}: not a results.json: {}", path, e.what());
+      return 2;
+    }
+    const auto& agg = j.at("aggregate");
+    char buf[64];
+    md += "| " + j.value("planner", "?") + " | " + j.value("suite", "?") + " | " +
+          std::to_string(agg.value("scenarios_ok", 0)) + " ok / " +
+          std::to_string(agg.value("scenarios_error", 0)) + " err |";
+    for (const auto& c : cols) {
+      const auto v = agg.value(c, nlohmann::json());
+      if (v.is_number()) std::snprintf(buf, sizeof buf, " %.3f |", v.get<double>());
+      else std::snprintf(buf, sizeof buf, " – |");
+      md += buf;
+    }
+    const auto ms = j.value("timing", nlohmann::json::object()).value("planner_ms_mean",
+                                                                       nlohmann::json());
+    if (ms.is_number()) std::snprintf(buf, sizeof buf, " %.3f |", ms.get<double>());
+    else std::snprintf(buf, sizeof buf, " – |");
+    md += std::string(buf) + "\n";
+  }
+  std::printf("%s", md.c_str());
+  return 0;
+}
+
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out) {
   auto load = [](const std::string& path) {
     std::ifstream in(path);

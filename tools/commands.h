@@ -27,6 +27,8 @@ LoopConfig loopConfigFrom(const std::string& path);
 
 int cmdRun(const RunArgs& args, const std::string& program);
 int cmdRunOne(const RunArgs& args);
+// A Markdown table of the suite aggregates of several results.json files, one row each.
+int cmdTable(const std::vector<std::string>& results);
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out);
 int cmdBench(const std::string& area, bool json, const std::string& program,
              const std::vector<std::string>& benchmark_args);

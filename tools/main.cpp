@@ -52,6 +52,11 @@ int main(int argc, char** argv) {
   cmp_cmd->add_option("b", cmp_b, "other results.json")->required()->check(CLI::ExistingFile);
   cmp_cmd->add_option("--out", cmp_out, "folder for compare.json and compare.md");
 
+  std::vector<std::string> table_files;
+  auto* table_cmd = app.add_subcommand("table", "Markdown table of suite aggregates");
+  table_cmd->add_option("results", table_files, "results.json files")->required()
+      ->check(CLI::ExistingFile);
+
   std::string area;
   bool bench_json = false;
   std::vector<std::string> bench_args;
@@ -69,6 +74,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return invd::cmdRun(run, selfPath());
     if (*one_cmd) return invd::cmdRunOne(one);
+    if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);
     if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);
   } catch (const std::exception& e) {

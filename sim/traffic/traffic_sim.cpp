@@ -172,7 +172,7 @@ void TrafficSim::spawnBackground(bool initial) {
     const std::string id = "bg" + std::to_string(spawned_++);
     libsumo::Route::add("r_" + id, r.edges);
     libsumo::Vehicle::add(id, "r_" + id, type, "now", initial ? "random" : "best", num(pos),
-                          initial ? "desired" : "max");
+                          "max");
     return;
   }
 }

@@ -1,1 +1,2 @@
 invd_test(test_baselines baselines_test.cpp invd_planner)
+invd_test(test_invdriver_intra_attention invdriver_intra_attention_test.cpp invd_invdriver)

@@ -1,0 +1,126 @@
+// InVDriver's configuration: every size, switch and loss weight as plain structs with the `cpu`
+// profile's defaults (MODEL.md "Sizes"), the `paper` profile, and JSON for checkpoints. No torch.
+#pragma once
+
+#include <nlohmann/json_fwd.hpp>
+#include <string>
+#include <vector>
+
+namespace invd {
+
+// How the added intra-instance self-attention layers attend (MODEL.md "The intra-instance
+// attention switch"). grouped and dense_masked compute the same function.
+enum class AttentionMode { grouped, dense_masked, full };
+
+const char* toString(AttentionMode m);
+// "grouped", "dense_masked" (or "dense-masked"), "full". Throws std::invalid_argument otherwise.
+AttentionMode parseAttentionMode(const std::string& s);
+
+// VAD's loss weights and the planning constraints' thresholds (MODEL.md "Losses").
+struct LossConfig {
+  double map_cls = 2.0;
+  double map_pts = 1.0;
+  double map_dir = 0.005;
+  double det_cls = 2.0;
+  double det_box = 0.25;
+  double motion_reg = 0.2;
+  double motion_cls = 0.2;
+  double plan_l1 = 1.0;
+  double plan_collision = 1.0;
+  double plan_boundary = 1.0;
+  double plan_direction = 0.5;
+  // Hungarian matching costs (VAD: map focal 2.0 + ordered point L1 1.0; agents focal 2.0 +
+  // box L1 0.25).
+  double match_map_cls = 2.0;
+  double match_map_pts = 1.0;
+  double match_det_cls = 2.0;
+  double match_det_box = 0.25;
+  double focal_alpha = 0.25;
+  double focal_gamma = 2.0;
+  double velocity_code_weight = 0.2;  // box L1 weight of vx, vy (VAD's code weights)
+  // Planning constraints (VAD's values; ego frame x forward, so lateral is y).
+  double score_threshold = 0.5;        // agents / map elements taken into account
+  double collision_lateral = 1.5;      // m, on |dy|
+  double collision_longitudinal = 3.0; // m, on |dx|
+  double collision_radius = 3.0;       // m, agents farther than this at step t are ignored
+  double boundary_distance = 1.0;      // m
+  double direction_distance = 2.0;     // m, divider point farther than this: no loss
+  double direction_min_motion = 1.0;   // m, ego moving less than this: no loss
+};
+
+struct InvDriverConfig {
+  std::string profile = "cpu";
+
+  // Transformer widths.
+  int embed_dim = 64;
+  int num_heads = 4;
+  int ffn_dim = 128;
+  double dropout = 0.0;
+
+  // Cameras and images (model input size; intrinsics are in pixels of this size).
+  int num_cameras = 6;
+  int image_width = 176;
+  int image_height = 99;
+  std::vector<int> backbone_channels = {16, 32, 64, 128};  // one stride-2 stage each: stride 16
+  int backbone_blocks = 1;                                 // residual blocks per stage
+
+  // BEV grid over the perception range (ego frame, metres). Rows run along y, columns along x.
+  int bev_size_x = 50;
+  int bev_size_y = 25;
+  double range_x_min = -30, range_x_max = 30;
+  double range_y_min = -15, range_y_max = 15;
+  std::vector<double> pillar_heights = {0.0, 0.5, 1.0, 1.5, 2.0};
+  int bev_layers = 1;
+  int bev_conv_blocks = 2;  // residual 3x3 conv blocks of BEV refinement per layer
+
+  // Map decoder: M_I instances x M_P points.
+  int map_instances = 100;
+  int map_points = 20;
+  int map_classes = 3;  // divider, ped_crossing, boundary
+  int map_layers = 2;
+  int sampling_points = 4;  // learned offsets per head in BEV sampling cross-attention
+
+  // Agents: N_O detection queries, N_I modes x N_P future points.
+  int agent_queries = 50;
+  int agent_classes = 6;  // car, truck, bus, bicycle, motorcycle, pedestrian
+  int det_layers = 2;
+  int motion_modes = 5;
+  int motion_points = 6;
+  int motion_layers = 1;
+
+  // Planning: K_I modes (commands right, left, straight) x K_P points.
+  int plan_modes = 3;
+  int plan_points = 6;
+  int plan_layers = 1;
+  double plan_dt = 0.5;
+
+  // Intra-instance self-attention.
+  AttentionMode attention_mode = AttentionMode::grouped;
+  bool perception_intra = true;
+  bool prediction_intra = true;
+  bool planning_intra = true;
+  double intra_block_prob = 0.0;  // training only: random share of within-instance pairs blocked
+
+  LossConfig loss;
+};
+
+InvDriverConfig cpuProfile();
+InvDriverConfig paperProfile();
+// "cpu" or "paper"; throws std::invalid_argument otherwise.
+InvDriverConfig profileByName(const std::string& name);
+
+// Throws std::invalid_argument naming the first inconsistent value.
+void validate(const InvDriverConfig& c);
+
+// Nested keys mirror the field names ("loss": {...}); fromJson starts from the cpu profile (or the
+// profile named by "profile"), overrides the keys present and rejects unknown keys.
+nlohmann::json toJson(const InvDriverConfig& c);
+InvDriverConfig fromJson(const nlohmann::json& j);
+std::string toJsonString(const InvDriverConfig& c);
+InvDriverConfig fromJsonString(const std::string& s);
+
+// Fields that change the parameter set or tensor shapes and differ between a and b, as
+// "name: a vs b". Empty when a checkpoint trained with a can be loaded into a model built with b.
+std::vector<std::string> architectureMismatches(const InvDriverConfig& a, const InvDriverConfig& b);
+
+}  // namespace invd

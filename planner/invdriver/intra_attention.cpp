@@ -1,0 +1,97 @@
+#include "planner/invdriver/intra_attention.h"
+
+#include <cmath>
+#include <limits>
+#include <stdexcept>
+
+namespace invd {
+namespace {
+
+constexpr float kNegInf = -std::numeric_limits<float>::infinity();
+
+// Random blocking of within-instance pairs: (B, G, P, P) bool, true = blocked, never the diagonal.
+torch::Tensor randomBlocks(int64_t b, int64_t g, int64_t p, double prob, torch::Device device) {
+  auto blocked = torch::rand({b, g, p, p}, torch::TensorOptions().device(device)) < prob;
+  auto eye = torch::eye(p, torch::TensorOptions().dtype(torch::kBool).device(device));
+  return blocked.logical_and(eye.logical_not());
+}
+
+}  // namespace
+
+MultiHeadAttentionImpl::MultiHeadAttentionImpl(int64_t dim, int64_t heads, double dropout)
+    : dim_(dim), heads_(heads), dropout_(dropout) {
+  if (dim % heads != 0) throw std::invalid_argument("attention dim must be a multiple of heads");
+  q_proj = register_module("q_proj", torch::nn::Linear(dim, dim));
+  k_proj = register_module("k_proj", torch::nn::Linear(dim, dim));
+  v_proj = register_module("v_proj", torch::nn::Linear(dim, dim));
+  out_proj = register_module("out_proj", torch::nn::Linear(dim, dim));
+  for (auto* l : {&q_proj, &k_proj, &v_proj, &out_proj}) {
+    torch::nn::init::xavier_uniform_((*l)->weight);
+    torch::nn::init::zeros_((*l)->bias);
+  }
+}
+
+torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const torch::Tensor& key,
+                                              const torch::Tensor& value,
+                                              const torch::Tensor& mask) {
+  const int64_t b = query.size(0), nq = query.size(1), nk = key.size(1);
+  const int64_t dh = dim_ / heads_;
+  auto q = q_proj(query).view({b, nq, heads_, dh}).transpose(1, 2);
+  auto k = k_proj(key).view({b, nk, heads_, dh}).transpose(1, 2);
+  auto v = v_proj(value).view({b, nk, heads_, dh}).transpose(1, 2);
+  auto scores = torch::matmul(q * (1.0 / std::sqrt(double(dh))), k.transpose(-2, -1));
+  if (mask.defined()) scores = scores + mask;
+  auto attn = torch::softmax(scores, -1);
+  if (dropout_ > 0 && is_training()) attn = torch::dropout(attn, dropout_, true);
+  auto out = torch::matmul(attn, v).transpose(1, 2).reshape({b, nq, dim_});
+  return out_proj(out);
+}
+
+torch::Tensor blockDiagonalMask(int64_t groups, int64_t group_size,
+                                const torch::TensorOptions& options) {
+  auto id = torch::arange(groups * group_size, options.dtype(torch::kLong)).floor_divide(group_size);
+  auto same = id.unsqueeze(1) == id.unsqueeze(0);
+  return torch::zeros({groups * group_size, groups * group_size}, options)
+      .masked_fill(same.logical_not(), kNegInf);
+}
+
+IntraAttentionImpl::IntraAttentionImpl(const IntraAttentionOptions& options) : options_(options) {
+  attn = register_module("attn",
+                         MultiHeadAttention(options.dim, options.heads, options.dropout));
+  norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({options.dim})));
+}
+
+torch::Tensor IntraAttentionImpl::forward(const torch::Tensor& x, int64_t group_size,
+                                          const torch::Tensor& pos) {
+  TORCH_CHECK(x.dim() == 3, "IntraAttention: x must be (B, G*P, d)");
+  const int64_t b = x.size(0), n = x.size(1), d = x.size(2);
+  TORCH_CHECK(group_size > 0 && n % group_size == 0, "IntraAttention: ", n,
+              " queries are not a multiple of the group size ", group_size);
+  const int64_t g = n / group_size, p = group_size;
+  const auto qk = pos.defined() ? x + pos : x;
+  const bool block = is_training() && options_.block_prob > 0;
+  const auto blocked = block ? randomBlocks(b, g, p, options_.block_prob, x.device()) : torch::Tensor();
+  torch::Tensor out;
+  if (options_.mode == AttentionMode::grouped) {
+    torch::Tensor mask;
+    if (block)
+      mask = torch::zeros({b * g, 1, p, p}, x.options())
+                 .masked_fill(blocked.view({b * g, 1, p, p}), kNegInf);
+    auto qg = qk.reshape({b * g, p, d});
+    out = attn(qg, qg, x.reshape({b * g, p, d}), mask).view({b, n, d});
+  } else {
+    torch::Tensor mask;
+    if (options_.mode == AttentionMode::dense_masked) mask = blockDiagonalMask(g, p, x.options());
+    if (block) {
+      // Place each group's random blocks on its diagonal block of the (G*P, G*P) matrix.
+      auto eye_g = torch::eye(g, torch::TensorOptions().dtype(torch::kBool).device(x.device()));
+      auto big = blocked.unsqueeze(3).logical_and(eye_g.view({1, g, 1, g, 1})).reshape({b, 1, n, n});
+      auto extra = torch::zeros({b, 1, n, n}, x.options()).masked_fill(big, kNegInf);
+      mask = mask.defined() ? mask + extra : extra;
+    }
+    out = attn(qk, qk, x, mask);
+  }
+  return norm(x + out);
+}
+
+}  // namespace invd

@@ -1,0 +1,66 @@
+// Multi-head attention written with plain torch ops, and the intra-instance self-attention layer
+// (grouped / dense_masked / full over the same parameters) that InVDriver adds to every module.
+#pragma once
+
+#include <torch/torch.h>
+
+#include "planner/invdriver/config.h"
+
+namespace invd {
+
+// Scaled dot-product multi-head attention with q/k/v/out projections. `mask` is additive (0 or
+// -inf) and broadcasts to (B, heads, Nq, Nk); LibTorch's bool-mask pitfall does not apply here.
+class MultiHeadAttentionImpl : public torch::nn::Module {
+ public:
+  MultiHeadAttentionImpl(int64_t dim, int64_t heads, double dropout = 0.0);
+  // query (B, Nq, d), key and value (B, Nk, d) -> (B, Nq, d).
+  torch::Tensor forward(const torch::Tensor& query, const torch::Tensor& key,
+                        const torch::Tensor& value, const torch::Tensor& mask = {});
+
+  int64_t dim() const { return dim_; }
+  int64_t heads() const { return heads_; }
+
+  torch::nn::Linear q_proj{nullptr}, k_proj{nullptr}, v_proj{nullptr}, out_proj{nullptr};
+
+ private:
+  int64_t dim_, heads_;
+  double dropout_;
+};
+TORCH_MODULE(MultiHeadAttention);
+
+struct IntraAttentionOptions {
+  int64_t dim = 64;
+  int64_t heads = 4;
+  AttentionMode mode = AttentionMode::grouped;
+  double block_prob = 0.0;  // training only: share of within-instance pairs blocked (not diagonal)
+  double dropout = 0.0;
+};
+
+// Self-attention among the points of each instance, then residual + LayerNorm:
+//   grouped:      (B, G*P, d) -> (B*G, P, d), attend inside each group (default, fast);
+//   dense_masked: one attention over all G*P queries with -inf off the diagonal blocks (reference);
+//   full:         one attention over all G*P queries, no mask (the paper's unmasked ablation).
+class IntraAttentionImpl : public torch::nn::Module {
+ public:
+  explicit IntraAttentionImpl(const IntraAttentionOptions& options);
+  // x (B, G*P, d) with instance g's points at rows g*P .. g*P+P-1; pos (same shape, optional) is
+  // added to queries and keys.
+  torch::Tensor forward(const torch::Tensor& x, int64_t group_size, const torch::Tensor& pos = {});
+
+  AttentionMode mode() const { return options_.mode; }
+  void setMode(AttentionMode m) { options_.mode = m; }
+  void setBlockProb(double p) { options_.block_prob = p; }
+
+  MultiHeadAttention attn{nullptr};
+  torch::nn::LayerNorm norm{nullptr};
+
+ private:
+  IntraAttentionOptions options_;
+};
+TORCH_MODULE(IntraAttention);
+
+// (G*P, G*P) additive mask: 0 inside the diagonal P x P blocks, -inf elsewhere.
+torch::Tensor blockDiagonalMask(int64_t groups, int64_t group_size,
+                                const torch::TensorOptions& options = torch::kFloat);
+
+}  // namespace invd

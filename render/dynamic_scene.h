@@ -1,0 +1,31 @@
+// The renderer's per-tick geometry: agents as shaded boxes (body, cabin, wheels; pedestrians with
+// heads), their ground shadows, traffic-light heads and stop bars at the scene's stop lines,
+// debug markers, and a ground plane around the ego.
+#pragma once
+
+#include <Eigen/Core>
+#include <vector>
+
+#include "render/mesh.h"
+
+namespace invd {
+
+struct DebugMarker {
+  Eigen::Vector3d world;  // centre, world frame
+  Rgb colour;
+  double size = 0.4;  // cube edge, metres; drawn emissive (exact colour unless fogged)
+};
+
+struct DynamicGeometry {
+  std::vector<Vertex> opaque;
+  std::vector<Vertex> shadows;  // multiplied onto what is below
+};
+
+void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& markers,
+                       const Eigen::Vector3d& sun, const Vec2& origin, double far,
+                       DynamicGeometry* out);
+
+// Vehicle body colour for an agent id (stable across runs).
+Rgb agentColour(const std::string& id);
+
+}  // namespace invd

@@ -1,0 +1,5 @@
+invd_test(test_camera_rig camera_rig_test.cpp invd_world)
+invd_test(test_scene_renderer scene_renderer_test.cpp invd_render)
+invd_test(test_rollout_video video_writer_test.cpp invd_render)
+invd_test(test_bev_canvas bev_canvas_test.cpp invd_render)
+invd_test(test_render_mesh mesh_test.cpp invd_render)

@@ -22,6 +22,7 @@ find_package(fcl REQUIRED)
 find_package(Boost REQUIRED)
 find_package(GTest REQUIRED)
 find_package(benchmark REQUIRED)
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_library(SUMO_LIB sumocpp REQUIRED)
 find_path(SUMO_INCLUDE libsumo/libsumo.h REQUIRED)
 

@@ -51,7 +51,7 @@ void truck(MeshBuilder& mb, const Frame& fr, double L, double W, double H, Rgb b
     mb.box(fr.at(-0.5 * L + 0.5 * box_len, 0), fr.yaw, box_len, W, 0.9, H, cargo);
   }
   for (double x : {0.5 * L - 1.1, -0.5 * L + 1.4, -0.5 * L + 2.5})
-    wheels(mb, fr, x, 0.5 * W - 0.15, r, 0.3);
+    wheels(mb, fr, x, 0.5 * W - 0.13, r, 0.3);  // tyres stand 2 cm proud of the body
 }
 
 void rider(MeshBuilder& mb, const Frame& fr, double L, double H, Rgb body, Rgb shirt, bool motor) {

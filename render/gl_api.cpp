@@ -2,14 +2,19 @@
 
 #include <dlfcn.h>
 
+#include <cstdlib>
 #include <stdexcept>
+#include <vector>
 
 namespace invd {
 
 GlApi loadGlApi() {
   std::string tried;
   void* lib = nullptr;
-  for (const char* name : {INVD_OSMESA_LIBRARY, "libOSMesa.so.8", "libOSMesa.so.6", "libOSMesa.so"}) {
+  std::vector<const char*> names = {INVD_OSMESA_LIBRARY, "libOSMesa.so.8", "libOSMesa.so.6",
+                                    "libOSMesa.so"};
+  if (const char* forced = std::getenv("INVD_OSMESA_LIBRARY")) names = {forced};
+  for (const char* name : names) {
     if (!*name) continue;
     lib = dlopen(name, RTLD_NOW | RTLD_LOCAL);
     if (lib) break;

@@ -32,7 +32,8 @@ struct GlApi {
 #undef INVD_GL_MEMBER
 };
 
-// Loads libOSMesa and every entry point; throws std::runtime_error naming what is missing.
+// Loads libOSMesa (the environment variable INVD_OSMESA_LIBRARY, if set, names the only file to
+// try) and every entry point; throws std::runtime_error naming what is missing.
 GlApi loadGlApi();
 
 // The process's table; creates the GL context (GlContext::instance()) on first use.

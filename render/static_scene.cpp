@@ -27,7 +27,7 @@ Vec2 leftNormal(const Vec2& a, const Vec2& b) {
 }
 
 void terrain(MeshBuilder& mb, const Vec2& lo, const Vec2& hi) {
-  const double cell = 20, margin = 200;
+  const double cell = 40, margin = 200;
   const Vec2 a = ((lo.array() - margin) / cell).floor() * cell;
   const Vec2 b = ((hi.array() + margin) / cell).ceil() * cell;
   auto vertex = [&](double x, double y) {

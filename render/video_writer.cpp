@@ -88,13 +88,17 @@ void RolloutVideo::addFrame(const cv::Mat& composed) {
   if (!v.writer.isOpened()) {
     v.size = {composed.cols + composed.cols % 2, composed.rows + composed.rows % 2};
     std::string tried;
-    for (const std::string& c : v.options.codecs) {
-      if (c.size() != 4) continue;
-      if (v.writer.open(v.path, cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]), v.fps, v.size)) {
-        v.codec = c;
-        break;
+    for (int backend : {int(cv::CAP_FFMPEG), int(cv::CAP_ANY)}) {
+      for (const std::string& c : v.options.codecs) {
+        if (c.size() != 4) continue;
+        const int fourcc = cv::VideoWriter::fourcc(c[0], c[1], c[2], c[3]);
+        if (v.writer.open(v.path, backend, fourcc, v.fps, v.size)) {
+          v.codec = c;
+          break;
+        }
+        if (backend == cv::CAP_FFMPEG) tried += (tried.empty() ? "" : ", ") + c;
       }
-      tried += (tried.empty() ? "" : ", ") + c;
+      if (v.writer.isOpened()) break;
     }
     if (!v.writer.isOpened())
       throw std::runtime_error("video: cannot write " + v.path + " (tried " + tried + ")");

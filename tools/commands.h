@@ -20,6 +20,14 @@ struct RunArgs {
   bool log = false;
 };
 
+struct DatasetArgs {
+  std::string target;  // suite (dataset) or scenario (dataset-one)
+  std::string out;
+  int workers = 1, seed = -1;
+  int width = 176, height = 99;
+  bool resume = false;
+};
+
 // Loads and checks every scenario of a scenario or suite file against its network: the jobs.
 // Throws ConfigError / std::runtime_error on bad input.
 std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite);
@@ -30,6 +38,10 @@ int cmdRunOne(const RunArgs& args);
 // A Markdown table of the suite aggregates of several results.json files, one row each.
 int cmdTable(const std::vector<std::string>& results);
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out);
+int cmdDataset(const DatasetArgs& args, const std::string& program);
+int cmdDatasetOne(const DatasetArgs& args);
+int cmdDatasetInspect(const std::string& dir);
+int cmdDatasetPreview(const std::string& dir, const std::string& out, int count);
 int cmdBench(const std::string& area, bool json, const std::string& program,
              const std::vector<std::string>& benchmark_args);
 

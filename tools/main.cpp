@@ -57,6 +57,31 @@ int main(int argc, char** argv) {
   table_cmd->add_option("results", table_files, "results.json files")->required()
       ->check(CLI::ExistingFile);
 
+  invd::DatasetArgs ds;
+  std::string inspect_dir, preview_dir;
+  int preview_count = 6;
+  auto* ds_cmd = app.add_subcommand("dataset", "expert rollouts to a training set (shards)");
+  ds_cmd->add_option("suite", ds.target, "suite or scenario YAML")->check(CLI::ExistingFile);
+  ds_cmd->add_option("--out", ds.out, "dataset folder (with --preview: PNG folder)");
+  ds_cmd->add_option("--workers", ds.workers, "parallel rollouts")->check(CLI::Range(1, 64));
+  ds_cmd->add_flag("--resume", ds.resume, "keep the shards already written");
+  ds_cmd->add_option("--width", ds.width, "camera image width")->check(CLI::Range(16, 4096));
+  ds_cmd->add_option("--height", ds.height, "camera image height")->check(CLI::Range(16, 4096));
+  ds_cmd->add_option("--inspect", inspect_dir, "print counts of a dataset folder")
+      ->check(CLI::ExistingDirectory);
+  ds_cmd->add_option("--preview", preview_dir, "draw labels over images of a dataset folder")
+      ->check(CLI::ExistingDirectory);
+  ds_cmd->add_option("--count", preview_count, "samples to preview")->check(CLI::Range(1, 1000));
+  invd::DatasetArgs ds_one;
+  auto* ds_one_cmd = app.add_subcommand("dataset-one", "record one expert rollout (a child)");
+  ds_one_cmd->add_option("scenario", ds_one.target, "scenario YAML")->required()
+      ->check(CLI::ExistingFile);
+  ds_one_cmd->add_option("--out", ds_one.out, "result JSON in DIR/scenarios/")->required();
+  ds_one_cmd->add_option("--seed", ds_one.seed, "seed")->check(CLI::NonNegativeNumber);
+  ds_one_cmd->add_option("--width", ds_one.width, "camera image width")->check(CLI::Range(16, 4096));
+  ds_one_cmd->add_option("--height", ds_one.height, "camera image height")
+      ->check(CLI::Range(16, 4096));
+
   std::string area;
   bool bench_json = false;
   std::vector<std::string> bench_args;
@@ -74,9 +99,23 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return invd::cmdRun(run, selfPath());
     if (*one_cmd) return invd::cmdRunOne(one);
+    if (*ds_cmd) {
+      if (!inspect_dir.empty()) return invd::cmdDatasetInspect(inspect_dir);
+      if (!preview_dir.empty()) {
+        if (ds.out.empty()) throw CLI::RequiredError("--out");
+        return invd::cmdDatasetPreview(preview_dir, ds.out, preview_count);
+      }
+      if (ds.target.empty() || ds.out.empty())
+        throw CLI::RequiredError("SUITE and --out (or --inspect / --preview)");
+      return invd::cmdDataset(ds, selfPath());
+    }
+    if (*ds_one_cmd) return invd::cmdDatasetOne(ds_one);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);
     if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);
+  } catch (const CLI::Error& e) {
+    spdlog::error("{}", e.what());
+    return 2;
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 1;

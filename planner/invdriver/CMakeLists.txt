@@ -1,5 +1,6 @@
 # InVDriver: the model core (LibTorch). The public inference header is torch-free (pimpl).
 find_package(Torch REQUIRED GLOBAL)  # GLOBAL: tests link the imported targets too
 invd_library(invd_invdriver
-  SOURCES config.cpp intra_attention.cpp layers.cpp
+  SOURCES config.cpp intra_attention.cpp layers.cpp backbone.cpp bev_encoder.cpp map_decoder.cpp
+    agent_decoder.cpp motion_decoder.cpp planning_head.cpp model.cpp
   DEPS invd_planner invd_world nlohmann_json::nlohmann_json ${TORCH_LIBRARIES})

@@ -9,8 +9,12 @@
 namespace invd {
 namespace {
 
-Observation observe(const Scene& scene) {
+Observation observe(const Scene& scene, const RunContext& ctx, const Planner& planner) {
   Observation o;
+  if (planner.needsImages()) {
+    if (!ctx.cameras) throw std::runtime_error(planner.name() + " needs camera images");
+    o.images = ctx.cameras(scene);
+  }
   o.time = scene.time;
   o.speed = scene.ego.speed;
   o.accel = scene.ego.accel;
@@ -50,7 +54,7 @@ RunRecord runClosedLoop(const RunContext& ctx, Planner& planner, const TickObser
     } else {
       if (now.time + 1e-9 >= next_plan) {
         const auto t0 = std::chrono::steady_clock::now();
-        plan = planner.plan(observe(now), now);
+        plan = planner.plan(observe(now, ctx, planner), now);
         const auto t1 = std::chrono::steady_clock::now();
         rec.planner_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
         tracker.setPlan(plan, now.ego, now.time);

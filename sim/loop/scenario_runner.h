@@ -28,6 +28,8 @@ struct RunContext {
   int seed = 0;
   const LoopConfig& loop;
   bool scene_map = false;  // fill Scene::map every tick
+  // The six camera views of a scene, for planners that need images (the renderer).
+  std::function<std::vector<CameraImage>(const Scene&)> cameras = {};
 };
 
 // Runs the scenario with the planner. Throws std::runtime_error on SUMO or planner failure.

@@ -42,7 +42,7 @@ std::string tail(const std::string& path, size_t max_chars = 600) {
 }
 
 pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
-  std::vector<std::string> args{o.program, "run-one", job.scenario_file, "--seed",
+  std::vector<std::string> args{o.program, o.child_command, job.scenario_file, "--seed",
                                 std::to_string(job.seed), "--out", jobResultPath(o.out_dir, job)};
   args.insert(args.end(), o.child_args.begin(), o.child_args.end());
   const std::string log = logPath(o.out_dir, job);
@@ -112,6 +112,7 @@ std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
   }
   std::vector<Running> running;
   size_t next = 0, done = 0;
+  long samples = 0;
   const auto start = Clock::now();
   while (done < todo.size()) {
     while (next < todo.size() && int(running.size()) < std::max(1, o.workers)) {
@@ -141,9 +142,12 @@ std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
       if (!o.quiet) {
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
         const double rate = done / std::max(wall, 1e-9);
-        std::fprintf(stderr, "[%zu/%zu] %-40s seed %-4d %-5s %6.1fs | %.2f scen/s, ETA %.0fs\n",
+        samples += results[r.job].value("samples", 0);
+        std::fprintf(stderr, "[%zu/%zu] %-40s seed %-4d %-5s %6.1fs | %.2f scen/s%s, ETA %.0fs\n",
                      done, todo.size(), job.name.c_str(), job.seed,
                      results[r.job].value("status", "?").c_str(), elapsed, rate,
+                     samples ? (", " + std::to_string(int(samples / wall)) + " samples/s").c_str()
+                             : "",
                      (todo.size() - done) / std::max(rate, 1e-9));
       }
       running.erase(running.begin() + long(k));

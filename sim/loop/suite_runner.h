@@ -18,6 +18,7 @@ struct SuiteJob {
 
 struct SuiteRunOptions {
   std::string program;                 // the invdrive binary
+  std::string child_command = "run-one";
   std::vector<std::string> child_args; // after `run-one FILE --seed S --out F`: planner etc.
   std::string out_dir;
   int workers = 1;

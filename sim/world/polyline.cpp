@@ -105,6 +105,80 @@ Polyline resample(const Polyline& line, size_t n) {
   return out;
 }
 
+Polyline resampleClosed(const Polyline& polygon, size_t n) {
+  if (polygon.size() < 2) return polygon;
+  Polyline ring = polygon;
+  ring.push_back(polygon.front());
+  Polyline out = resample(ring, n + 1);
+  out.pop_back();
+  return out;
+}
+
+std::vector<Polyline> clipToBox(const Polyline& line, const Vec2& lo, const Vec2& hi) {
+  std::vector<Polyline> parts;
+  Polyline current;
+  auto flush = [&] {
+    if (current.size() >= 2) parts.push_back(current);
+    current.clear();
+  };
+  for (size_t i = 0; i + 1 < line.size(); ++i) {
+    const Vec2 a = line[i], d = line[i + 1] - a;
+    double t0 = 0, t1 = 1;
+    bool visible = true;
+    const double p[4] = {-d.x(), d.x(), -d.y(), d.y()};
+    const double q[4] = {a.x() - lo.x(), hi.x() - a.x(), a.y() - lo.y(), hi.y() - a.y()};
+    for (int k = 0; k < 4 && visible; ++k) {
+      if (std::abs(p[k]) < 1e-12) {
+        visible = q[k] >= 0;
+      } else {
+        const double r = q[k] / p[k];
+        if (p[k] < 0) t0 = std::max(t0, r);
+        else t1 = std::min(t1, r);
+        visible = t0 <= t1;
+      }
+    }
+    if (!visible) {
+      flush();
+      continue;
+    }
+    const Vec2 s = a + t0 * d, e = a + t1 * d;
+    if (current.empty() || (current.back() - s).norm() > 1e-9) {
+      flush();
+      current.push_back(s);
+    }
+    current.push_back(e);
+    if (t1 < 1) flush();
+  }
+  flush();
+  return parts;
+}
+
+Polyline clipPolygonToBox(const Polyline& polygon, const Vec2& lo, const Vec2& hi) {
+  Polyline out = polygon;
+  for (int edge = 0; edge < 4 && !out.empty(); ++edge) {
+    const int axis = edge / 2;
+    const bool is_min = edge % 2 == 0;
+    const double bound = is_min ? lo[axis] : hi[axis];
+    auto inside = [&](const Vec2& p) { return is_min ? p[axis] >= bound : p[axis] <= bound; };
+    Polyline in = out;
+    out.clear();
+    for (size_t i = 0; i < in.size(); ++i) {
+      const Vec2 cur = in[i], prev = in[(i + in.size() - 1) % in.size()];
+      const auto cross = [&] {
+        const double t = (bound - prev[axis]) / (cur[axis] - prev[axis]);
+        return Vec2(prev + t * (cur - prev));
+      };
+      if (inside(cur)) {
+        if (!inside(prev)) out.push_back(cross());
+        out.push_back(cur);
+      } else if (inside(prev)) {
+        out.push_back(cross());
+      }
+    }
+  }
+  return out.size() >= 3 ? out : Polyline{};
+}
+
 double curvatureAt(const Polyline& line, const std::vector<double>& s, double at, double ds) {
   // Turning angle between the chords before and after `at`, over half the window each.
   const double a = std::max(0.0, at - 0.5 * ds), b = std::min(s.back(), at + 0.5 * ds);

@@ -24,6 +24,13 @@ double headingAt(const Polyline& line, const std::vector<double>& s, double at);
 Polyline offset(const Polyline& line, double distance);
 // n points evenly spaced in arc length (n >= 2).
 Polyline resample(const Polyline& line, size_t n);
+// n points evenly spaced along a closed polygon's perimeter, starting at its first vertex.
+Polyline resampleClosed(const Polyline& polygon, size_t n);
+// The parts of a polyline inside the axis-aligned box [lo, hi] (Liang-Barsky per segment).
+std::vector<Polyline> clipToBox(const Polyline& line, const Vec2& lo, const Vec2& hi);
+// A polygon clipped to the box (Sutherland-Hodgman); empty if nothing is inside.
+Polyline clipPolygonToBox(const Polyline& polygon, const Vec2& lo, const Vec2& hi);
+
 // Signed curvature of a path at arc length `at`, from headings `ds` apart.
 double curvatureAt(const Polyline& line, const std::vector<double>& s, double at, double ds = 2.0);
 

@@ -51,12 +51,16 @@ TEST(CameraRig, PointsLandInTheRightCameras) {
                         {{8, -12, 1}, "CAM_FRONT_RIGHT"}, {{-20, 0, 1}, "CAM_BACK"},
                         {{-3, 10, 1}, "CAM_BACK_LEFT"},   {{-3, -10, 1}, "CAM_BACK_RIGHT"}};
   for (const auto& c : cases) {
-    for (const Camera& cam : rig.cameras) {
-      const bool in = project(cam, c.p, nullptr, nullptr);
-      if (cam.name == c.camera) EXPECT_TRUE(in) << c.camera;
-      // The side cameras overlap their neighbours a little; the exact one must see it.
-    }
+    EXPECT_TRUE(project(*rig.find(c.camera), c.p, nullptr, nullptr)) << c.camera;
+    // A point straight ahead or behind is seen by exactly one camera.
   }
+  int seeing_front = 0, seeing_back = 0;
+  for (const Camera& cam : rig.cameras) {
+    seeing_front += project(cam, {20, 0, 1}, nullptr, nullptr);
+    seeing_back += project(cam, {-20, 0, 1}, nullptr, nullptr);
+  }
+  EXPECT_EQ(seeing_front, 1);
+  EXPECT_EQ(seeing_back, 1);
   // Behind a camera: not visible, and no pixel.
   EXPECT_FALSE(project(*rig.find("CAM_FRONT"), {-10, 0, 1}, nullptr, nullptr));
   EXPECT_FALSE(project(*rig.find("CAM_BACK"), {20, 0, 1}, nullptr, nullptr));

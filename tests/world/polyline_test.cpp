@@ -47,3 +47,31 @@ TEST(Polyline, CurvatureOfCircle) {
 
 }  // namespace
 }  // namespace invd
+
+namespace invd {
+namespace {
+
+TEST(PolylineClip, KeepsTheInsideParts) {
+  const Polyline line{{-40, 0}, {0, 0}, {0, 40}};  // leaves the box through the top
+  const auto parts = clipToBox(line, Vec2(-30, -15), Vec2(30, 15));
+  ASSERT_EQ(parts.size(), 1u);
+  EXPECT_NEAR((parts[0].front() - Vec2(-30, 0)).norm(), 0, 1e-12);
+  EXPECT_NEAR((parts[0].back() - Vec2(0, 15)).norm(), 0, 1e-12);
+  const Polyline out_and_back{{-10, 0}, {-10, 20}, {10, 20}, {10, 0}};
+  EXPECT_EQ(clipToBox(out_and_back, Vec2(-30, -15), Vec2(30, 15)).size(), 2u);
+  EXPECT_TRUE(clipToBox(Polyline{{50, 50}, {60, 60}}, Vec2(-1, -1), Vec2(1, 1)).empty());
+}
+
+TEST(PolylineClip, PolygonsAreCutAtTheBox) {
+  const Polyline square{{-2, -2}, {2, -2}, {2, 2}, {-2, 2}};
+  const Polyline cut = clipPolygonToBox(square, Vec2(0, -10), Vec2(10, 10));
+  ASSERT_EQ(cut.size(), 4u);
+  for (const auto& p : cut) EXPECT_GE(p.x(), -1e-12);
+  EXPECT_TRUE(clipPolygonToBox(square, Vec2(5, 5), Vec2(6, 6)).empty());
+  const Polyline ring = resampleClosed(square, 8);
+  ASSERT_EQ(ring.size(), 8u);
+  EXPECT_NEAR((ring[2] - Vec2(2, -2)).norm(), 0, 1e-12);
+}
+
+}  // namespace
+}  // namespace invd

@@ -1,0 +1,134 @@
+#include "planner/invdriver/bev_encoder.h"
+
+#include <algorithm>
+
+namespace invd {
+namespace {
+
+class ConvBlockImpl : public torch::nn::Module {
+ public:
+  explicit ConvBlockImpl(int64_t c) {
+    int64_t groups = std::min<int64_t>(8, c);
+    while (c % groups != 0) --groups;
+    auto opts = torch::nn::Conv2dOptions(c, c, 3).padding(1).bias(false);
+    conv1 = register_module("conv1", torch::nn::Conv2d(opts));
+    gn1 = register_module("gn1", torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, c)));
+    conv2 = register_module("conv2", torch::nn::Conv2d(opts));
+    gn2 = register_module("gn2", torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, c)));
+  }
+  torch::Tensor forward(const torch::Tensor& x) {
+    return torch::relu(x + gn2(conv2(torch::relu(gn1(conv1(x))))));
+  }
+  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
+  torch::nn::GroupNorm gn1{nullptr}, gn2{nullptr};
+};
+TORCH_MODULE(ConvBlock);
+
+}  // namespace
+
+BevLayerImpl::BevLayerImpl(const InvDriverConfig& c)
+    : cams_(c.num_cameras),
+      heights_(int64_t(c.pillar_heights.size())),
+      size_x_(c.bev_size_x),
+      size_y_(c.bev_size_y) {
+  const int64_t d = c.embed_dim;
+  weights = register_module("weights", torch::nn::Linear(d, cams_ * heights_));
+  value_proj = register_module("value_proj", torch::nn::Linear(d, d));
+  out_proj = register_module("out_proj", torch::nn::Linear(d, d));
+  norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
+  torch::nn::Sequential seq;
+  for (int i = 0; i < c.bev_conv_blocks; ++i) seq->push_back(ConvBlock(d));
+  refine = register_module("refine", seq);
+  ffn = register_module("ffn", Ffn(d, c.ffn_dim, c.dropout));
+  torch::NoGradGuard no_grad;
+  weights->weight.zero_();  // start from the plain mean over valid (camera, height) points
+  weights->bias.zero_();
+}
+
+torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor& pos,
+                                    const torch::Tensor& value, const torch::Tensor& grid,
+                                    const torch::Tensor& valid) {
+  const int64_t b = q.size(0), n = q.size(1), d = q.size(2);
+  // Sample every camera at every pillar point: (B, C, d, N, Z).
+  auto v = value_proj(value.permute({0, 2, 3, 1})).permute({0, 3, 1, 2});
+  auto sampled = torch::grid_sampler(v, grid, 0, 0, false).view({b, cams_, d, n, heights_});
+  // Learned per-camera/per-height weights, softmax over the valid points only; a cell no camera
+  // sees gets zero.
+  auto logits = weights(q + pos).view({b, n, cams_, heights_});
+  logits = logits.masked_fill(valid.logical_not(), -1e4);
+  auto w = torch::softmax(logits.flatten(2), -1).view({b, n, cams_, heights_}) *
+           valid.to(q.scalar_type());
+  auto agg = torch::einsum("bcdnz,bncz->bnd", {sampled, w});
+  auto x = norm(q + out_proj(agg));
+  // Convolutional refinement on the grid.
+  if (!refine->is_empty()) {
+    auto grid2d = x.transpose(1, 2).reshape({b, d, size_y_, size_x_});
+    x = refine->forward(grid2d).flatten(2).transpose(1, 2);
+  }
+  return ffn(x);
+}
+
+BevEncoderImpl::BevEncoderImpl(const InvDriverConfig& config) : config_(config) {
+  const int64_t d = config.embed_dim, n = int64_t(config.bev_size_x) * config.bev_size_y;
+  queries = register_parameter("queries", torch::randn({n, d}) * 0.02);
+  cam_embed = register_parameter("cam_embed", torch::randn({config.num_cameras, d}) * 0.02);
+  pos_enc = register_module("pos_enc", PositionEncoder(d));
+  auto centres = cellCentres();  // (N, 2)
+  const int64_t z = int64_t(config.pillar_heights.size());
+  auto heights = torch::tensor(config.pillar_heights, torch::kFloat);
+  auto pts = torch::ones({n, z, 4});
+  pts.select(2, 0).copy_(centres.select(1, 0).unsqueeze(1).expand({n, z}));
+  pts.select(2, 1).copy_(centres.select(1, 1).unsqueeze(1).expand({n, z}));
+  pts.select(2, 2).copy_(heights.unsqueeze(0).expand({n, z}));
+  pillars = register_buffer("pillars", pts.view({n * z, 4}));
+  cells01 = register_buffer("cells01", BevRange::of(config).normalize(centres));
+  layers = register_module("layers", torch::nn::ModuleList());
+  for (int i = 0; i < config.bev_layers; ++i) layers->push_back(BevLayer(config));
+}
+
+torch::Tensor BevEncoderImpl::cellCentres() const {
+  const auto& c = config_;
+  const double dx = (c.range_x_max - c.range_x_min) / c.bev_size_x;
+  const double dy = (c.range_y_max - c.range_y_min) / c.bev_size_y;
+  auto xs = torch::arange(c.bev_size_x, torch::kFloat) * dx + (c.range_x_min + 0.5 * dx);
+  auto ys = torch::arange(c.bev_size_y, torch::kFloat) * dy + (c.range_y_min + 0.5 * dy);
+  auto mesh = torch::meshgrid({ys, xs}, "ij");  // (Hb, Wb) each
+  return torch::stack({mesh[1].flatten(), mesh[0].flatten()}, -1);
+}
+
+std::pair<torch::Tensor, torch::Tensor> BevEncoderImpl::project(
+    const torch::Tensor& intrinsics, const torch::Tensor& extrinsics) const {
+  const int64_t b = intrinsics.size(0), cams = intrinsics.size(1);
+  const int64_t n = int64_t(config_.bev_size_x) * config_.bev_size_y;
+  const int64_t z = int64_t(config_.pillar_heights.size());
+  auto cam = torch::matmul(extrinsics, pillars.t());                      // (B, C, 4, N*Z)
+  auto uvw = torch::matmul(intrinsics, cam.narrow(2, 0, 3));              // (B, C, 3, N*Z)
+  auto depth = uvw.select(2, 2);
+  auto safe = depth.clamp_min(1e-3);
+  auto u = uvw.select(2, 0) / safe, v = uvw.select(2, 1) / safe;
+  const double w = config_.image_width, h = config_.image_height;
+  auto valid = (depth > 0.1).logical_and(u >= 0).logical_and(u <= w).logical_and(v >= 0)
+                   .logical_and(v <= h);
+  auto grid = torch::stack({u / w * 2 - 1, v / h * 2 - 1}, -1)
+                  .masked_fill(valid.logical_not().unsqueeze(-1), -2.0)
+                  .view({b * cams, n, z, 2});
+  return {grid, valid.view({b, cams, n, z})};
+}
+
+torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
+                                      const torch::Tensor& intrinsics,
+                                      const torch::Tensor& extrinsics) {
+  TORCH_CHECK(features.dim() == 5 && features.size(1) == config_.num_cameras,
+              "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
+  const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
+  auto [grid, valid] = project(intrinsics.to(features.scalar_type()),
+                               extrinsics.to(features.scalar_type()));
+  auto valid_nc = valid.permute({0, 2, 1, 3});  // (B, N, C, Z)
+  auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
+  auto pos = pos_enc(cells01).unsqueeze(0);
+  auto x = queries.unsqueeze(0).expand({b, -1, -1});
+  for (const auto& layer : *layers) x = layer->as<BevLayer>()->forward(x, pos, value, grid, valid_nc);
+  return x.transpose(1, 2).reshape({b, d, config_.bev_size_y, config_.bev_size_x});
+}
+
+}  // namespace invd

@@ -1,0 +1,56 @@
+// InVDriver's BEV encoder: learned BEV queries on the grid, spatial cross-attention that lifts a
+// pillar of reference heights per cell and samples every camera through the rig, then
+// convolutional refinement (no dense attention over the grid) and an FFN, per layer.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <utility>
+
+#include "planner/invdriver/config.h"
+#include "planner/invdriver/layers.h"
+
+namespace invd {
+
+// One BEV encoder layer: spatial cross-attention -> residual conv blocks -> FFN.
+class BevLayerImpl : public torch::nn::Module {
+ public:
+  BevLayerImpl(const InvDriverConfig& config);
+  // q (B, N, d), pos (1, N, d), value (B*C, d, Hf, Wf), grid (B*C, N, Z, 2), valid (B, N, C, Z).
+  torch::Tensor forward(const torch::Tensor& q, const torch::Tensor& pos,
+                        const torch::Tensor& value, const torch::Tensor& grid,
+                        const torch::Tensor& valid);
+  torch::nn::Linear weights{nullptr}, value_proj{nullptr}, out_proj{nullptr};
+  torch::nn::LayerNorm norm{nullptr};
+  torch::nn::Sequential refine{nullptr};
+  Ffn ffn{nullptr};
+
+ private:
+  int64_t cams_, heights_, size_x_, size_y_;
+};
+TORCH_MODULE(BevLayer);
+
+class BevEncoderImpl : public torch::nn::Module {
+ public:
+  explicit BevEncoderImpl(const InvDriverConfig& config);
+  // features (B, C, d, Hf, Wf), intrinsics (B, C, 3, 3) in pixels of the model input image,
+  // extrinsics (B, C, 4, 4) ego -> camera (x right, y down, z forward) -> BEV (B, d, Hb, Wb).
+  torch::Tensor forward(const torch::Tensor& features, const torch::Tensor& intrinsics,
+                        const torch::Tensor& extrinsics);
+  // Every cell's pillar points in every camera: grid_sample coordinates (B*C, N, Z, 2) and
+  // validity (B, C, N, Z): in front of the camera (depth > 0.1 m) and inside the image.
+  std::pair<torch::Tensor, torch::Tensor> project(const torch::Tensor& intrinsics,
+                                                  const torch::Tensor& extrinsics) const;
+  // Cell centres, (N, 2) metres, row-major over (y, x).
+  torch::Tensor cellCentres() const;
+
+  torch::Tensor queries, cam_embed, pillars, cells01;
+  PositionEncoder pos_enc{nullptr};
+  torch::nn::ModuleList layers{nullptr};
+
+ private:
+  InvDriverConfig config_;
+};
+TORCH_MODULE(BevEncoder);
+
+}  // namespace invd

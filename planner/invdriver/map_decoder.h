@@ -1,0 +1,55 @@
+// InVDriver's perception module: the vectorized map decoder. Hybrid instance x point queries
+// (M_I * M_P), intra-instance query initialisation, and per layer: inter-instance self-attention
+// per point index -> BEV sampling cross-attention at each point's reference -> intra-instance
+// self-attention (switchable) -> FFN, with iterative reference refinement.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <vector>
+
+#include "planner/invdriver/config.h"
+#include "planner/invdriver/layers.h"
+
+namespace invd {
+
+struct MapDecoderOutput {
+  torch::Tensor points;    // (B, M_I, M_P, 2) normalised [0, 1] over (x, y) of the range
+  torch::Tensor logits;    // (B, M_I, classes), sigmoid scores
+  torch::Tensor features;  // (B, M_I * M_P, d) point query features
+  torch::Tensor instance_features;  // (B, M_I, d): mean over each instance's points
+  std::vector<torch::Tensor> layer_points, layer_logits;  // per decoder layer (deep supervision)
+};
+
+class MapDecoderLayerImpl : public torch::nn::Module {
+ public:
+  explicit MapDecoderLayerImpl(const InvDriverConfig& config);
+  // x, pos (B, M_I*M_P, d), reference (B, M_I*M_P, 2) in [0, 1], bev (B, d, Hb, Wb).
+  torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& pos,
+                        const torch::Tensor& reference, const torch::Tensor& bev);
+  AttentionBlock inter{nullptr};
+  BevSamplingAttention cross{nullptr};
+  IntraAttention intra{nullptr};  // null when perception_intra is off
+  Ffn ffn{nullptr};
+
+ private:
+  int64_t instances_, points_;
+};
+TORCH_MODULE(MapDecoderLayer);
+
+class MapDecoderImpl : public torch::nn::Module {
+ public:
+  explicit MapDecoderImpl(const InvDriverConfig& config);
+  MapDecoderOutput forward(const torch::Tensor& bev);
+
+  torch::Tensor instance_embed, point_embed;  // (M_I, 2d), (M_I * M_P, 2d): pos | content
+  torch::nn::Linear reference{nullptr};
+  IntraAttention query_init{nullptr};  // null when perception_intra is off
+  torch::nn::ModuleList layers{nullptr}, reg_heads{nullptr}, cls_heads{nullptr};
+
+ private:
+  InvDriverConfig config_;
+};
+TORCH_MODULE(MapDecoder);
+
+}  // namespace invd

@@ -1,0 +1,120 @@
+#include "planner/invdriver/model.h"
+
+#include <sstream>
+#include <stdexcept>
+
+#include "sim/world/camera_rig.h"
+
+namespace invd {
+
+InvDriverModelImpl::InvDriverModelImpl(const InvDriverConfig& config) : config_(config) {
+  validate(config);
+  backbone = register_module("backbone", Backbone(config));
+  bev_encoder = register_module("bev_encoder", BevEncoder(config));
+  map_decoder = register_module("map_decoder", MapDecoder(config));
+  agent_decoder = register_module("agent_decoder", AgentDecoder(config));
+  motion_decoder = register_module("motion_decoder", MotionDecoder(config));
+  planning_head = register_module("planning_head", PlanningHead(config));
+}
+
+ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
+  const auto& c = config_;
+  TORCH_CHECK(in.images.dim() == 5 && in.images.size(1) == c.num_cameras &&
+                  in.images.size(2) == 3,
+              "InvDriverModel: images must be (B, ", c.num_cameras, ", 3, H, W)");
+  const int64_t b = in.images.size(0);
+  TORCH_CHECK(in.ego_status.sizes() == torch::IntArrayRef({b, 3}),
+              "InvDriverModel: ego_status must be (B, 3)");
+  TORCH_CHECK(in.command.numel() == b, "InvDriverModel: command must be (B)");
+
+  ModelOutput out;
+  auto feats = backbone(in.images);
+  out.bev = bev_encoder(feats, in.intrinsics, in.extrinsics);
+  out.map = map_decoder(out.bev);
+  out.agents = agent_decoder(out.bev);
+  out.map_points = out.map.points;
+  out.map_logits = out.map.logits;
+  out.agent_logits = out.agents.logits;
+  out.agent_boxes = out.agents.boxes;
+
+  // Instance positions for positional encodings come from the predictions (no gradient).
+  auto map_centres = out.map.points.mean(2).detach();
+  auto agent_centres = out.agents.centres01.detach();
+  auto motion = motion_decoder(out.agents.features, agent_centres, out.map.instance_features,
+                               map_centres);
+  out.motion = motion.trajectories;
+  out.motion_logits = motion.logits;
+
+  // Agent features for planning: the detection feature plus its strongest mode feature.
+  auto agent_feat = out.agents.features + std::get<0>(motion.mode_features.max(2));
+  out.plan = planning_head(in.ego_status.to(feats.scalar_type()), agent_feat, agent_centres,
+                           out.map.instance_features, map_centres);
+  auto cmd = in.command.to(torch::kLong).view({b, 1, 1, 1}).expand({b, 1, c.plan_points, 2});
+  out.plan_chosen = out.plan.gather(1, cmd).squeeze(1);
+  return out;
+}
+
+int64_t parameterCount(const torch::nn::Module& m) {
+  int64_t n = 0;
+  for (const auto& p : m.parameters()) n += p.numel();
+  return n;
+}
+
+ModelInput randomInput(const InvDriverConfig& c, int64_t batch) {
+  ModelInput in;
+  in.images = torch::randn({batch, c.num_cameras, 3, c.image_height, c.image_width});
+  const CameraRig rig = CameraRig::nuscenes(c.image_width, c.image_height);
+  auto k = torch::zeros({c.num_cameras, 3, 3});
+  auto t = torch::zeros({c.num_cameras, 4, 4});
+  for (int i = 0; i < c.num_cameras; ++i) {
+    const Camera& cam = rig.cameras[size_t(i) % rig.cameras.size()];
+    const Eigen::Matrix3d kk = cam.K();
+    const Eigen::Matrix4d tt = cam.egoToCamera();
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) k[i][r][q] = kk(r, q);
+    for (int r = 0; r < 4; ++r)
+      for (int q = 0; q < 4; ++q) t[i][r][q] = tt(r, q);
+  }
+  in.intrinsics = k.unsqueeze(0).expand({batch, -1, -1, -1}).contiguous();
+  in.extrinsics = t.unsqueeze(0).expand({batch, -1, -1, -1}).contiguous();
+  in.ego_status = torch::zeros({batch, 3});
+  in.command = torch::full({batch}, 2, torch::kLong);
+  return in;
+}
+
+namespace {
+constexpr const char* kConfigKey = "invd_config";
+}
+
+void saveCheckpoint(const std::string& path, InvDriverModel& model) {
+  torch::serialize::OutputArchive archive;
+  model->save(archive);
+  archive.write(kConfigKey, c10::IValue(toJsonString(model->config())));
+  archive.save_to(path);
+}
+
+InvDriverConfig readCheckpointConfig(const std::string& path) {
+  torch::serialize::InputArchive archive;
+  archive.load_from(path);
+  c10::IValue v;
+  if (!archive.try_read(kConfigKey, v) || !v.isString())
+    throw std::runtime_error("checkpoint " + path + " carries no InVDriver config");
+  return fromJsonString(v.toStringRef());
+}
+
+void loadCheckpoint(const std::string& path, InvDriverModel& model) {
+  const InvDriverConfig trained = readCheckpointConfig(path);
+  const auto diff = architectureMismatches(trained, model->config());
+  if (!diff.empty()) {
+    std::ostringstream msg;
+    msg << "checkpoint " << path << " was trained with a different architecture (checkpoint vs "
+        << "model):";
+    for (const auto& d : diff) msg << "\n  " << d;
+    throw std::runtime_error(msg.str());
+  }
+  torch::serialize::InputArchive archive;
+  archive.load_from(path);
+  model->load(archive);
+}
+
+}  // namespace invd

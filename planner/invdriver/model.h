@@ -1,0 +1,73 @@
+// The InVDriver model: backbone -> BEV encoder -> map decoder and agent decoder -> motion
+// decoder -> planning head, on a batch of tensors; plus checkpoints that carry their config.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <string>
+
+#include "planner/invdriver/agent_decoder.h"
+#include "planner/invdriver/backbone.h"
+#include "planner/invdriver/bev_encoder.h"
+#include "planner/invdriver/config.h"
+#include "planner/invdriver/map_decoder.h"
+#include "planner/invdriver/motion_decoder.h"
+#include "planner/invdriver/planning_head.h"
+
+namespace invd {
+
+struct ModelInput {
+  torch::Tensor images;      // (B, C, 3, H, W) float, ImageNet-normalised RGB, rig order
+  torch::Tensor intrinsics;  // (B, C, 3, 3) pixels of the H x W input
+  torch::Tensor extrinsics;  // (B, C, 4, 4) ego -> camera (x right, y down, z forward)
+  torch::Tensor ego_status;  // (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s)
+  torch::Tensor command;     // (B) int64: 0 right, 1 left, 2 straight (Command's order)
+};
+
+struct ModelOutput {
+  torch::Tensor bev;                // (B, d, Hb, Wb)
+  torch::Tensor map_points;         // (B, M_I, M_P, 2) normalised [0, 1] over the range
+  torch::Tensor map_logits;         // (B, M_I, 3)
+  torch::Tensor agent_logits;       // (B, N_O, 6)
+  torch::Tensor agent_boxes;        // (B, N_O, 8): x, y, log l, log w, sin, cos, vx, vy
+  torch::Tensor motion;             // (B, N_O, N_I, N_P, 2) metres, relative to the agent centre
+  torch::Tensor motion_logits;      // (B, N_O, N_I)
+  torch::Tensor plan;               // (B, K_I, K_P, 2) ego-frame positions, metres
+  torch::Tensor plan_chosen;        // (B, K_P, 2): the command's mode
+  MapDecoderOutput map;             // with per-layer outputs
+  AgentDecoderOutput agents;        // with per-layer outputs
+};
+
+class InvDriverModelImpl : public torch::nn::Module {
+ public:
+  explicit InvDriverModelImpl(const InvDriverConfig& config);
+  ModelOutput forward(const ModelInput& input);
+  const InvDriverConfig& config() const { return config_; }
+
+  Backbone backbone{nullptr};
+  BevEncoder bev_encoder{nullptr};
+  MapDecoder map_decoder{nullptr};
+  AgentDecoder agent_decoder{nullptr};
+  MotionDecoder motion_decoder{nullptr};
+  PlanningHead planning_head{nullptr};
+
+ private:
+  InvDriverConfig config_;
+};
+TORCH_MODULE(InvDriverModel);
+
+int64_t parameterCount(const torch::nn::Module& m);
+
+// Random inputs of the right shapes (tests, benchmarks): images ~ N(0, 1), the nuScenes-like rig
+// at the config's image size, zero ego status, command straight.
+ModelInput randomInput(const InvDriverConfig& config, int64_t batch);
+
+// A checkpoint is a torch archive of the parameters and buffers plus "invd_config" (JSON).
+void saveCheckpoint(const std::string& path, InvDriverModel& model);
+// The config a checkpoint was trained with.
+InvDriverConfig readCheckpointConfig(const std::string& path);
+// Loads into a model built from a config; throws std::runtime_error listing the differences if
+// the checkpoint's architecture differs.
+void loadCheckpoint(const std::string& path, InvDriverModel& model);
+
+}  // namespace invd

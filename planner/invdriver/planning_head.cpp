@@ -1,0 +1,75 @@
+#include "planner/invdriver/planning_head.h"
+
+namespace invd {
+
+PlanningLayerImpl::PlanningLayerImpl(const InvDriverConfig& c) : points_(c.plan_points) {
+  const int64_t d = c.embed_dim;
+  agent_cross = register_module("agent_cross", AttentionBlock(d, c.num_heads, c.dropout));
+  map_cross = register_module("map_cross", AttentionBlock(d, c.num_heads, c.dropout));
+  if (c.planning_intra) intra = register_module("intra", IntraAttention(intraOptions(c)));
+  ffn = register_module("ffn", Ffn(d, c.ffn_dim, c.dropout));
+}
+
+torch::Tensor PlanningLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& pos,
+                                         const torch::Tensor& agents,
+                                         const torch::Tensor& agent_pos, const torch::Tensor& map,
+                                         const torch::Tensor& map_pos) {
+  auto y = agent_cross(x, pos, agents, agent_pos);
+  y = map_cross(y, pos, map, map_pos);
+  if (!intra.is_empty()) y = intra(y, points_, pos);
+  return ffn(y);
+}
+
+PlanningHeadImpl::PlanningHeadImpl(const InvDriverConfig& c) : config_(c) {
+  const int64_t d = c.embed_dim;
+  ego_query = register_parameter("ego_query", torch::randn({1, d}));
+  mode_embed = register_parameter("mode_embed", torch::randn({c.plan_modes, d}));
+  point_embed = register_parameter("point_embed", torch::randn({c.plan_points, d}));
+  status_mlp = register_module("status_mlp", Mlp(3, d, d));
+  query_norm = register_module("query_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
+  ego_pos = register_module("ego_pos", PositionEncoder(d));
+  agent_pos = register_module("agent_pos", PositionEncoder(d));
+  map_pos = register_module("map_pos", PositionEncoder(d));
+  layers = register_module("layers", torch::nn::ModuleList());
+  for (int i = 0; i < c.plan_layers; ++i) layers->push_back(PlanningLayer(c));
+  head = register_module("head", Mlp(d, d, 2));
+}
+
+torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status) {
+  const int64_t b = ego_status.size(0), d = config_.embed_dim;
+  const int64_t k = config_.plan_modes, p = config_.plan_points;
+  // Scale the status to order one: speed / 10 m/s, accel / 3 m/s^2, yaw rate / 0.5 rad/s.
+  auto scale = torch::tensor({0.1, 1.0 / 3.0, 2.0}, ego_status.options());
+  auto ego = ego_query + status_mlp(ego_status * scale);  // (B, d)
+  auto q = ego.view({b, 1, 1, d}) + mode_embed.view({1, k, 1, d}) + point_embed.view({1, 1, p, d});
+  return query_norm(q.reshape({b, k * p, d}));
+}
+
+torch::Tensor PlanningHeadImpl::decode(const torch::Tensor& q, const torch::Tensor& agent_features,
+                                       const torch::Tensor& agent_centres01,
+                                       const torch::Tensor& map_features,
+                                       const torch::Tensor& map_centres01) {
+  const int64_t b = q.size(0), n = q.size(1);
+  const int64_t k = config_.plan_modes, p = config_.plan_points;
+  // The ego sits at the origin of the ego frame.
+  const BevRange range = BevRange::of(config_);
+  auto origin = range.normalize(torch::zeros({1, 2}, q.options()));
+  auto pos = ego_pos(origin).view({1, 1, -1}).expand({b, n, -1});
+  auto apos = agent_pos(agent_centres01);
+  auto mpos = map_pos(map_centres01);
+  auto x = q;
+  for (const auto& layer : *layers)
+    x = layer->as<PlanningLayer>()->forward(x, pos, agent_features, apos, map_features, mpos);
+  return head(x).view({b, k, p, 2}).cumsum(2);
+}
+
+torch::Tensor PlanningHeadImpl::forward(const torch::Tensor& ego_status,
+                                        const torch::Tensor& agent_features,
+                                        const torch::Tensor& agent_centres01,
+                                        const torch::Tensor& map_features,
+                                        const torch::Tensor& map_centres01) {
+  return decode(queries(ego_status), agent_features, agent_centres01, map_features,
+                map_centres01);
+}
+
+}  // namespace invd

@@ -1,0 +1,139 @@
+#include "sim/loop/dataset_recorder.h"
+
+#include <map>
+#include <random>
+
+#include "planner/baselines.h"
+#include "sim/world/frames.h"
+#include "sim/world/polyline.h"
+
+namespace invd {
+namespace {
+
+const Vec2 kLo(-kRangeX, -kRangeY), kHi(kRangeX, kRangeY);
+
+bool inRange(const Vec2& p) {
+  return p.x() >= kLo.x() && p.x() <= kHi.x() && p.y() >= kLo.y() && p.y() <= kHi.y();
+}
+
+struct Snapshot {
+  Pose2 ego;
+  std::map<std::string, Vec2> agents;
+};
+
+void fillFutures(DatasetSample& s, const std::vector<Snapshot>& history, size_t tick, int step,
+                 const Pose2& at) {
+  for (int k = 1; k <= kFutureSteps; ++k) {
+    const size_t t = tick + size_t(k * step);
+    const bool have = t < history.size();
+    s.ego_future.push_back(have ? worldToEgo(at, history[t].ego.position()) : Vec2(0, 0));
+    s.ego_future_valid.push_back(have);
+    for (auto& a : s.agents) {
+      const auto it = have ? history[t].agents.find(a.id) : history[0].agents.end();
+      const bool valid = have && it != history[t].agents.end();
+      a.future.push_back(valid ? worldToEgo(at, it->second) : Vec2(0, 0));
+      a.future_valid.push_back(valid);
+    }
+  }
+}
+
+}  // namespace
+
+DatasetSample labelScene(const Scene& scene, const ExtractedMap& map) {
+  DatasetSample s;
+  const Pose2& ego = scene.ego.pose;
+  s.time = scene.time;
+  s.speed = scene.ego.speed;
+  s.accel = scene.ego.accel;
+  s.yaw_rate = scene.ego.yaw_rate;
+  s.command = scene.command;
+  for (const MapElement& el : map.near(ego.position(), std::hypot(kRangeX, kRangeY) + 1)) {
+    Polyline local;
+    for (const auto& p : el.points) local.push_back(worldToEgo(ego, p));
+    if (el.closed) {
+      const Polyline cut = clipPolygonToBox(local, kLo, kHi);
+      if (!cut.empty()) s.map.push_back({el.cls, resampleClosed(cut, kMapPoints), true});
+    } else {
+      for (const Polyline& part : clipToBox(local, kLo, kHi))
+        if (length(part) > 1.0) s.map.push_back({el.cls, resample(part, kMapPoints), false});
+    }
+  }
+  for (const Agent& a : scene.agents) {
+    const Vec2 c = worldToEgo(ego, a.box.centre());
+    if (!inRange(c)) continue;
+    SampleAgent g;
+    g.id = a.id;
+    g.cls = a.cls;
+    g.box = {c.x(), c.y(), wrapAngle(a.box.yaw - ego.yaw), a.box.length, a.box.width};
+    g.height = a.height;
+    const double cy = std::cos(ego.yaw), sy = std::sin(ego.yaw);
+    g.velocity = {cy * a.velocity.x() + sy * a.velocity.y(), -sy * a.velocity.x() + cy * a.velocity.y()};
+    s.agents.push_back(std::move(g));
+  }
+  return s;
+}
+
+Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const CameraRig& rig,
+                          const DatasetOptions& options) {
+  Shard shard;
+  shard.scenario = ctx.spec.name;
+  shard.seed = ctx.seed;
+  shard.map = ctx.spec.map_path;
+  for (const Camera& c : rig.cameras) {
+    ShardCamera sc;
+    sc.name = c.name;
+    sc.width = c.width;
+    sc.height = c.height;
+    const Eigen::Matrix3d K = c.K();
+    const Eigen::Matrix4d T = c.cameraToEgo();
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) sc.K[size_t(r * 3 + k)] = K(r, k);
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 4; ++k) sc.camera_to_ego[size_t(r * 4 + k)] = T(r, k);
+    shard.rig.push_back(sc);
+  }
+  renderer.setStaticMap(ctx.map.elements, ctx.map.drivable);
+  std::vector<Snapshot> history;
+  std::vector<std::pair<size_t, Pose2>> keyframes;  // history index and ego pose
+  std::vector<CameraImage> images;
+  auto observe = [&](const Scene& scene, const Plan*, const TickRecord&) {
+    Snapshot snap;
+    snap.ego = scene.ego.pose;
+    for (const auto& a : scene.agents) snap.agents[a.id] = a.box.centre();
+    history.push_back(std::move(snap));
+    const size_t tick = history.size() - 1;
+    if (tick % size_t(options.keyframe_ticks) != 0) return;
+    DatasetSample s = labelScene(scene, ctx.map);
+    renderer.render(scene, rig, &images);
+    for (const auto& im : images) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
+    shard.samples.push_back(std::move(s));
+    keyframes.push_back({tick, scene.ego.pose});
+  };
+  SumoExpertPlanner expert;
+  runClosedLoop(ctx, expert, observe);
+  for (size_t i = 0; i < shard.samples.size(); ++i)
+    fillFutures(shard.samples[i], history, keyframes[i].first, options.keyframe_ticks,
+                keyframes[i].second);
+  return shard;
+}
+
+ScenarioSpec varyScenario(const ScenarioSpec& spec, int seed) {
+  const auto* name = reinterpret_cast<const uint8_t*>(spec.name.data());
+  std::seed_seq seq{uint32_t(seed), crc32(name, spec.name.size())};
+  std::mt19937_64 rng(seq);
+  auto uniform = [&rng](double lo, double hi) {
+    return lo + (hi - lo) * (double(rng() >> 11) * 0x1.0p-53);
+  };
+  ScenarioSpec s = spec;
+  const double density = uniform(0.7, 1.3);
+  s.traffic.vehicles_per_hour *= density;
+  s.traffic.initial_vehicles = int(std::lround(s.traffic.initial_vehicles * density));
+  s.traffic.pedestrians_per_hour *= uniform(0.7, 1.3);
+  s.render.sun_elevation = std::clamp(spec.render.sun_elevation + uniform(-25, 25), 5.0, 85.0);
+  s.render.sun_azimuth = spec.render.sun_azimuth + uniform(-90, 90);
+  s.render.fog = std::clamp(spec.render.fog + (uniform(0, 1) < 0.25 ? uniform(0, 0.4) : 0.0), 0.0, 1.0);
+  s.render.brightness = std::clamp(spec.render.brightness * uniform(0.8, 1.2), 0.2, 2.0);
+  return s;
+}
+
+}  // namespace invd

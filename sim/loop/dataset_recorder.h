@@ -1,0 +1,26 @@
+// Turns a sumo-expert rollout into dataset samples: every keyframe (0.5 s) the six rendered
+// views, ego status, command and future, and the map and agent labels in the perception range.
+#pragma once
+
+#include "planner/dataset.h"
+#include "render/scene_renderer.h"
+#include "sim/loop/scenario_runner.h"
+
+namespace invd {
+
+struct DatasetOptions {
+  int keyframe_ticks = 5;  // 0.5 s at 0.1 s steps
+  int jpeg_quality = 90;
+};
+
+// Runs the scenario with SUMO driving the ego and records one sample per keyframe.
+Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const CameraRig& rig,
+                          const DatasetOptions& options = {});
+
+// The labels of one keyframe (no images, no futures): what a sample holds about the scene now.
+DatasetSample labelScene(const Scene& scene, const ExtractedMap& map);
+
+// Seeded per-scenario variation for data diversity: traffic density and lighting.
+ScenarioSpec varyScenario(const ScenarioSpec& spec, int seed);
+
+}  // namespace invd

@@ -1,0 +1,168 @@
+// InVDriver model: output shapes at the cpu profile, per-module intra switches remove layers,
+// the planning head's intra attention keeps modes apart, BEV projection, checkpoints.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cstdio>
+
+#include "planner/invdriver/model.h"
+#include "sim/world/camera_rig.h"
+
+namespace invd {
+namespace {
+
+std::vector<int64_t> shape(const torch::Tensor& t) { return t.sizes().vec(); }
+
+TEST(InvDriverModel, CpuProfileOutputShapes) {
+  torch::set_num_threads(2);
+  torch::manual_seed(0);
+  const InvDriverConfig c = cpuProfile();
+  InvDriverModel model(c);
+  model->eval();
+  torch::NoGradGuard no_grad;
+  auto in = randomInput(c, 2);
+  in.command = torch::tensor({0, 1}, torch::kLong);
+  auto out = model(in);
+  const int64_t d = c.embed_dim;
+  EXPECT_EQ(shape(out.bev), (std::vector<int64_t>{2, d, 25, 50}));
+  EXPECT_EQ(shape(out.map_points), (std::vector<int64_t>{2, 100, 20, 2}));
+  EXPECT_EQ(shape(out.map_logits), (std::vector<int64_t>{2, 100, 3}));
+  EXPECT_EQ(shape(out.agent_logits), (std::vector<int64_t>{2, 50, 6}));
+  EXPECT_EQ(shape(out.agent_boxes), (std::vector<int64_t>{2, 50, 8}));
+  EXPECT_EQ(shape(out.motion), (std::vector<int64_t>{2, 50, 5, 6, 2}));
+  EXPECT_EQ(shape(out.motion_logits), (std::vector<int64_t>{2, 50, 5}));
+  EXPECT_EQ(shape(out.plan), (std::vector<int64_t>{2, 3, 6, 2}));
+  EXPECT_EQ(shape(out.plan_chosen), (std::vector<int64_t>{2, 6, 2}));
+  EXPECT_EQ(out.map.layer_points.size(), size_t(c.map_layers));
+  EXPECT_FALSE(torch::isnan(out.plan).any().item<bool>());
+  EXPECT_FALSE(torch::isnan(out.map_points).any().item<bool>());
+  // The command selects the mode.
+  EXPECT_TRUE(torch::equal(out.plan_chosen[0], out.plan[0][0]));
+  EXPECT_TRUE(torch::equal(out.plan_chosen[1], out.plan[1][1]));
+  // Normalised map points stay in [0, 1].
+  EXPECT_GE(out.map_points.min().item<float>(), 0.f);
+  EXPECT_LE(out.map_points.max().item<float>(), 1.f);
+}
+
+InvDriverConfig tiny() {
+  InvDriverConfig c;
+  c.embed_dim = 32;
+  c.num_heads = 4;
+  c.ffn_dim = 64;
+  c.image_width = 64;
+  c.image_height = 36;
+  c.backbone_channels = {8, 16, 16, 32};
+  c.bev_size_x = 20;
+  c.bev_size_y = 10;
+  c.map_instances = 10;
+  c.map_points = 8;
+  c.agent_queries = 8;
+  c.map_layers = 1;
+  c.det_layers = 1;
+  return c;
+}
+
+TEST(InvDriverModel, IntraSwitchesRemoveTheAddedLayers) {
+  const InvDriverConfig full = tiny();
+  const int64_t n = parameterCount(*InvDriverModel(full));
+  int64_t intra_params = 0;
+  {
+    InvDriverModel m(full);
+    for (const auto& item : m->named_parameters())
+      if (item.key().find("intra") != std::string::npos ||
+          item.key().find("query_init") != std::string::npos)
+        intra_params += item.value().numel();
+  }
+  EXPECT_GT(intra_params, 0);
+  int64_t removed = 0;
+  for (int which = 0; which < 3; ++which) {
+    InvDriverConfig c = full;
+    (which == 0 ? c.perception_intra : which == 1 ? c.prediction_intra : c.planning_intra) = false;
+    const int64_t m = parameterCount(*InvDriverModel(c));
+    EXPECT_LT(m, n) << "switch " << which;
+    removed += n - m;
+    // The forward still runs.
+    InvDriverModel model(c);
+    torch::NoGradGuard no_grad;
+    auto out = model(randomInput(c, 1));
+    EXPECT_EQ(out.plan.size(1), 3);
+  }
+  EXPECT_EQ(removed, intra_params);
+  // The attention mode does not change the parameter set.
+  InvDriverConfig f = full;
+  f.attention_mode = AttentionMode::full;
+  EXPECT_EQ(parameterCount(*InvDriverModel(f)), n);
+}
+
+TEST(InvDriverModel, PlanningIntraAttentionKeepsModesApart) {
+  InvDriverConfig c = tiny();
+  c.plan_layers = 2;
+  torch::manual_seed(1);
+  PlanningHead head(c);
+  head->eval();
+  torch::NoGradGuard no_grad;
+  const int64_t d = c.embed_dim, kp = c.plan_points;
+  auto agents = torch::randn({1, 8, d}), acent = torch::rand({1, 8, 2});
+  auto map = torch::randn({1, 10, d}), mcent = torch::rand({1, 10, 2});
+  auto q = head->queries(torch::tensor({{5.0, 0.5, 0.1}}));
+  auto q2 = q.clone();
+  q2.slice(1, 0, kp) += torch::randn({1, kp, d});  // change mode 0's queries only
+  auto a = head->decode(q, agents, acent, map, mcent), b = head->decode(q2, agents, acent, map, mcent);
+  EXPECT_EQ((a[0][1] - b[0][1]).abs().max().item<float>(), 0.f);  // mode 1 untouched
+  EXPECT_GT((a[0][0] - b[0][0]).abs().max().item<float>(), 0.f);   // mode 0 moved
+  // With the unmasked ablation the modes interact.
+  for (auto& m : head->modules())
+    if (auto* ia = m->as<IntraAttention>()) ia->setMode(AttentionMode::full);
+  a = head->decode(q, agents, acent, map, mcent);
+  b = head->decode(q2, agents, acent, map, mcent);
+  EXPECT_GT((a[0][1] - b[0][1]).abs().max().item<float>(), 0.f);
+}
+
+TEST(InvDriverModel, BevProjectionFindsTheFrontCamera) {
+  InvDriverConfig c = tiny();
+  BevEncoder bev(c);
+  auto in = randomInput(c, 1);
+  auto [grid, valid] = bev->project(in.intrinsics, in.extrinsics);
+  // A cell straight ahead at ~10 m projects into CAM_FRONT (index 1) near the image centre
+  // column, and no cell projects into the front camera from behind the ego.
+  auto centres = bev->cellCentres();
+  int64_t ahead = -1, behind = -1;
+  for (int64_t i = 0; i < centres.size(0); ++i) {
+    const float x = centres[i][0].item<float>(), y = centres[i][1].item<float>();
+    if (ahead < 0 && x > 9 && x < 13 && std::abs(y) < 2) ahead = i;
+    if (behind < 0 && x < -9 && std::abs(y) < 2) behind = i;
+  }
+  ASSERT_GE(ahead, 0);
+  ASSERT_GE(behind, 0);
+  EXPECT_TRUE(valid[0][1][ahead][0].item<bool>());
+  EXPECT_LT(std::abs(grid[1][ahead][0][0].item<float>()), 0.3);
+  EXPECT_FALSE(valid[0][1][behind][0].item<bool>());
+  EXPECT_TRUE(valid[0][4][behind][0].item<bool>());  // CAM_BACK sees it
+}
+
+TEST(InvDriverModel, CheckpointRoundTripAndArchitectureCheck) {
+  const InvDriverConfig c = tiny();
+  torch::manual_seed(2);
+  InvDriverModel a(c);
+  const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_model_test.ckpt";
+  saveCheckpoint(path, a);
+  EXPECT_EQ(readCheckpointConfig(path).map_instances, c.map_instances);
+  torch::manual_seed(3);
+  InvDriverModel b(c);
+  loadCheckpoint(path, b);
+  auto pa = a->parameters(), pb = b->parameters();
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i]));
+  InvDriverConfig other = c;
+  other.planning_intra = false;
+  InvDriverModel m(other);
+  try {
+    loadCheckpoint(path, m);
+    FAIL() << "expected an architecture error";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("planning_intra"), std::string::npos) << e.what();
+  }
+  std::remove(path.c_str());
+}
+
+}  // namespace
+}  // namespace invd

@@ -1,0 +1,244 @@
+// invdrive dataset / dataset-one: expert rollouts to shards, --inspect and --preview.
+#include <spdlog/spdlog.h>
+
+#include <Eigen/Geometry>
+#include <filesystem>
+#include <map>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "render/bev_canvas.h"
+#include "render/video_writer.h"
+#include "sim/loop/dataset_recorder.h"
+#include "sim/world/frames.h"
+#include "tools/commands.h"
+
+namespace invd {
+namespace fs = std::filesystem;
+
+RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height) {
+  RenderConfig rc;
+  rc.width = width;
+  rc.height = height;
+  rc.sun_elevation = spec.render.sun_elevation;
+  rc.sun_azimuth = spec.render.sun_azimuth;
+  rc.fog = spec.render.fog;
+  rc.brightness = spec.render.brightness;
+  return rc;
+}
+
+int cmdDataset(const DatasetArgs& a, const std::string& program) {
+  std::string suite;
+  std::vector<SuiteJob> jobs;
+  try {
+    validateResolution(a.width, a.height);
+    jobs = planJobs(a.target, -1, &suite);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  fs::create_directories(fs::path(a.out) / "shards");
+  SuiteRunOptions o;
+  o.program = program;
+  o.child_command = "dataset-one";
+  o.child_args = {"--width", std::to_string(a.width), "--height", std::to_string(a.height)};
+  o.out_dir = a.out;
+  o.workers = a.workers;
+  o.resume = a.resume;
+  spdlog::info("dataset {}: {} rollouts on {} worker(s) -> {}", suite, jobs.size(), a.workers, a.out);
+  const auto results = runSuiteJobs(jobs, o);
+  long samples = 0;
+  int errors = 0;
+  for (const auto& r : results) {
+    samples += r.value("samples", 0);
+    errors += r.value("status", "") != "ok";
+  }
+  nlohmann::json index{{"suite", suite}, {"rollouts", results}, {"samples", samples},
+                       {"shard_version", kShardVersion}, {"width", a.width}, {"height", a.height}};
+  writeFileAtomically(a.out + "/index.json", index.dump(2) + "\n");
+  spdlog::info("dataset {}: {} samples in {} shards ({} failed)", suite, samples,
+               results.size() - errors, errors);
+  return 0;
+}
+
+int cmdDatasetOne(const DatasetArgs& a) {
+  ScenarioSpec spec;
+  std::unique_ptr<RoadNetwork> net;
+  try {
+    spec = loadScenario(a.target);
+    net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
+    resolveAndCheck(spec, *net);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  const int seed = a.seed >= 0 ? a.seed : spec.seed;
+  const ScenarioSpec varied = varyScenario(spec, seed);
+  const ExtractedMap map = extractMap(*net);
+  const LoopConfig loop;
+  const std::string stem = spec.name + "__s" + std::to_string(seed);
+  const fs::path shard_path = fs::path(a.out).parent_path().parent_path() / "shards" / (stem + ".shard");
+  nlohmann::json result{{"name", spec.name}, {"seed", seed}};
+  try {
+    SceneRenderer renderer(renderConfigFor(varied, a.width, a.height));
+    const Shard shard = recordExpertRollout({varied, *net, map, seed, loop, false}, renderer,
+                                            renderer.config().rig());
+    fs::create_directories(shard_path.parent_path());
+    writeShard(shard, shard_path.string());
+    result["status"] = "ok";
+    result["samples"] = shard.samples.size();
+    result["shard"] = shard_path.filename().string();
+  } catch (const std::exception& e) {
+    result["status"] = "error";
+    result["error"] = e.what();
+    spdlog::error("{}: {}", spec.name, e.what());
+  }
+  fs::create_directories(fs::path(a.out).parent_path());
+  writeFileAtomically(a.out, result.dump(2) + "\n");
+  return result["status"] == "ok" ? 0 : 1;
+}
+
+int cmdDatasetInspect(const std::string& dir) {
+  const auto shards = listShards(dir);
+  if (shards.empty()) {
+    spdlog::error("{}: no shards (expected {}/shards/*.shard)", dir, dir);
+    return 2;
+  }
+  long samples = 0, agents = 0, valid_future = 0;
+  std::map<std::string, long> map_classes, agent_classes, commands;
+  int bad = 0;
+  for (const auto& path : shards) {
+    Shard s;
+    try {
+      s = readShard(path);
+    } catch (const ShardError& e) {
+      std::printf("BAD SHARD %s\n", e.what());
+      ++bad;
+      continue;
+    }
+    for (const auto& smp : s.samples) {
+      ++samples;
+      agents += long(smp.agents.size());
+      commands[toString(smp.command)]++;
+      valid_future += smp.ego_future_valid.back();
+      for (const auto& m : smp.map) map_classes[toString(m.cls)]++;
+      for (const auto& g : smp.agents) agent_classes[toString(g.cls)]++;
+    }
+  }
+  std::printf("shards: %zu (%d failed their check)\nsamples: %ld (%ld with a full 3 s ego future)\n",
+              shards.size(), bad, samples, valid_future);
+  std::printf("agents per sample: %.2f\n", samples ? double(agents) / samples : 0.0);
+  auto print = [](const char* title, const std::map<std::string, long>& m) {
+    std::printf("%s:", title);
+    for (const auto& [k, v] : m) std::printf(" %s=%ld", k.c_str(), v);
+    std::printf("\n");
+  };
+  print("map elements", map_classes);
+  print("agents", agent_classes);
+  print("commands", commands);
+  return bad ? 1 : 0;
+}
+
+namespace {
+
+// Ground truth of a sample drawn over one camera image (ego-frame labels through the rig).
+void drawOnCamera(cv::Mat& img, const ShardCamera& cam, const DatasetSample& s) {
+  Eigen::Matrix3d K;
+  Eigen::Matrix4d T;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) K(r, c) = cam.K[size_t(r * 3 + c)];
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) T(r, c) = cam.camera_to_ego[size_t(r * 4 + c)];
+  const Eigen::Matrix4d ego_to_cam = T.inverse();
+  auto px = [&](const Eigen::Vector3d& p, cv::Point2d* out) {
+    const Eigen::Vector4d q = ego_to_cam * p.homogeneous();
+    if (q.z() < 0.3) return false;
+    const Eigen::Vector3d uv = K * (q.head<3>() / q.z());
+    *out = {uv.x(), uv.y()};
+    return true;
+  };
+  auto line = [&](const Eigen::Vector3d& a, const Eigen::Vector3d& b, cv::Scalar colour) {
+    cv::Point2d pa, pb;
+    if (px(a, &pa) && px(b, &pb)) cv::line(img, pa, pb, colour, 1, cv::LINE_AA);
+  };
+  const cv::Scalar map_colour[3] = {{0, 200, 255}, {255, 255, 0}, {0, 0, 255}};
+  for (const auto& m : s.map) {
+    const size_t n = m.points.size();
+    for (size_t i = 0; i + (m.closed ? 0 : 1) < n; ++i)
+      line({m.points[i].x(), m.points[i].y(), 0}, {m.points[(i + 1) % n].x(), m.points[(i + 1) % n].y(), 0},
+           map_colour[int(m.cls)]);
+  }
+  for (const auto& a : s.agents) {
+    const auto corners = a.box.corners();
+    for (double z : {0.0, a.height})
+      for (size_t i = 0; i < 4; ++i)
+        line({corners[i].x(), corners[i].y(), z}, {corners[(i + 1) % 4].x(), corners[(i + 1) % 4].y(), z},
+             {0, 255, 0});
+    for (size_t i = 0; i < 4; ++i)
+      line({corners[i].x(), corners[i].y(), 0}, {corners[i].x(), corners[i].y(), a.height}, {0, 255, 0});
+  }
+  for (size_t i = 0; i + 1 < s.ego_future.size(); ++i)
+    if (s.ego_future_valid[i + 1])
+      line({s.ego_future[i].x(), s.ego_future[i].y(), 0},
+           {s.ego_future[i + 1].x(), s.ego_future[i + 1].y(), 0}, {255, 0, 255});
+}
+
+}  // namespace
+
+int cmdDatasetPreview(const std::string& dir, const std::string& out, int count) {
+  const auto shards = listShards(dir);
+  if (shards.empty()) {
+    spdlog::error("{}: no shards", dir);
+    return 2;
+  }
+  fs::create_directories(out);
+  int written = 0;
+  const size_t stride = std::max<size_t>(1, shards.size() / size_t(std::max(1, count)));
+  for (size_t k = 0; k < shards.size() && written < count; k += stride) {
+    const Shard shard = readShard(shards[k]);
+    if (shard.samples.empty()) continue;
+    const DatasetSample& s = shard.samples[shard.samples.size() / 2];
+    std::vector<CameraImage> images = decodeImages(shard, s);
+    for (size_t c = 0; c < images.size(); ++c) {
+      // Upscale first so thin label lines stay visible.
+      cv::Mat rgb(images[c].height, images[c].width, CV_8UC3, images[c].rgb.data());
+      cv::Mat big;
+      cv::resize(rgb, big, {}, 4, 4, cv::INTER_NEAREST);
+      ShardCamera cam = shard.rig[c];
+      for (size_t i : {0, 2, 4, 5}) cam.K[i] *= 4;
+      cv::Mat bgr;
+      cv::cvtColor(big, bgr, cv::COLOR_RGB2BGR);
+      drawOnCamera(bgr, cam, s);
+      cv::cvtColor(bgr, big, cv::COLOR_BGR2RGB);
+      images[c].width = big.cols;
+      images[c].height = big.rows;
+      images[c].rgb.assign(big.data, big.data + big.total() * 3);
+    }
+    Scene scene;  // the labels in the ego frame, ego at the origin
+    for (const auto& m : s.map) scene.map.push_back({m.cls, m.points, m.closed});
+    for (const auto& g : s.agents) {
+      Agent a;
+      a.id = g.id;
+      a.cls = g.cls;
+      a.box = g.box;
+      a.velocity = g.velocity;
+      scene.agents.push_back(a);
+    }
+    scene.ego_box = egoBox(scene.ego.pose, scene.ego_geometry);
+    Plan future;
+    future.modes.push_back({s.ego_future, 1.0});
+    const cv::Mat bev = drawBev(scene, &future);
+    const std::string hud = shard.scenario + " seed " + std::to_string(shard.seed) + " t=" +
+                            std::to_string(s.time).substr(0, 5) + " cmd " + toString(s.command);
+    VideoOptions vo;
+    vo.camera_scale = 1;
+    const cv::Mat frame = composeFrame(images, bev, hud, vo);
+    const std::string path = out + "/" + shard.scenario + "__s" + std::to_string(shard.seed) + ".png";
+    cv::imwrite(path, frame);
+    spdlog::info("preview: {}", path);
+    ++written;
+  }
+  return 0;
+}
+
+}  // namespace invd

@@ -136,17 +136,17 @@ Rgb agentColour(const std::string& id) { return kPalette[int(hash01(id, 11) * 12
 
 void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& markers,
                        const Eigen::Vector3d& sun, const Vec2& origin, double far,
-                       DynamicGeometry* out) {
+                       bool ground_plane, DynamicGeometry* out) {
   MeshBuilder mb(sun, origin), sh(sun, origin);
   mb.vertices.swap(out->opaque);
   mb.vertices.clear();
   out->shadows.clear();
   const Vec2 ego = scene.ego.pose.position();
-  const double g = far + 50;  // ground plane under everything, in case the map has no terrain
+  const double g = far + 50;  // ground plane under everything, where the map has no terrain
   const Rgb ground = mb.shade(kGround, {0, 0, 1});
-  mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, -g), -0.06),
+  if (ground_plane) mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, -g), -0.06),
               mb.local(ego + Vec2(g, g), -0.06), ground);
-  mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, g), -0.06),
+  if (ground_plane) mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, g), -0.06),
               mb.local(ego + Vec2(-g, g), -0.06), ground);
   for (const Agent& a : scene.agents) {
     if ((a.box.centre() - ego).norm() > far + 10) continue;

@@ -21,9 +21,11 @@ struct DynamicGeometry {
   std::vector<Vertex> shadows;  // multiplied onto what is below
 };
 
+// ground_plane: add a grass plane of half size far + 50 m around the ego (for maps without
+// terrain, or an ego near the terrain's edge).
 void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& markers,
                        const Eigen::Vector3d& sun, const Vec2& origin, double far,
-                       DynamicGeometry* out);
+                       bool ground_plane, DynamicGeometry* out);
 
 // Vehicle body colour for an agent id (stable across runs).
 Rgb agentColour(const std::string& id);

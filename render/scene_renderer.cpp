@@ -44,12 +44,13 @@ void main() {
 
 using Mat4f = Eigen::Matrix4f;
 
-// Sky colours by elevation (degrees); below the horizon it is the horizon colour.
+// Sky colours by elevation (degrees). Below the horizon the clear colour (the horizon's, or the
+// fog's) shows wherever the ground does not reach, so the dome costs no fragments there.
 struct SkyBand {
   double elevation;
   Rgb colour;
 };
-constexpr SkyBand kSky[] = {{-30, {200, 214, 228}}, {0, {200, 214, 228}},  {6, {182, 204, 228}},
+constexpr SkyBand kSky[] = {{0, {200, 214, 228}}, {6, {182, 204, 228}},
                             {15, {160, 190, 226}},  {30, {130, 170, 220}}, {60, {100, 145, 210}},
                             {90, {95, 140, 208}}};
 
@@ -119,7 +120,7 @@ struct SceneRenderer::Gpu {
   GLint u_mvp = -1, u_mv = -1, u_fog = -1, u_fog_col = -1, u_bright = -1, u_shadow = -1;
   int sky_count = 0;
   bool has_map = false;
-  Vec2 origin{0, 0};
+  Vec2 origin{0, 0}, terrain_lo{0, 0}, terrain_hi{0, 0};
   std::vector<TiledMesh::Tile> tiles;
   size_t static_vertices = 0;
   std::vector<DebugMarker> markers;
@@ -305,6 +306,8 @@ void SceneRenderer::setStaticMap(const std::vector<MapElement>& elements, const 
   StaticScene s = buildStaticScene(elements, area, config_.sunDirection());
   gpu_->has_map = !s.mesh.vertices.empty();
   gpu_->origin = s.origin;
+  gpu_->terrain_lo = s.terrain_lo;
+  gpu_->terrain_hi = s.terrain_hi;
   gpu_->tiles = s.mesh.tiles;
   gpu_->static_vertices = s.mesh.vertices.size();
   gpu_->upload(gpu_->vbo_static, s.mesh.vertices, GL_STATIC_DRAW);
@@ -350,7 +353,9 @@ void SceneRenderer::render(const Scene& scene, const CameraRig& rig,
   const Vec2 ego = scene.ego.pose.position();
   const Vec2 dyn_origin = G.has_map ? G.origin : Vec2((ego / 1000).array().round() * 1000);
   const Eigen::Vector3d sun = config_.sunDirection();
-  buildDynamicScene(scene, G.markers, sun, dyn_origin, config_.far, &G.dynamic);
+  const bool on_terrain = G.has_map && (ego.array() - config_.far > G.terrain_lo.array()).all() &&
+                          (ego.array() + config_.far < G.terrain_hi.array()).all();
+  buildDynamicScene(scene, G.markers, sun, dyn_origin, config_.far, !on_terrain, &G.dynamic);
   G.upload(G.vbo_dynamic, G.dynamic.opaque, GL_STREAM_DRAW);
   G.upload(G.vbo_shadow, G.dynamic.shadows, GL_STREAM_DRAW);
 

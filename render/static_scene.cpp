@@ -26,10 +26,11 @@ Vec2 leftNormal(const Vec2& a, const Vec2& b) {
   return {-d.y(), d.x()};
 }
 
-void terrain(MeshBuilder& mb, const Vec2& lo, const Vec2& hi) {
+void terrain(MeshBuilder& mb, const Vec2& lo, const Vec2& hi, StaticScene* out) {
   const double cell = 40, margin = 200;
   const Vec2 a = ((lo.array() - margin) / cell).floor() * cell;
   const Vec2 b = ((hi.array() + margin) / cell).ceil() * cell;
+  out->terrain_lo = a, out->terrain_hi = b;
   auto vertex = [&](double x, double y) {
     const double h = hash01(Vec2(x, y), 1.0, 7);
     const Rgb c = mb.shade(scale(kGrass, 0.85 + 0.3 * h), {0, 0, 1});
@@ -209,7 +210,7 @@ StaticScene buildStaticScene(const std::vector<MapElement>& elements, const Driv
   out.origin = (0.5 * (lo + hi)).array().round();
   MeshBuilder mb(sun, out.origin);
   const DrivableIndex index(area);
-  terrain(mb, lo, hi);
+  terrain(mb, lo, hi, &out);
   for (const auto& p : area.lanes) laneSurface(mb, p);
   for (const auto& p : area.junctions) mb.polygon(p, 0.0, kAsphalt);
   std::vector<Placed> placed;

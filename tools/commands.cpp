@@ -9,6 +9,7 @@
 
 #include "planner/baselines.h"
 #include "sim/loop/results.h"
+#include "sim/loop/video_observer.h"
 #include "sim/metrics/compare.h"
 #include "sim/traffic/map_extraction.h"
 #include "sim/traffic/route_path.h"
@@ -74,6 +75,11 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   o.child_args = {"--planner", a.planner};
   if (!a.loop_config.empty()) o.child_args.insert(o.child_args.end(), {"--loop-config", a.loop_config});
   if (a.log) o.child_args.push_back("--log");
+  if (a.video)
+    o.child_args.insert(o.child_args.end(), {"--video", "--video-every",
+                                             std::to_string(a.video_every), "--width",
+                                             std::to_string(a.width), "--height",
+                                             std::to_string(a.height)});
   spdlog::info("{}: {} runs with {} on {} worker(s) -> {}", suite, jobs.size(), a.planner,
                a.workers, a.out);
   SuiteReport report{suite, a.planner, "", runSuiteJobs(jobs, o)};
@@ -123,18 +129,39 @@ int cmdRunOne(const RunArgs& a) {
   }
   const int seed = a.seed >= 0 ? a.seed : spec.seed;
   const ExtractedMap map = extractMap(*net);
-  RunContext ctx{spec, *net, map, seed, loop, false};
+  RunContext ctx{spec, *net, map, seed, loop, a.video};
+  const std::string stem = spec.name + "__s" + std::to_string(seed);
+  const fs::path out_root = a.out.empty() ? fs::path("out") : fs::path(a.out).parent_path().parent_path();
   std::ofstream log;
-  TickObserver observer;
   if (a.log) {
-    const fs::path dir = fs::path(a.out).parent_path().parent_path() / "logs";
-    fs::create_directories(dir);
-    log.open(dir / (spec.name + "__s" + std::to_string(seed) + ".jsonl"));
-    observer = [&log](const Scene& s, const Plan* p, const TickRecord& t) {
-      writeLogLine(log, s, p, t);
-    };
+    fs::create_directories(out_root / "logs");
+    log.open(out_root / "logs" / (stem + ".jsonl"));
   }
+  std::unique_ptr<SceneRenderer> renderer;
+  std::unique_ptr<VideoObserver> video;
+  if (a.video || planner->needsImages()) {
+    try {
+      renderer = std::make_unique<SceneRenderer>(renderConfigFor(spec, a.width, a.height));
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    }
+    renderer->setStaticMap(map.elements, map.drivable);
+    const CameraRig rig = renderer->config().rig();
+    ctx.cameras = [&renderer, rig](const Scene& s) { return renderer->render(s, rig); };
+    if (a.video)
+      video = std::make_unique<VideoObserver>((out_root / "videos" / (stem + ".mp4")).string(),
+                                              *renderer, rig, a.video_every);
+  }
+  const TickObserver observer = [&](const TickView& v) {
+    if (log.is_open()) writeLogLine(log, v.scene, v.plan, v.record);
+    if (video) (*video)(v);
+  };
   const ScenarioRun run = runScenario(ctx, *planner, observer);
+  if (video) {
+    video->close();
+    spdlog::info("video: {} frames ({})", video->frames(), video->codec());
+  }
   const nlohmann::json result = scenarioResult(spec.name, seed, run);
   if (!a.out.empty()) {
     if (fs::path(a.out).has_parent_path()) fs::create_directories(fs::path(a.out).parent_path());

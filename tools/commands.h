@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "sim/loop/config.h"
+#include "render/scene_renderer.h"
 #include "sim/loop/suite_runner.h"
 
 namespace invd {
@@ -18,6 +19,9 @@ struct RunArgs {
   int seed = -1;  // overrides every seed when >= 0
   bool resume = false;
   bool log = false;
+  bool video = false;
+  int video_every = 1;
+  int width = 176, height = 99;  // camera images (video, image planners)
 };
 
 struct DatasetArgs {
@@ -28,12 +32,18 @@ struct DatasetArgs {
   bool resume = false;
 };
 
+// The renderer settings of a scenario's render block at a resolution.
+RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height);
+
 // Loads and checks every scenario of a scenario or suite file against its network: the jobs.
 // Throws ConfigError / std::runtime_error on bad input.
 std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite);
 LoopConfig loopConfigFrom(const std::string& path);
 
 int cmdRun(const RunArgs& args, const std::string& program);
+// Renders one moment of a scenario (sumo-expert up to `at`): six PNGs, the BEV PNG, rig.json.
+int cmdRender(const std::string& scenario, double at, int seed, int width, int height,
+              const std::string& out);
 int cmdRunOne(const RunArgs& args);
 // A Markdown table of the suite aggregates of several results.json files, one row each.
 int cmdTable(const std::vector<std::string>& results);

@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "planner/baselines.h"
 #include "render/bev_canvas.h"
 #include "render/video_writer.h"
 #include "sim/loop/dataset_recorder.h"
@@ -238,6 +239,55 @@ int cmdDatasetPreview(const std::string& dir, const std::string& out, int count)
     spdlog::info("preview: {}", path);
     ++written;
   }
+  return 0;
+}
+
+}  // namespace invd
+
+namespace invd {
+
+int cmdRender(const std::string& scenario, double at, int seed, int width, int height,
+              const std::string& out) {
+  ScenarioSpec spec;
+  std::unique_ptr<RoadNetwork> net;
+  try {
+    validateResolution(width, height);
+    spec = loadScenario(scenario);
+    if (at < 0 || at > spec.duration)
+      throw ConfigError(scenario + ": --at " + std::to_string(at) + " lies outside [0, duration]");
+    net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
+    resolveAndCheck(spec, *net);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  const ExtractedMap map = extractMap(*net);
+  SceneRenderer renderer(renderConfigFor(spec, width, height));
+  renderer.setStaticMap(map.elements, map.drivable);
+  const CameraRig rig = renderer.config().rig();
+  ScenarioSpec until = spec;
+  until.duration = std::max(0.1, at);
+  const LoopConfig loop;
+  bool done = false;
+  fs::create_directories(out);
+  const auto observe = [&](const TickView& v) {
+    if (done || v.scene.time + 1e-9 < at) return;
+    done = true;
+    for (const CameraImage& im : renderer.render(v.scene, rig)) {
+      cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<uint8_t*>(im.rgb.data())), bgr;
+      cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+      cv::imwrite(out + "/" + im.camera + ".png", bgr);
+    }
+    cv::imwrite(out + "/BEV.png", drawBev(v.scene, nullptr));
+  };
+  SumoExpertPlanner expert;
+  runClosedLoop({until, *net, map, seed >= 0 ? seed : spec.seed, loop, true}, expert, observe);
+  if (!done) {
+    spdlog::error("{}: the rollout ended before t = {}", scenario, at);
+    return 1;
+  }
+  writeFileAtomically(out + "/rig.json", toJson(rig) + "\n");
+  spdlog::info("render: six views, BEV.png and rig.json in {}", out);
   return 0;
 }
 

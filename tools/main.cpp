@@ -23,6 +23,11 @@ void addRunOptions(CLI::App* cmd, invd::RunArgs& a) {
   cmd->add_option("--loop-config", a.loop_config, "closed-loop settings YAML")
       ->check(CLI::ExistingFile);
   cmd->add_flag("--log", a.log, "write logs/NAME__sSEED.jsonl, one line per tick");
+  cmd->add_flag("--video", a.video, "write videos/NAME__sSEED.mp4 (cameras, BEV, HUD)");
+  cmd->add_option("--video-every", a.video_every, "keep one tick in N in the video")
+      ->check(CLI::Range(1, 100));
+  cmd->add_option("--width", a.width, "camera image width")->check(CLI::Range(16, 4096));
+  cmd->add_option("--height", a.height, "camera image height")->check(CLI::Range(16, 4096));
 }
 
 }  // namespace
@@ -82,6 +87,18 @@ int main(int argc, char** argv) {
   ds_one_cmd->add_option("--height", ds_one.height, "camera image height")
       ->check(CLI::Range(16, 4096));
 
+  std::string render_scenario, render_out;
+  double render_at = 0;
+  int render_seed = -1, render_w = 176, render_h = 99;
+  auto* render_cmd = app.add_subcommand("render", "render one moment: six PNGs, BEV, rig.json");
+  render_cmd->add_option("scenario", render_scenario, "scenario YAML")->required()
+      ->check(CLI::ExistingFile);
+  render_cmd->add_option("--at", render_at, "scenario time, s")->required();
+  render_cmd->add_option("--out", render_out, "output folder")->required();
+  render_cmd->add_option("--seed", render_seed, "seed")->check(CLI::NonNegativeNumber);
+  render_cmd->add_option("--width", render_w, "image width")->check(CLI::Range(16, 4096));
+  render_cmd->add_option("--height", render_h, "image height")->check(CLI::Range(16, 4096));
+
   std::string area;
   bool bench_json = false;
   std::vector<std::string> bench_args;
@@ -110,6 +127,9 @@ int main(int argc, char** argv) {
       return invd::cmdDataset(ds, selfPath());
     }
     if (*ds_one_cmd) return invd::cmdDatasetOne(ds_one);
+    if (*render_cmd)
+      return invd::cmdRender(render_scenario, render_at, render_seed, render_w, render_h,
+                             render_out);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);
     if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);

@@ -96,7 +96,8 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
   std::vector<Snapshot> history;
   std::vector<std::pair<size_t, Pose2>> keyframes;  // history index and ego pose
   std::vector<CameraImage> images;
-  auto observe = [&](const Scene& scene, const Plan*, const TickRecord&) {
+  auto observe = [&](const TickView& view) {
+    const Scene& scene = view.scene;
     Snapshot snap;
     snap.ego = scene.ego.pose;
     for (const auto& a : scene.agents) snap.agents[a.id] = a.box.centre();

@@ -42,6 +42,7 @@ RunRecord runClosedLoop(const RunContext& ctx, Planner& planner, const TickObser
   rec.route_length = std::max(0.0, sim.route().path.length() - start_front);
 
   Plan plan;
+  Pose2 plan_pose;
   bool have_plan = false;
   double next_plan = 0;
   const int ticks = int(std::lround(ctx.spec.duration / ctx.loop.step));
@@ -58,6 +59,7 @@ RunRecord runClosedLoop(const RunContext& ctx, Planner& planner, const TickObser
         const auto t1 = std::chrono::steady_clock::now();
         rec.planner_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
         tracker.setPlan(plan, now.ego, now.time);
+        plan_pose = now.ego.pose;
         have_plan = true;
         next_plan = now.time + ctx.loop.replan_period;
       }
@@ -81,7 +83,9 @@ RunRecord runClosedLoop(const RunContext& ctx, Planner& planner, const TickObser
     t.speed_limit = scene.speed_limit;
     checker.check(scene, front_before, front_after, t);
     rec.ticks.push_back(t);
-    if (observer) observer(scene, have_plan ? &plan : nullptr, rec.ticks.back());
+    if (observer)
+      observer({scene, have_plan ? &plan : nullptr, have_plan ? &plan_pose : nullptr,
+                rec.planner_ms.empty() ? 0.0 : rec.planner_ms.back(), rec.ticks.back()});
     if (remaining < 1.0 + scene.ego.speed * ctx.loop.step) {  // the next step would overshoot
       rec.route_completed = true;
       break;

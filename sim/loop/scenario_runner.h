@@ -12,8 +12,15 @@
 
 namespace invd {
 
-// Called after every tick with the scene and the latest plan (videos, logs, datasets).
-using TickObserver = std::function<void(const Scene&, const Plan*, const TickRecord&)>;
+// What an observer sees after every tick (videos, logs, datasets).
+struct TickView {
+  const Scene& scene;
+  const Plan* plan;         // the latest plan (null before the first, and for sumo-expert)
+  const Pose2* plan_pose;   // the ego pose that plan was made at
+  double plan_ms;           // wall time of the latest planning call
+  const TickRecord& record;
+};
+using TickObserver = std::function<void(const TickView&)>;
 
 struct ScenarioRun {
   RunRecord record;

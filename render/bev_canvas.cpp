@@ -9,15 +9,18 @@ namespace invd {
 namespace {
 
 const cv::Scalar kBackground(32, 32, 32), kGrid(60, 60, 60), kDivider(200, 200, 200),
-    kBoundary(60, 140, 255), kCrossing(255, 160, 60), kRoute(90, 200, 90),
-    kEgo(255, 255, 255), kAgent(70, 200, 255), kPedestrian(200, 110, 255), kMode(150, 150, 150),
-    kChosen(60, 255, 255), kPredicted(255, 90, 200), kFuture(210, 120, 255);
+    kBoundary(60, 140, 255), kCrossing(255, 160, 60), kRoute(90, 200, 90), kEgo(255, 255, 255),
+    kAgent(70, 200, 255), kPedestrian(200, 110, 255), kMode(150, 150, 150), kChosen(60, 255, 255),
+    kPredicted(255, 90, 200), kFuture(210, 120, 255);
 
 cv::Scalar mapColour(MapClass c) {
   switch (c) {
-    case MapClass::divider: return kDivider;
-    case MapClass::boundary: return kBoundary;
-    case MapClass::ped_crossing: return kCrossing;
+    case MapClass::divider:
+      return kDivider;
+    case MapClass::boundary:
+      return kBoundary;
+    case MapClass::ped_crossing:
+      return kCrossing;
   }
   return kDivider;
 }
@@ -29,9 +32,11 @@ struct Canvas {
 
   cv::Point px(const Vec2& p) const {
     const cv::Point2d q = bevPixel(st, p);
-    return {int(std::lround((q.x - 0.5) * (1 << kShift))), int(std::lround((q.y - 0.5) * (1 << kShift)))};
+    return {int(std::lround((q.x - 0.5) * (1 << kShift))),
+            int(std::lround((q.y - 0.5) * (1 << kShift)))};
   }
-  void line(const Polyline& pts, const cv::Scalar& c, int w, bool closed = false, bool dashed = false) {
+  void line(const Polyline& pts, const cv::Scalar& c, int w, bool closed = false,
+            bool dashed = false) {
     if (pts.size() < 2) return;
     std::vector<Vec2> p = pts;
     if (closed) p.push_back(pts.front());
@@ -115,12 +120,13 @@ cv::Mat drawBev(const Scene& scene, const Plan* plan, const BevStyle& st, const 
       for (const Vec2& q : p) out.push_back(worldToEgo(ego, egoToWorld(at, q)));
       return out;
     };
-    for (const MapElement& e : plan->debug.map) cv_.line(now(e.points), kPredicted, 1, e.closed, true);
+    for (const MapElement& e : plan->debug.map)
+      cv_.line(now(e.points), kPredicted, 1, e.closed, true);
     for (size_t i = 0; i < plan->debug.agents.size(); ++i) {
       const Box2& b = plan->debug.agents[i].box;
       const Vec2 c = egoToWorld(at, b.centre());
-      cv_.box(boxToEgo(ego, {c.x(), c.y(), b.yaw + at.yaw, b.length, b.width}), kPredicted, 1,
-              true, true);
+      cv_.box(boxToEgo(ego, {c.x(), c.y(), b.yaw + at.yaw, b.length, b.width}), kPredicted, 1, true,
+              true);
       if (i < plan->debug.agent_futures.size())
         for (const Polyline& f : plan->debug.agent_futures[i]) {
           Polyline path{b.centre()};

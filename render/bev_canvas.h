@@ -14,7 +14,7 @@ struct BevStyle {
   double px_per_m = 8;
   double x_min = -30, x_max = 30, y_min = -15, y_max = 15;  // ego frame, metres
   bool draw_route = true;
-  bool draw_grid = true;  // 10 m rings
+  bool draw_grid = true;    // 10 m rings
   double route_ahead = 60;  // metres of route drawn past the ego
 };
 

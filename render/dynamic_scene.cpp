@@ -9,9 +9,9 @@
 namespace invd {
 namespace {
 
-constexpr Rgb kPalette[] = {{235, 235, 232}, {185, 188, 192}, {40, 42, 46},  {150, 30, 28},
-                            {35, 65, 140},   {110, 112, 118}, {30, 80, 55},  {200, 160, 40},
-                            {120, 40, 90},   {225, 225, 225}, {70, 70, 75},  {170, 110, 60}};
+constexpr Rgb kPalette[] = {{235, 235, 232}, {185, 188, 192}, {40, 42, 46}, {150, 30, 28},
+                            {35, 65, 140},   {110, 112, 118}, {30, 80, 55}, {200, 160, 40},
+                            {120, 40, 90},   {225, 225, 225}, {70, 70, 75}, {170, 110, 60}};
 constexpr Rgb kGlass{35, 42, 52}, kTyre{22, 22, 24}, kHousing{28, 30, 30}, kPole{75, 78, 80},
     kUnlit{45, 42, 38}, kGround{86, 112, 58};
 constexpr double kShadowZ = 0.03;
@@ -71,8 +71,8 @@ void pedestrian(MeshBuilder& mb, const Frame& fr, double H, Rgb shirt, Rgb skin)
 }
 
 // The ground shadow of a box footprint of height h: hull of the footprint and its cast copy.
-void shadow(MeshBuilder& mb, const std::vector<Vec2>& footprint, double h, const Eigen::Vector3d& sun,
-            std::vector<Vertex>* out) {
+void shadow(MeshBuilder& mb, const std::vector<Vec2>& footprint, double h,
+            const Eigen::Vector3d& sun, std::vector<Vertex>* out) {
   if (sun.z() < 0.05) return;
   Vec2 cast = -Vec2(sun.x(), sun.y()) * h / sun.z();
   if (cast.norm() > 8) cast *= 8 / cast.norm();
@@ -144,27 +144,42 @@ void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& marke
   const Vec2 ego = scene.ego.pose.position();
   const double g = far + 50;  // ground plane under everything, where the map has no terrain
   const Rgb ground = mb.shade(kGround, {0, 0, 1});
-  if (ground_plane) mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, -g), -0.06),
-              mb.local(ego + Vec2(g, g), -0.06), ground);
-  if (ground_plane) mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, g), -0.06),
-              mb.local(ego + Vec2(-g, g), -0.06), ground);
+  if (ground_plane)
+    mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, -g), -0.06),
+                mb.local(ego + Vec2(g, g), -0.06), ground);
+  if (ground_plane)
+    mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, g), -0.06),
+                mb.local(ego + Vec2(-g, g), -0.06), ground);
   for (const Agent& a : scene.agents) {
     if ((a.box.centre() - ego).norm() > far + 10) continue;
-    const Frame fr{a.box.centre(), {std::cos(a.box.yaw), std::sin(a.box.yaw)},
-                   {-std::sin(a.box.yaw), std::cos(a.box.yaw)}, a.box.yaw};
+    const Frame fr{a.box.centre(),
+                   {std::cos(a.box.yaw), std::sin(a.box.yaw)},
+                   {-std::sin(a.box.yaw), std::cos(a.box.yaw)},
+                   a.box.yaw};
     const double L = std::max(0.2, a.box.length), W = std::max(0.2, a.box.width);
     const double H = a.height > 0.3 ? a.height : 1.5;
     const Rgb body = agentColour(a.id);
     const Rgb shirt = kPalette[int(hash01(a.id, 12) * 12) % 12];
     switch (a.cls) {
-      case AgentClass::car: car(mb, fr, L, W, H, body); break;
-      case AgentClass::truck: truck(mb, fr, L, W, H, body, false); break;
-      case AgentClass::bus: truck(mb, fr, L, W, H, body, true); break;
-      case AgentClass::motorcycle: rider(mb, fr, L, H, body, shirt, true); break;
-      case AgentClass::bicycle: rider(mb, fr, L, H, body, shirt, false); break;
+      case AgentClass::car:
+        car(mb, fr, L, W, H, body);
+        break;
+      case AgentClass::truck:
+        truck(mb, fr, L, W, H, body, false);
+        break;
+      case AgentClass::bus:
+        truck(mb, fr, L, W, H, body, true);
+        break;
+      case AgentClass::motorcycle:
+        rider(mb, fr, L, H, body, shirt, true);
+        break;
+      case AgentClass::bicycle:
+        rider(mb, fr, L, H, body, shirt, false);
+        break;
       case AgentClass::pedestrian: {
         const double t = hash01(a.id, 13);
-        pedestrian(mb, fr, H, shirt, {uint8_t(120 + 110 * t), uint8_t(85 + 80 * t), uint8_t(60 + 70 * t)});
+        pedestrian(mb, fr, H, shirt,
+                   {uint8_t(120 + 110 * t), uint8_t(85 + 80 * t), uint8_t(60 + 70 * t)});
         break;
       }
     }

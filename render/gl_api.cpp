@@ -23,9 +23,9 @@ GlApi loadGlApi() {
   if (!lib) throw std::runtime_error("libOSMesa not found (" + tried + ")");
   GlApi api;
   std::string missing;
-#define INVD_GL_LOAD(name)                                              \
-  api.name = reinterpret_cast<decltype(api.name)>(dlsym(lib, #name));   \
-  if (!api.name && api.OSMesaGetProcAddress)                            \
+#define INVD_GL_LOAD(name)                                                            \
+  api.name = reinterpret_cast<decltype(api.name)>(dlsym(lib, #name));                 \
+  if (!api.name && api.OSMesaGetProcAddress)                                          \
     api.name = reinterpret_cast<decltype(api.name)>(api.OSMesaGetProcAddress(#name)); \
   if (!api.name) missing += std::string(missing.empty() ? "" : ", ") + #name;
   INVD_OSMESA_FUNCTIONS(INVD_GL_LOAD)

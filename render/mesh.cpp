@@ -100,8 +100,8 @@ double hash01(const std::string& s, int salt) {
 
 double hash01(const Vec2& p, double cell, int salt) {
   const auto qx = int64_t(std::floor(p.x() / cell)), qy = int64_t(std::floor(p.y() / cell));
-  return toUnit(mix64(mix64(uint64_t(qx)) ^ (uint64_t(qy) * 0x9e3779b97f4a7c15ULL) ^
-                      uint64_t(salt)));
+  return toUnit(
+      mix64(mix64(uint64_t(qx)) ^ (uint64_t(qy) * 0x9e3779b97f4a7c15ULL) ^ uint64_t(salt)));
 }
 
 MeshBuilder::MeshBuilder(const Eigen::Vector3d& sun, const Vec2& origin)

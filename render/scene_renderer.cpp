@@ -50,9 +50,8 @@ struct SkyBand {
   double elevation;
   Rgb colour;
 };
-constexpr SkyBand kSky[] = {{0, {200, 214, 228}}, {6, {182, 204, 228}},
-                            {15, {160, 190, 226}},  {30, {130, 170, 220}}, {60, {100, 145, 210}},
-                            {90, {95, 140, 208}}};
+constexpr SkyBand kSky[] = {{0, {200, 214, 228}},  {6, {182, 204, 228}},  {15, {160, 190, 226}},
+                            {30, {130, 170, 220}}, {60, {100, 145, 210}}, {90, {95, 140, 208}}};
 
 std::vector<Vertex> skyDome() {
   std::vector<Vertex> v;
@@ -61,8 +60,13 @@ std::vector<Vertex> skyDome() {
   auto vertex = [&](int i, int band) {
     const double az = 2 * kPi * i / n, el = kSky[band].elevation * kPi / 180;
     const Rgb c = kSky[band].colour;
-    return Vertex{float(r * std::cos(el) * std::cos(az)), float(r * std::cos(el) * std::sin(az)),
-                  float(r * std::sin(el)), c.r, c.g, c.b, 0};
+    return Vertex{float(r * std::cos(el) * std::cos(az)),
+                  float(r * std::cos(el) * std::sin(az)),
+                  float(r * std::sin(el)),
+                  c.r,
+                  c.g,
+                  c.b,
+                  0};
   };
   for (int b = 0; b + 1 < int(std::size(kSky)); ++b)
     for (int i = 0; i < n; ++i) {
@@ -301,7 +305,8 @@ SceneRenderer::~SceneRenderer() {
   if (gpu_) GlContext::instance().makeCurrent();
 }
 
-void SceneRenderer::setStaticMap(const std::vector<MapElement>& elements, const DrivableArea& area) {
+void SceneRenderer::setStaticMap(const std::vector<MapElement>& elements,
+                                 const DrivableArea& area) {
   GlContext::instance().makeCurrent();
   StaticScene s = buildStaticScene(elements, area, config_.sunDirection());
   gpu_->has_map = !s.mesh.vertices.empty();

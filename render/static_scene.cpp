@@ -88,11 +88,12 @@ double roadSide(const Polyline& line, const DrivableIndex& area) {
   return votes >= 0 ? 1.0 : -1.0;
 }
 
-void curbAndSidewalk(MeshBuilder& mb, const Polyline& line, double side, const DrivableIndex& area) {
+void curbAndSidewalk(MeshBuilder& mb, const Polyline& line, double side,
+                     const DrivableIndex& area) {
   const Polyline outer = offset(line, -side * kSidewalkWidth);
   for (size_t i = 0; i + 1 < line.size(); ++i) {
     const Vec2 mid = 0.25 * (line[i] + line[i + 1] + outer[i] + outer[i + 1]);
-    if (area.contains(mid)) continue;  // another road lies there
+    if (area.contains(mid)) continue;                        // another road lies there
     const Vec2 n = side * leftNormal(line[i], line[i + 1]);  // towards the road
     const Eigen::Vector3d towards_road(n.x(), n.y(), 0);
     mb.quad(mb.local(line[i], 0), mb.local(line[i + 1], 0), mb.local(line[i + 1], kCurbH),
@@ -132,8 +133,8 @@ bool footprintClear(const Vec2& c, double yaw, double length, double width, doub
   const Vec2 f(std::cos(yaw), std::sin(yaw)), l(-f.y(), f.x());
   for (int i = -2; i <= 2; ++i)
     for (int j = -2; j <= 2; ++j) {
-      const Vec2 p = c + f * (i / 4.0) * (length + 2 * clearance) +
-                     l * (j / 4.0) * (width + 2 * clearance);
+      const Vec2 p =
+          c + f * (i / 4.0) * (length + 2 * clearance) + l * (j / 4.0) * (width + 2 * clearance);
       if (area.contains(p)) return false;
     }
   return true;

@@ -10,8 +10,8 @@
 namespace invd {
 
 struct StaticScene {
-  Vec2 origin{0, 0};  // world point at the local frame's origin
-  TiledMesh mesh;     // local frame
+  Vec2 origin{0, 0};                        // world point at the local frame's origin
+  TiledMesh mesh;                           // local frame
   Vec2 terrain_lo{0, 0}, terrain_hi{0, 0};  // world box the terrain covers
 };
 

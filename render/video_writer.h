@@ -12,8 +12,9 @@
 namespace invd {
 
 struct VideoOptions {
-  int camera_scale = 0;  // integer upscaling of the camera images; 0: the least that makes >= 320 px
-  int hud_height = 28;   // pixels of HUD strip under the pictures (0: none)
+  int camera_scale =
+      0;                // integer upscaling of the camera images; 0: the least that makes >= 320 px
+  int hud_height = 28;  // pixels of HUD strip under the pictures (0: none)
   bool label_cameras = true;
   std::vector<std::string> codecs = {"avc1", "mp4v"};  // tried in order
 };
@@ -33,7 +34,7 @@ class RolloutVideo {
 
   void addFrame(const std::vector<CameraImage>& six, const cv::Mat& bev, const std::string& hud);
   void addFrame(const cv::Mat& composed);  // BGR
-  void close();  // finishes the file; further frames are an error
+  void close();                            // finishes the file; further frames are an error
 
   const std::string& path() const;
   const std::string& codec() const;  // the fourcc in use ("" before the first frame)

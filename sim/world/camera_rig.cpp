@@ -17,9 +17,12 @@ struct CalibratedCamera {
 
 // DESIGN.md "Camera rig", in nuScenes layout order.
 constexpr CalibratedCamera kNuScenes[] = {
-    {"CAM_FRONT_LEFT", 1.52, 0.50, 1.51, 55, 1273},  {"CAM_FRONT", 1.70, 0.02, 1.51, 0, 1266},
-    {"CAM_FRONT_RIGHT", 1.55, -0.49, 1.50, -56, 1261}, {"CAM_BACK_LEFT", 1.04, 0.49, 1.59, 109, 1257},
-    {"CAM_BACK", 0.03, 0.00, 1.58, 180, 809},        {"CAM_BACK_RIGHT", 1.02, -0.48, 1.56, -111, 1260},
+    {"CAM_FRONT_LEFT", 1.52, 0.50, 1.51, 55, 1273},
+    {"CAM_FRONT", 1.70, 0.02, 1.51, 0, 1266},
+    {"CAM_FRONT_RIGHT", 1.55, -0.49, 1.50, -56, 1261},
+    {"CAM_BACK_LEFT", 1.04, 0.49, 1.59, 109, 1257},
+    {"CAM_BACK", 0.03, 0.00, 1.58, 180, 809},
+    {"CAM_BACK_RIGHT", 1.02, -0.48, 1.56, -111, 1260},
 };
 
 void writeMatrix(std::ostringstream& out, const Eigen::MatrixXd& m) {
@@ -125,7 +128,8 @@ Eigen::Matrix4d worldToCamera(const Camera& cam, const Pose2& ego) {
   Eigen::Matrix4d world_to_ego = Eigen::Matrix4d::Identity();
   const Eigen::Matrix4d e = egoToWorld3(ego);
   world_to_ego.topLeftCorner<3, 3>() = e.topLeftCorner<3, 3>().transpose();
-  world_to_ego.topRightCorner<3, 1>() = -e.topLeftCorner<3, 3>().transpose() * e.topRightCorner<3, 1>();
+  world_to_ego.topRightCorner<3, 1>() =
+      -e.topLeftCorner<3, 3>().transpose() * e.topRightCorner<3, 1>();
   return cam.egoToCamera() * world_to_ego;
 }
 

@@ -46,8 +46,9 @@ TEST(Mesh, StaticSceneIsLocalAndTiled) {
   const double x0 = 12000, y0 = -8000;
   DrivableArea area;
   area.lanes.push_back({{x0, y0}, {x0 + 100, y0}, {x0 + 100, y0 - 3.2}, {x0, y0 - 3.2}});
-  std::vector<MapElement> map = {{MapClass::boundary, {{x0, y0 - 3.2}, {x0 + 100, y0 - 3.2}}, false},
-                                 {MapClass::boundary, {{x0, y0}, {x0 + 100, y0}}, false}};
+  std::vector<MapElement> map = {
+      {MapClass::boundary, {{x0, y0 - 3.2}, {x0 + 100, y0 - 3.2}}, false},
+      {MapClass::boundary, {{x0, y0}, {x0 + 100, y0}}, false}};
   const StaticScene s = buildStaticScene(map, area, Eigen::Vector3d(0, 0, 1));
   EXPECT_NEAR(s.origin.x(), x0 + 50, 1.0);
   ASSERT_FALSE(s.mesh.vertices.empty());

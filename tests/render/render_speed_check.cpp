@@ -76,11 +76,12 @@ int main(int argc, char** argv) {
   const double cpu = double(std::clock() - cpu0) / CLOCKS_PER_SEC;
   const RenderStats st = renderer.stats();
   std::printf(
-      "%s\n%s, %dx%d, %zu agents: %.1f six-camera frames/s (%.2f ms wall, %.2f ms CPU)\nstatic map %zu vertices in "
+      "%s\n%s, %dx%d, %zu agents: %.1f six-camera frames/s (%.2f ms wall, %.2f ms CPU)\nstatic map "
+      "%zu vertices in "
       "%zu tiles, built in %.1f ms; drawn %zu vertices in %zu calls a frame\nRSS %.1f MiB (%.1f "
       "MiB before the renderer)\n",
       GlContext::instance().renderer().c_str(), map.c_str(), cfg.width, cfg.height,
-      scene.agents.size(), frames / sec, 1000 * sec / frames, 1000 * cpu / frames, st.static_vertices, st.static_tiles,
-      static_ms, st.last_vertices_drawn, st.last_draw_calls, renderMemory() / 1048576.0,
-      rss0 / 1048576.0);
+      scene.agents.size(), frames / sec, 1000 * sec / frames, 1000 * cpu / frames,
+      st.static_vertices, st.static_tiles, static_ms, st.last_vertices_drawn, st.last_draw_calls,
+      renderMemory() / 1048576.0, rss0 / 1048576.0);
 }

@@ -64,7 +64,8 @@ void setRoad(SceneRenderer& r) {
                                  {MapClass::divider, line(1.6), false}};
   const Vec2 c = o + 30 * f;
   map.push_back({MapClass::ped_crossing,
-                 {c - 1.6 * l, c + 4.8 * l, c + 4.8 * l + 4 * f, c - 1.6 * l + 4 * f}, true});
+                 {c - 1.6 * l, c + 4.8 * l, c + 4.8 * l + 4 * f, c - 1.6 * l + 4 * f},
+                 true});
   r.setStaticMap(map, area);
 }
 

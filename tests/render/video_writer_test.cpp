@@ -30,7 +30,8 @@ std::string tempPath(const std::string& name) {
 TEST(ComposeFrame, NuScenesLayoutBevRightEvenSize) {
   auto six = solidCameras(0, 0, 0, 175, 99);  // odd sizes
   six[1].rgb.assign(six[1].rgb.size(), 255);  // CAM_FRONT white: top middle
-  for (size_t i = 0; i < six[4].rgb.size(); i += 3) six[4].rgb[i] = 255;  // CAM_BACK red: bottom middle
+  for (size_t i = 0; i < six[4].rgb.size(); i += 3)
+    six[4].rgb[i] = 255;  // CAM_BACK red: bottom middle
   const cv::Mat bev(480, 240, CV_8UC3, cv::Scalar(0, 255, 0));
   VideoOptions opt;
   opt.label_cameras = false;
@@ -50,7 +51,8 @@ TEST(RolloutVideo, WritesFramesThatReadBack) {
   const cv::Mat bev(480, 240, CV_8UC3, cv::Scalar(40, 160, 220));
   {
     RolloutVideo video(path, 10);
-    for (int i = 0; i < 12; ++i) video.addFrame(solidCameras(200, 60, 30), bev, "t=" + std::to_string(i));
+    for (int i = 0; i < 12; ++i)
+      video.addFrame(solidCameras(200, 60, 30), bev, "t=" + std::to_string(i));
     EXPECT_EQ(video.frames(), 12);
     EXPECT_TRUE(video.codec() == "avc1" || video.codec() == "mp4v") << video.codec();
     std::cout << "codec " << video.codec() << ", frame " << video.frameSize() << "\n";

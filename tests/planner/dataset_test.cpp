@@ -1,0 +1,107 @@
+#include "planner/dataset.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+namespace invd {
+namespace {
+namespace fs = std::filesystem;
+
+Shard tinyShard() {
+  Shard s;
+  s.scenario = "tiny";
+  s.seed = 4;
+  s.map = "maps/x.net.xml";
+  ShardCamera cam;
+  cam.name = "CAM_FRONT";
+  cam.width = 32;
+  cam.height = 16;
+  cam.K = {10, 0, 16, 0, 10, 8, 0, 0, 1};
+  cam.camera_to_ego[0] = cam.camera_to_ego[5] = cam.camera_to_ego[10] = cam.camera_to_ego[15] = 1;
+  s.rig.push_back(cam);
+  DatasetSample d;
+  d.time = 1.5;
+  d.speed = 3;
+  d.command = Command::left;
+  d.ego_future = std::vector<Vec2>(kFutureSteps, Vec2(1, 2));
+  d.ego_future_valid = std::vector<uint8_t>(kFutureSteps, 1);
+  d.map.push_back({MapClass::ped_crossing, std::vector<Vec2>(kMapPoints, Vec2(3, 4)), true});
+  SampleAgent a;
+  a.id = "bg1";
+  a.cls = AgentClass::bus;
+  a.box = {5, -2, 0.3, 12, 2.5};
+  a.future = std::vector<Vec2>(kFutureSteps, Vec2(6, -2));
+  a.future_valid = {1, 1, 1, 0, 0, 0};
+  d.agents.push_back(a);
+  CameraImage im;
+  im.width = 32;
+  im.height = 16;
+  im.rgb.assign(32 * 16 * 3, 0);
+  for (size_t i = 0; i < im.rgb.size(); i += 3) im.rgb[i] = 200;  // red
+  d.jpeg.push_back(encodeJpeg(im));
+  s.samples.push_back(d);
+  return s;
+}
+
+TEST(Dataset, ShardRoundTrip) {
+  const std::string path = testing::TempDir() + "/tiny.shard";
+  writeShard(tinyShard(), path);
+  const Shard back = readShard(path);
+  EXPECT_EQ(back.scenario, "tiny");
+  EXPECT_EQ(back.seed, 4);
+  ASSERT_EQ(back.samples.size(), 1u);
+  const DatasetSample& d = back.samples[0];
+  EXPECT_EQ(d.command, Command::left);
+  EXPECT_EQ(d.map[0].cls, MapClass::ped_crossing);
+  EXPECT_TRUE(d.map[0].closed);
+  EXPECT_EQ(d.agents[0].cls, AgentClass::bus);
+  EXPECT_EQ(d.agents[0].future_valid[3], 0);
+  EXPECT_DOUBLE_EQ(d.agents[0].box.length, 12);
+  const auto images = decodeImages(back, d);
+  ASSERT_EQ(images.size(), 1u);
+  EXPECT_EQ(images[0].width, 32);
+  EXPECT_GT(images[0].rgb[0], 150);  // still red after JPEG
+  EXPECT_LT(images[0].rgb[2], 60);
+}
+
+TEST(Dataset, DamagedOrForeignShardsAreRefused) {
+  const std::string path = testing::TempDir() + "/damaged.shard";
+  writeShard(tinyShard(), path);
+  {
+    std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(40);
+    f.put('X');
+  }
+  try {
+    readShard(path);
+    FAIL();
+  } catch (const ShardError& e) {
+    EXPECT_NE(std::string(e.what()).find("checksum"), std::string::npos) << e.what();
+  }
+  const std::string future = testing::TempDir() + "/future.shard";
+  writeShard(tinyShard(), future);
+  {
+    std::fstream f(future, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(8);
+    const uint32_t v = 99;
+    f.write(reinterpret_cast<const char*>(&v), 4);
+  }
+  try {
+    readShard(future);
+    FAIL();
+  } catch (const ShardError& e) {
+    EXPECT_NE(std::string(e.what()).find("version 99"), std::string::npos) << e.what();
+  }
+  std::ofstream(testing::TempDir() + "/text.shard") << "hello";
+  EXPECT_THROW(readShard(testing::TempDir() + "/text.shard"), ShardError);
+}
+
+TEST(Dataset, Crc32KnownValue) {
+  const std::string s = "123456789";
+  EXPECT_EQ(crc32(reinterpret_cast<const uint8_t*>(s.data()), s.size()), 0xCBF43926u);
+}
+
+}  // namespace
+}  // namespace invd

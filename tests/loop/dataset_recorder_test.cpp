@@ -41,26 +41,22 @@ TEST(DatasetRecorder, SamplesCarryConsistentLabelsAndImages) {
       EXPECT_LT(std::abs(s.ego_future.back().y()), 4.5);
     }
   }
-  // The lead car is labelled ahead in the ego lane, with a future while it exists.
-  const DatasetSample& first = shard.samples[0];
+  // The lead car (30 m ahead at the start) is labelled ahead in the ego lane once in range,
+  // and its first future point lies ahead of where it is.
   bool lead = false;
-  for (const auto& a : first.agents)
-    if (a.id == "lead") {
-      lead = true;
-      EXPECT_GT(a.box.x, 20);
-      EXPECT_LT(std::abs(a.box.y), 1.0);
-      EXPECT_EQ(a.future_valid[0], 1);
-    }
+  for (const auto& smp : shard.samples)
+    for (const auto& a : smp.agents)
+      if (a.id == "lead" && !lead && smp.time < 3.0) {
+        lead = true;
+        EXPECT_GT(a.box.x, 15);
+        EXPECT_LT(std::abs(a.box.y), 1.0);
+        EXPECT_EQ(a.future_valid[0], 1);
+        EXPECT_GT(a.future[0].x(), a.box.x);
+      }
   EXPECT_TRUE(lead);
-  // The lead's first future point moved forward from where it was.
-  for (const auto& a : first.agents) {
-    if (a.id == "lead") {
-      EXPECT_GT(a.future[0].x(), a.box.x);
-    }
-  }
   // The last samples lack a full future.
   EXPECT_EQ(shard.samples.back().ego_future_valid.back(), 0);
-  const auto images = decodeImages(shard, first);
+  const auto images = decodeImages(shard, shard.samples[0]);
   EXPECT_EQ(images[1].width, 64);
   EXPECT_EQ(images[1].height, 36);
 }

@@ -141,6 +141,22 @@ void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& marke
   mb.vertices.swap(out->opaque);
   mb.vertices.clear();
   out->shadows.clear();
+  out->objects.clear();
+  size_t first = 0;
+  auto endObject = [&] {  // the vertices added since the last call form one object
+    if (mb.vertices.size() == first) return;
+    TiledMesh::Tile t;
+    t.first = int(first);
+    t.count = int(mb.vertices.size() - first);
+    t.lo = Eigen::Vector3f::Constant(1e30f);
+    t.hi = Eigen::Vector3f::Constant(-1e30f);
+    for (size_t i = first; i < mb.vertices.size(); ++i) {
+      const Eigen::Vector3f p(mb.vertices[i].x, mb.vertices[i].y, mb.vertices[i].z);
+      t.lo = t.lo.cwiseMin(p), t.hi = t.hi.cwiseMax(p);
+    }
+    out->objects.push_back(t);
+    first = mb.vertices.size();
+  };
   const Vec2 ego = scene.ego.pose.position();
   const double g = far + 50;  // ground plane under everything, where the map has no terrain
   const Rgb ground = mb.shade(kGround, {0, 0, 1});
@@ -150,6 +166,7 @@ void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& marke
   if (ground_plane)
     mb.triangle(mb.local(ego + Vec2(-g, -g), -0.06), mb.local(ego + Vec2(g, g), -0.06),
                 mb.local(ego + Vec2(-g, g), -0.06), ground);
+  endObject();
   for (const Agent& a : scene.agents) {
     if ((a.box.centre() - ego).norm() > far + 10) continue;
     const Frame fr{a.box.centre(),
@@ -184,6 +201,7 @@ void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& marke
       }
     }
     shadow(sh, a.box.corners(), H, sun, &out->shadows);
+    endObject();
   }
   for (const StopLine& sl : scene.stop_lines) {
     if ((sl.position - ego).norm() > far + 20) continue;
@@ -191,6 +209,7 @@ void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& marke
     if (scene.route && scene.route->points.size() >= 2)
       yaw = headingAt(scene.route->points, scene.route->s, sl.s);
     trafficLight(mb, sl.position, yaw, sl.state);
+    endObject();
   }
   for (const DebugMarker& m : markers) {
     const double h = 0.5 * m.size;
@@ -201,6 +220,7 @@ void buildDynamicScene(const Scene& scene, const std::vector<DebugMarker>& marke
                              {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
     for (const auto& q : faces)
       mb.quad(c + d[q[0]], c + d[q[1]], c + d[q[2]], c + d[q[3]], m.colour, {0, 0, 1}, true);
+    endObject();
   }
   out->opaque.swap(mb.vertices);
 }

@@ -18,7 +18,8 @@ struct DebugMarker {
 
 struct DynamicGeometry {
   std::vector<Vertex> opaque;
-  std::vector<Vertex> shadows;  // multiplied onto what is below
+  std::vector<TiledMesh::Tile> objects;  // one vertex range of `opaque` per object, for culling
+  std::vector<Vertex> shadows;           // multiplied onto what is below
 };
 
 // ground_plane: add a grass plane of half size far + 50 m around the ego (for maps without

@@ -9,26 +9,24 @@
 
 namespace invd {
 
-#define INVD_GL_FUNCTIONS(X)                                                                       \
-  X(glGetString)                                                                                   \
-  X(glGetError) X(glGetIntegerv) X(glViewport) X(glScissor) X(glEnable) X(glDisable) X(glClear)    \
-      X(glClearColor) X(glDepthMask) X(glDepthFunc) X(glBlendFunc) X(glDrawArrays) X(glReadPixels) \
-          X(glPixelStorei) X(glFinish) X(glGenBuffers) X(glBindBuffer) X(glBufferData)             \
-              X(glDeleteBuffers) X(glCreateShader) X(glShaderSource) X(glCompileShader)            \
-                  X(glGetShaderiv) X(glGetShaderInfoLog) X(glCreateProgram) X(glAttachShader)      \
-                      X(glBindAttribLocation) X(glLinkProgram) X(glGetProgramiv)                   \
-                          X(glGetProgramInfoLog) X(glUseProgram) X(glGetUniformLocation)           \
-                              X(glUniformMatrix4fv) X(glUniform1f) X(glUniform3f)                  \
-                                  X(glEnableVertexAttribArray) X(glVertexAttribPointer)            \
-                                      X(glDeleteProgram) X(glDeleteShader) X(glGenFramebuffers)    \
-                                          X(glBindFramebuffer) X(glFramebufferRenderbuffer)        \
-                                              X(glCheckFramebufferStatus) X(glGenRenderbuffers)    \
-                                                  X(glBindRenderbuffer) X(glRenderbufferStorage)   \
-                                                      X(glDeleteFramebuffers)                      \
-                                                          X(glDeleteRenderbuffers)
+// clang-format off
+#define INVD_GL_FUNCTIONS(X)                                                                  \
+  X(glGetString) X(glGetError) X(glGetIntegerv) X(glViewport) X(glScissor) X(glEnable)        \
+  X(glDisable) X(glClear) X(glClearColor) X(glDepthMask) X(glDepthFunc) X(glBlendFunc)        \
+  X(glDrawArrays) X(glReadPixels) X(glPixelStorei) X(glFinish) X(glGenBuffers)                \
+  X(glBindBuffer) X(glBufferData) X(glDeleteBuffers) X(glCreateShader) X(glShaderSource)      \
+  X(glCompileShader) X(glGetShaderiv) X(glGetShaderInfoLog) X(glCreateProgram)                \
+  X(glAttachShader) X(glBindAttribLocation) X(glLinkProgram) X(glGetProgramiv)                \
+  X(glGetProgramInfoLog) X(glUseProgram) X(glGetUniformLocation) X(glUniformMatrix4fv)        \
+  X(glUniform1f) X(glUniform3f) X(glEnableVertexAttribArray) X(glVertexAttribPointer)         \
+  X(glDeleteProgram) X(glDeleteShader) X(glGenFramebuffers) X(glBindFramebuffer)              \
+  X(glFramebufferRenderbuffer) X(glCheckFramebufferStatus) X(glGenRenderbuffers)              \
+  X(glBindRenderbuffer) X(glRenderbufferStorage) X(glDeleteFramebuffers)                      \
+  X(glDeleteRenderbuffers)
 
 #define INVD_OSMESA_FUNCTIONS(X) \
   X(OSMesaCreateContextExt) X(OSMesaMakeCurrent) X(OSMesaGetProcAddress) X(OSMesaGetCurrentContext)
+// clang-format on
 
 struct GlApi {
 #define INVD_GL_MEMBER(name) decltype(&::name) name = nullptr;

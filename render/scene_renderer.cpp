@@ -236,8 +236,24 @@ struct SceneRenderer::Gpu {
     g.glUniformMatrix4fv(u_mv, 1, GL_FALSE, b.data());
   }
 
+  // Draws the ranges whose bounds meet the view frustum, merging neighbours into one call.
+  void drawVisible(GLuint vbo, const std::vector<TiledMesh::Tile>& ranges,
+                   const Eigen::Matrix4d& proj, const Eigen::Matrix4d& mv) {
+    const Eigen::Matrix4d mvp = proj * mv;
+    setMatrices(mvp, mv);
+    bindVertices(vbo);
+    const auto planes = frustum(mvp.cast<float>());
+    int first = 0, count = 0;
+    for (const auto& t : ranges) {
+      if (!boxVisible(planes, t.lo, t.hi)) continue;
+      if (first + count != t.first) draw(first, count), first = t.first, count = 0;
+      count += t.count;
+    }
+    draw(first, count);
+  }
+
   void drawCamera(const Camera& cam, const Scene& scene, const RenderConfig& cfg, double fog,
-                  const Vec2& dyn_origin, size_t n_dynamic, size_t n_shadow) {
+                  const Vec2& dyn_origin, size_t n_shadow) {
     const Eigen::Matrix4d flip = Eigen::Vector4d(1, -1, -1, 1).asDiagonal();
     const Eigen::Matrix4d proj = glProjection(cam, cfg.near, cfg.far);
     const Eigen::Matrix4d w2c = worldToCamera(cam, scene.ego.pose);
@@ -258,23 +274,9 @@ struct SceneRenderer::Gpu {
       t(0, 3) = o.x(), t(1, 3) = o.y();
       return Eigen::Matrix4d(flip * w2c * t);
     };
-    if (has_map) {
-      const Eigen::Matrix4d mv = local(origin), mvp = proj * mv;
-      setMatrices(mvp, mv);
-      bindVertices(vbo_static);
-      const auto planes = frustum(mvp.cast<float>());
-      int first = 0, count = 0;
-      for (const auto& t : tiles) {
-        if (!boxVisible(planes, t.lo, t.hi)) continue;
-        if (first + count != t.first) draw(first, count), first = t.first, count = 0;
-        count += t.count;
-      }
-      draw(first, count);
-    }
+    if (has_map) drawVisible(vbo_static, tiles, proj, local(origin));
     const Eigen::Matrix4d mv = local(dyn_origin);
-    setMatrices(proj * mv, mv);
-    bindVertices(vbo_dynamic);
-    draw(0, GLsizei(n_dynamic));
+    drawVisible(vbo_dynamic, dynamic.objects, proj, mv);
     if (n_shadow) {
       g.glEnable(GL_BLEND);
       g.glBlendFunc(GL_ZERO, GL_SRC_COLOR);
@@ -389,8 +391,7 @@ void SceneRenderer::render(const Scene& scene, const CameraRig& rig,
       const Camera& cam = rig.cameras[size_t(k)];
       const int col = (k - start) % cols, row = (k - start) / cols;
       g.glViewport(col * cw, (rows - 1 - row) * ch, cam.width, cam.height);
-      G.drawCamera(cam, scene, config_, fog, dyn_origin, G.dynamic.opaque.size(),
-                   G.dynamic.shadows.size());
+      G.drawCamera(cam, scene, config_, fog, dyn_origin, G.dynamic.shadows.size());
     }
     g.glPixelStorei(GL_PACK_ALIGNMENT, 1);
     g.glReadPixels(0, 0, G.fbo_w, G.fbo_h, GL_RGBA, GL_UNSIGNED_BYTE, G.pixels.data());

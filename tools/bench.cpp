@@ -11,6 +11,8 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/baselines.h"
+#include "render/memory.h"
+#include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
 #include "tools/commands.h"
 
@@ -91,6 +93,66 @@ void registerSim(const std::string& program) {
   }
 }
 
+// Scenes of the default scenarios (every 0.5 s of a sumo-expert rollout) with their maps.
+struct SceneSet {
+  std::vector<std::unique_ptr<ExtractedMap>> maps;
+  std::vector<std::pair<size_t, Scene>> scenes;  // map index, scene
+};
+
+std::shared_ptr<SceneSet> collectScenes(size_t max_scenarios) {
+  auto set = std::make_shared<SceneSet>();
+  const std::string suite = sourceDir() + "/scenarios/suites/default.yaml";
+  const auto jobs = planJobs(suite, 0, nullptr);
+  for (size_t i = 0; i < jobs.size() && i < max_scenarios; ++i) {
+    ScenarioSpec spec = loadScenario(jobs[i].scenario_file);
+    const RoadNetwork net = RoadNetwork::load(spec.map_path);
+    resolveAndCheck(spec, net);
+    set->maps.push_back(std::make_unique<ExtractedMap>(extractMap(net)));
+    const LoopConfig loop;
+    SumoExpertPlanner expert;
+    const size_t m = set->maps.size() - 1;
+    runClosedLoop({spec, net, *set->maps[m], 0, loop, true}, expert, [&](const TickView& v) {
+      if (std::lround(v.scene.time * 10) % 5 != 0) return;
+      set->scenes.push_back({m, v.scene});
+      set->scenes.back().second.route = nullptr;  // owned by the finished simulation
+    });
+  }
+  return set;
+}
+
+void registerRender() {
+  auto set = collectScenes(12);
+  for (auto [w, h] : std::vector<std::pair<int, int>>{{176, 99}, {640, 360}}) {
+    benchmark::RegisterBenchmark(
+        ("render/six_views_" + std::to_string(w) + "x" + std::to_string(h)).c_str(),
+        [set, w, h](benchmark::State& st) {
+          RenderConfig rc;
+          rc.width = w;
+          rc.height = h;
+          SceneRenderer renderer(rc);
+          const CameraRig rig = rc.rig();
+          std::vector<CameraImage> images;
+          size_t frames = 0, current_map = size_t(-1);
+          double seconds = 0;
+          for (auto _ : st) {
+            for (const auto& [m, scene] : set->scenes) {
+              if (m != current_map) {  // once per scenario, as in the loop
+                renderer.setStaticMap(set->maps[m]->elements, set->maps[m]->drivable);
+                current_map = m;
+              }
+              const auto t0 = std::chrono::steady_clock::now();
+              renderer.render(scene, rig, &images);
+              seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+              ++frames;
+            }
+          }
+          st.counters["render_fps"] = frames / std::max(seconds, 1e-9);
+          st.counters["frame_ms"] = 1000.0 * seconds / std::max<size_t>(frames, 1);
+          st.counters["rss_mb"] = double(renderMemory()) / (1024.0 * 1024.0);
+        })->Iterations(1)->Unit(benchmark::kMillisecond);
+  }
+}
+
 }  // namespace
 
 int cmdBench(const std::string& area, bool json, const std::string& program,
@@ -102,6 +164,7 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
   int argc = int(argv.size());
   benchmark::Initialize(&argc, argv.data());
   if (area == "sim") registerSim(program);
+  if (area == "render") registerRender();
   CollectingReporter reporter(json);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
@@ -118,6 +181,14 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
           return v;
       return -1.0;
     };
+    if (area == "render") {
+      out["render_fps"] = get("render/six_views_176x99/render_fps");
+      out["render_frame_ms"] = get("render/six_views_176x99/frame_ms");
+      out["render_fps_640x360"] = get("render/six_views_640x360/render_fps");
+      out["render_rss_mb"] = get("render/six_views_640x360/rss_mb");
+      std::printf("%s\n", out.dump(2).c_str());
+      return 0;
+    }
     out["sim_realtime_factor"] = get("sim/idm_default_suite/sim_realtime_factor");
     out["sim_seconds"] = get("sim/idm_default_suite/sim_seconds");
     const double w1 = get("sim/suite_workers_1/wall_s");

@@ -103,7 +103,7 @@ int main(int argc, char** argv) {
   bool bench_json = false;
   std::vector<std::string> bench_args;
   auto* bench_cmd = app.add_subcommand("bench", "benchmarks (Google Benchmark)");
-  bench_cmd->add_option("area", area, "sim")->required()->check(CLI::IsMember({"sim"}));
+  bench_cmd->add_option("area", area, "sim")->required()->check(CLI::IsMember({"sim", "render"}));
   bench_cmd->add_flag("--json", bench_json, "print one JSON object of named figures");
   bench_cmd->add_option("--benchmark-args", bench_args, "passed to Google Benchmark");
 

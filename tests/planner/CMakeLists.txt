@@ -4,3 +4,4 @@ invd_test(test_invdriver_intra_attention invdriver_intra_attention_test.cpp invd
 invd_test(test_invdriver_config invdriver_config_test.cpp invd_invdriver)
 invd_test(test_invdriver_model invdriver_model_test.cpp invd_invdriver)
 invd_test(test_invdriver_hungarian invdriver_hungarian_test.cpp invd_invdriver)
+invd_test(test_invdriver_losses invdriver_losses_test.cpp invd_invdriver)

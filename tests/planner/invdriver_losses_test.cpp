@@ -1,0 +1,235 @@
+// InVDriver losses: matching losses vanish on permuted ground truth, each planning constraint is
+// zero when respected and positive when violated, and the full loss runs end to end.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <cmath>
+
+#include "planner/invdriver/layers.h"
+#include "planner/invdriver/losses.h"
+
+namespace invd {
+namespace {
+
+constexpr int64_t kP = 20;
+
+InvDriverConfig smallConfig() {
+  InvDriverConfig c;
+  c.embed_dim = 32;
+  c.ffn_dim = 64;
+  c.image_width = 64;
+  c.image_height = 36;
+  c.backbone_channels = {8, 16, 16, 32};
+  c.bev_size_x = 20;
+  c.bev_size_y = 10;
+  c.map_instances = 10;
+  c.agent_queries = 8;
+  c.map_layers = 1;
+  c.det_layers = 1;
+  return c;
+}
+
+// A straight line from a to b with kP points.
+torch::Tensor line(double ax, double ay, double bx, double by) {
+  auto s = torch::linspace(0, 1, kP).unsqueeze(1);
+  return torch::cat({ax + (bx - ax) * s, ay + (by - ay) * s}, 1);
+}
+
+// kP points around a 4 x 2 m rectangle centred at (cx, cy), counter-clockwise.
+torch::Tensor rectangle(double cx, double cy) {
+  std::vector<float> xy;
+  const double corners[5][2] = {{2, 1}, {-2, 1}, {-2, -1}, {2, -1}, {2, 1}};
+  for (int side = 0; side < 4; ++side)
+    for (int k = 0; k < 5; ++k) {
+      const double f = k / 5.0;
+      xy.push_back(float(cx + corners[side][0] + f * (corners[side + 1][0] - corners[side][0])));
+      xy.push_back(float(cy + corners[side][1] + f * (corners[side + 1][1] - corners[side][1])));
+    }
+  return torch::tensor(xy).view({kP, 2});
+}
+
+TEST(InvDriverLosses, EquivalentOrderings) {
+  auto pts = torch::arange(8, torch::kFloat).view({1, 4, 2});
+  auto poly = equivalentOrderings(pts, torch::tensor({true}));
+  ASSERT_EQ(poly.sizes(), torch::IntArrayRef({1, 8, 4, 2}));
+  // All 8 orderings of a 4-gon are distinct cyclic shifts / reversals.
+  for (int a = 0; a < 8; ++a)
+    for (int b = a + 1; b < 8; ++b) EXPECT_FALSE(torch::equal(poly[0][a], poly[0][b])) << a << b;
+  auto rev = pts[0].flip(0);
+  bool found_rev = false;
+  for (int a = 0; a < 8; ++a) found_rev |= torch::equal(poly[0][a], rev);
+  EXPECT_TRUE(found_rev);
+  auto polyline = equivalentOrderings(pts, torch::tensor({false}));
+  EXPECT_TRUE(torch::equal(polyline[0][0], pts[0]));
+  EXPECT_TRUE(torch::equal(polyline[0][1], rev));
+}
+
+TEST(InvDriverLosses, MapMatchingLossIsZeroOnPermutedGroundTruth) {
+  const InvDriverConfig c = smallConfig();
+  const BevRange range = BevRange::of(c);
+  SampleTargets t;
+  t.map_labels = torch::tensor({0, 1, 2}, torch::kLong);
+  auto divider = line(-20, 3, 25, 4), crossing = rectangle(8, -4), boundary = line(-28, -7, 28, -6);
+  t.map_points = torch::stack({divider, crossing, boundary});
+  t.map_closed = torch::tensor({false, true, false});
+  // Predictions: 10 queries; the divider reversed at query 7, the crossing started at its 6th
+  // point and walked backwards at query 2, the boundary as is at query 4.
+  torch::manual_seed(0);
+  auto pts = torch::rand({1, 10, kP, 2});
+  auto logits = torch::full({1, 10, 3}, -20.0);
+  pts[0][7] = range.normalize(divider.flip(0));
+  auto shifted = torch::roll(crossing, -5, 0).flip(0);
+  pts[0][2] = range.normalize(shifted);
+  pts[0][4] = range.normalize(boundary);
+  logits[0][7][0] = 20;
+  logits[0][2][1] = 20;
+  logits[0][4][2] = 20;
+  auto terms = mapLosses(pts, logits, {t}, c);
+  EXPECT_LT(terms["map_cls"].item<double>(), 1e-6);
+  EXPECT_LT(terms["map_pts"].item<double>(), 1e-6);
+  EXPECT_LT(terms["map_dir"].item<double>(), 1e-6);
+  // Moving the crossing's prediction makes the point loss positive.
+  pts[0][2] = pts[0][2] + 0.01;
+  EXPECT_GT(mapLosses(pts, logits, {t}, c)["map_pts"].item<double>(), 0.1);
+}
+
+TEST(InvDriverLosses, AgentMatchingAndMotionLossesAreZeroOnPermutedGroundTruth) {
+  const InvDriverConfig c = smallConfig();
+  SampleTargets t;
+  t.agent_labels = torch::tensor({0, 5}, torch::kLong);
+  t.agent_boxes = torch::tensor({{10.0, 2.0, 4.5, 1.9, 0.1}, {-5.0, -3.0, 0.6, 0.6, 1.5}});
+  t.agent_velocity = torch::tensor({{5.0, 0.2}, {0.0, 1.0}});
+  t.agent_future = torch::cumsum(torch::randn({2, 6, 2}), 1);
+  t.agent_future_valid = torch::ones({2, 6}, torch::kBool);
+  t.agent_future_valid[1][5] = false;
+  const int64_t a = 8, modes = c.motion_modes;
+  auto logits = torch::full({1, a, 6}, -20.0);
+  auto boxes = torch::randn({1, a, 8}) * 10;
+  auto motion = torch::randn({1, a, modes, 6, 2}) * 5;
+  auto mlogits = torch::full({1, a, modes}, -20.0);
+  auto code = encodeBoxes(t.agent_boxes, t.agent_velocity);
+  boxes[0][6] = code[0];
+  boxes[0][1] = code[1];
+  logits[0][6][0] = 20;
+  logits[0][1][5] = 20;
+  motion[0][6][3] = t.agent_future[0];
+  mlogits[0][6][3] = 20;
+  motion[0][1][0] = t.agent_future[1];
+  motion[0][1][0][5] += 100;  // an invalid step does not count
+  mlogits[0][1][0] = 20;
+  auto terms = agentLosses(logits, boxes, motion, mlogits, {t}, c);
+  for (const char* k : {"det_cls", "det_box", "motion_reg", "motion_cls"})
+    EXPECT_LT(terms[k].item<double>(), 1e-5) << k;
+}
+
+torch::Tensor straightPlan(double step = 2.5) {
+  return (torch::arange(1, 7, torch::kFloat) * step).unsqueeze(1) *
+         torch::tensor({1.0f, 0.0f}).unsqueeze(0);
+}
+
+TEST(InvDriverLosses, CollisionConstraint) {
+  const LossConfig l;
+  auto ego = straightPlan().unsqueeze(0);  // (1, 6, 2) along +x
+  auto at = [](double x, double y) { return torch::tensor({float(x), float(y)}).expand({1, 1, 6, 2}); };
+  auto yes = torch::ones({1, 1}, torch::kBool), no = torch::zeros({1, 1}, torch::kBool);
+  EXPECT_EQ(planCollisionCost(ego, at(5, 6), yes, l).sum().item<double>(), 0.0);  // beside
+  EXPECT_EQ(planCollisionCost(ego, at(40, 0), yes, l).sum().item<double>(), 0.0);  // far ahead
+  auto hit = planCollisionCost(ego, at(5, 0.5), yes, l);
+  EXPECT_GT(hit.sum().item<double>(), 0.0);
+  EXPECT_NEAR(hit[0][1][0].item<double>(), 1.0, 1e-5);  // lateral 1.5 - 0.5 at x = 5
+  EXPECT_NEAR(hit[0][1][1].item<double>(), 3.0, 1e-5);  // longitudinal 3.0 - 0
+  EXPECT_EQ(planCollisionCost(ego, at(5, 0.5), no, l).sum().item<double>(), 0.0);  // low score
+  // Gradients push the ego, not the agent.
+  auto e = ego.clone().requires_grad_(true);
+  planCollisionCost(e, at(5, 0.5), yes, l).sum().backward();
+  EXPECT_GT(e.grad().abs().sum().item<double>(), 0.0);
+}
+
+TEST(InvDriverLosses, BoundaryConstraint) {
+  const LossConfig l;
+  auto ego = straightPlan().unsqueeze(0);
+  auto yes = torch::ones({1, 1}, torch::kBool), no = torch::zeros({1, 1}, torch::kBool);
+  auto side = [](double y) { return line(-30, y, 30, y).view({1, 1, kP, 2}); };
+  EXPECT_EQ(planBoundaryCost(ego, side(3), yes, l).sum().item<double>(), 0.0);
+  EXPECT_GT(planBoundaryCost(ego, side(0.5), yes, l).sum().item<double>(), 0.0);
+  EXPECT_EQ(planBoundaryCost(ego, side(0.5), no, l).sum().item<double>(), 0.0);
+  // A plan that crosses a boundary across its path at x = 5.5 during step 2 and then lingers
+  // near it: the cost counts before the crossing only.
+  auto across = line(5.5, -10, 5.5, 10).view({1, 1, kP, 2});
+  auto ego2 = torch::tensor({{2.5f, 0.f}, {5.f, 0.f}, {6.f, 0.f}, {6.2f, 0.f}, {6.4f, 0.f}, {6.6f, 0.f}})
+                  .unsqueeze(0);
+  auto cost = planBoundaryCost(ego2, across, yes, l);
+  EXPECT_GT(cost[0][1].item<double>(), 0.0);
+  for (int t = 2; t < 6; ++t) EXPECT_EQ(cost[0][t].item<double>(), 0.0) << t;
+}
+
+TEST(InvDriverLosses, DirectionConstraint) {
+  const LossConfig l;
+  auto yes = torch::ones({1, 1}, torch::kBool);
+  auto div = [](double y, bool reversed) {
+    auto p = line(-30, y, 30, y);
+    return (reversed ? p.flip(0) : p).view({1, 1, kP, 2});
+  };
+  auto ego = straightPlan().unsqueeze(0);
+  EXPECT_LT(planDirectionCost(ego, div(1, false), yes, l).sum().item<double>(), 1e-6);
+  EXPECT_LT(planDirectionCost(ego, div(1, true), yes, l).sum().item<double>(), 1e-6);  // folded
+  const double a = 30 * 3.14159265 / 180;
+  auto slanted = (straightPlan() * torch::tensor({float(std::cos(a)), float(std::sin(a))})).unsqueeze(0);
+  auto cost = planDirectionCost(slanted, div(1, false), yes, l);
+  EXPECT_NEAR(cost[0][0].item<double>(), a, 1e-4);  // first point 1.25 m from the divider
+  EXPECT_EQ(planDirectionCost(slanted, div(12, false), yes, l).sum().item<double>(), 0.0);  // far
+  EXPECT_EQ(planDirectionCost(slanted, div(1, false), torch::zeros({1, 1}, torch::kBool), l)
+                .sum().item<double>(),
+            0.0);
+  // A (nearly) static ego: no loss, and no NaN gradient from zero-length steps.
+  auto still = torch::zeros({1, 6, 2}).requires_grad_(true);
+  auto s = planDirectionCost(still, div(1, false), yes, l).sum();
+  EXPECT_EQ(s.item<double>(), 0.0);
+  s.backward();
+  EXPECT_FALSE(torch::isnan(still.grad()).any().item<bool>());
+}
+
+TEST(InvDriverLosses, EndToEndOnModelOutputs) {
+  torch::set_num_threads(2);
+  const InvDriverConfig c = smallConfig();
+  torch::manual_seed(5);
+  InvDriverModel model(c);
+  auto out = model(randomInput(c, 2));
+  std::vector<SampleTargets> targets(2);
+  for (auto& t : targets) {
+    t.map_labels = torch::tensor({0, 2, 1}, torch::kLong);
+    t.map_points = torch::stack({line(-10, 2, 20, 2), line(-20, -5, 25, -5), rectangle(10, 0)});
+    t.map_closed = torch::tensor({false, false, true});
+    t.agent_labels = torch::tensor({0}, torch::kLong);
+    t.agent_boxes = torch::tensor({{8.0, 0.5, 4.5, 1.9, 0.0}});
+    t.agent_velocity = torch::tensor({{3.0, 0.0}});
+    t.agent_future = torch::cumsum(torch::full({1, 6, 2}, 1.0), 1);
+    t.agent_future_valid = torch::ones({1, 6}, torch::kBool);
+    t.ego_future = straightPlan();
+    t.ego_future_valid = torch::ones({6}, torch::kBool);
+  }
+  targets[1].agent_labels = torch::zeros({0}, torch::kLong);  // a sample without agents
+  targets[1].agent_boxes = torch::zeros({0, 5});
+  targets[1].agent_velocity = torch::zeros({0, 2});
+  targets[1].agent_future = torch::zeros({0, 6, 2});
+  targets[1].agent_future_valid = torch::zeros({0, 6}, torch::kBool);
+  auto terms = computeLosses(out, targets, c, true);
+  for (const char* k : {"map_cls", "map_pts", "map_dir", "det_cls", "det_box", "motion_reg",
+                        "motion_cls", "plan_l1", "plan_collision", "plan_boundary",
+                        "plan_direction", "total"}) {
+    ASSERT_TRUE(terms.count(k)) << k;
+    EXPECT_TRUE(std::isfinite(terms[k].item<double>())) << k;
+  }
+  EXPECT_GT(terms["plan_l1"].item<double>(), 0.0);
+  terms["total"].backward();
+  int64_t with_grad = 0;
+  for (const auto& p : model->parameters())
+    if (p.grad().defined() && p.grad().abs().sum().item<double>() > 0) ++with_grad;
+  EXPECT_GT(with_grad, int64_t(model->parameters().size() / 2));
+  auto perception = computeLosses(model(randomInput(c, 2)), targets, c, false);
+  EXPECT_EQ(perception.count("plan_collision"), 0u);
+  EXPECT_EQ(perception.count("plan_l1"), 1u);
+}
+
+}  // namespace
+}  // namespace invd

@@ -20,7 +20,7 @@ double bruteForce(const std::vector<double>& cost, int rows, int cols) {
     return tall ? cost[size_t(small) * size_t(cols) + size_t(large)]
                 : cost[size_t(large) * size_t(cols) + size_t(small)];
   };
-  std::vector<int> perm(size_t(m));
+  std::vector<int> perm(static_cast<size_t>(m));
   std::iota(perm.begin(), perm.end(), 0);
   double best = std::numeric_limits<double>::infinity();
   do {  // the first n entries of each permutation of m (repeats are harmless)

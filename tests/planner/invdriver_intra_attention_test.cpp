@@ -41,7 +41,7 @@ Run run(IntraAttention& m, const torch::Tensor& x0, const torch::Tensor& pos0,
 }
 
 TEST(IntraAttention, GroupedEqualsDenseMaskedForwardAndBackward) {
-  torch::set_num_threads(2);
+  torch::set_num_threads(1);
   auto grouped = make(AttentionMode::grouped);
   auto dense = make(AttentionMode::dense_masked);
   // Same parameters (same seed), and check it.

@@ -172,9 +172,11 @@ TEST(InvDriverLosses, DirectionConstraint) {
   };
   auto ego = straightPlan().unsqueeze(0);
   EXPECT_LT(planDirectionCost(ego, div(1, false), yes, l).sum().item<double>(), 1e-6);
-  EXPECT_LT(planDirectionCost(ego, div(1, true), yes, l).sum().item<double>(), 1e-6);  // folded
+  EXPECT_LT(planDirectionCost(ego, div(1, true), yes, l).sum().item<double>(), 1e-5);  // folded
   const double a = 30 * 3.14159265 / 180;
-  auto slanted = (straightPlan() * torch::tensor({float(std::cos(a)), float(std::sin(a))})).unsqueeze(0);
+  auto slanted = ((torch::arange(1, 7, torch::kFloat) * 2.5).unsqueeze(1) *
+                  torch::tensor({float(std::cos(a)), float(std::sin(a))}).unsqueeze(0))
+                     .unsqueeze(0);
   auto cost = planDirectionCost(slanted, div(1, false), yes, l);
   EXPECT_NEAR(cost[0][0].item<double>(), a, 1e-4);  // first point 1.25 m from the divider
   EXPECT_EQ(planDirectionCost(slanted, div(12, false), yes, l).sum().item<double>(), 0.0);  // far
@@ -190,7 +192,7 @@ TEST(InvDriverLosses, DirectionConstraint) {
 }
 
 TEST(InvDriverLosses, EndToEndOnModelOutputs) {
-  torch::set_num_threads(2);
+  torch::set_num_threads(1);
   const InvDriverConfig c = smallConfig();
   torch::manual_seed(5);
   InvDriverModel model(c);

@@ -14,7 +14,7 @@ namespace {
 std::vector<int64_t> shape(const torch::Tensor& t) { return t.sizes().vec(); }
 
 TEST(InvDriverModel, CpuProfileOutputShapes) {
-  torch::set_num_threads(2);
+  torch::set_num_threads(1);
   torch::manual_seed(0);
   const InvDriverConfig c = cpuProfile();
   InvDriverModel model(c);

@@ -1,0 +1,196 @@
+#include "planner/invdriver/batch.h"
+
+#include <Eigen/Dense>
+#include <algorithm>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+
+#include "sim/world/polyline.h"
+
+namespace invd {
+namespace {
+
+torch::Tensor points2(const std::vector<Vec2>& pts) {
+  auto t = torch::empty({int64_t(pts.size()), 2});
+  auto a = t.accessor<float, 2>();
+  for (size_t i = 0; i < pts.size(); ++i) {
+    a[int64_t(i)][0] = float(pts[i].x());
+    a[int64_t(i)][1] = float(pts[i].y());
+  }
+  return t;
+}
+
+double minDistance(const std::vector<Vec2>& pts) {
+  double d = 1e18;
+  for (const auto& p : pts) d = std::min(d, p.norm());
+  return d;
+}
+
+// Indices of the first `keep` items by ascending key, ties in original order.
+std::vector<size_t> nearest(const std::vector<double>& key, size_t keep) {
+  std::vector<size_t> idx(key.size());
+  std::iota(idx.begin(), idx.end(), size_t(0));
+  std::stable_sort(idx.begin(), idx.end(), [&](size_t a, size_t b) { return key[a] < key[b]; });
+  if (idx.size() > keep) idx.resize(keep);
+  return idx;
+}
+
+}  // namespace
+
+SampleTargets makeTargets(const DatasetSample& s, const InvDriverConfig& cfg) {
+  SampleTargets t;
+  const int64_t mp = cfg.map_points, np = cfg.motion_points, kp = cfg.plan_points;
+
+  // Map elements.
+  std::vector<double> map_key;
+  for (const auto& m : s.map) map_key.push_back(m.points.empty() ? 1e18 : minDistance(m.points));
+  std::vector<size_t> map_idx;
+  for (size_t i : nearest(map_key, size_t(cfg.map_instances)))
+    if (s.map[i].points.size() >= 2) map_idx.push_back(i);
+  const int64_t nm = int64_t(map_idx.size());
+  t.map_labels = torch::empty({nm}, torch::kLong);
+  t.map_points = torch::empty({nm, mp, 2});
+  t.map_closed = torch::empty({nm}, torch::kBool);
+  for (int64_t k = 0; k < nm; ++k) {
+    const SampleMapElement& m = s.map[map_idx[size_t(k)]];
+    Polyline pts = m.points;
+    if (int64_t(pts.size()) != mp)
+      pts = m.closed ? resampleClosed(pts, size_t(mp)) : resample(pts, size_t(mp));
+    t.map_labels[k] = int64_t(m.cls);
+    t.map_points[k] = points2(pts);
+    t.map_closed[k] = m.closed;
+  }
+
+  // Agents, nearest first.
+  std::vector<double> agent_key;
+  for (const auto& a : s.agents) agent_key.push_back(a.box.centre().norm());
+  const auto agent_idx = nearest(agent_key, size_t(cfg.agent_queries));
+  const int64_t na = int64_t(agent_idx.size());
+  t.agent_labels = torch::empty({na}, torch::kLong);
+  t.agent_boxes = torch::empty({na, 5});
+  t.agent_velocity = torch::empty({na, 2});
+  t.agent_future = torch::zeros({na, np, 2});
+  t.agent_future_valid = torch::zeros({na, np}, torch::kBool);
+  {
+    auto box = t.agent_boxes.accessor<float, 2>();
+    auto vel = t.agent_velocity.accessor<float, 2>();
+    auto fut = t.agent_future.accessor<float, 3>();
+    auto fv = t.agent_future_valid.accessor<bool, 2>();
+    for (int64_t k = 0; k < na; ++k) {
+      const SampleAgent& a = s.agents[agent_idx[size_t(k)]];
+      t.agent_labels[k] = int64_t(a.cls);
+      box[k][0] = float(a.box.x);
+      box[k][1] = float(a.box.y);
+      box[k][2] = float(a.box.length);
+      box[k][3] = float(a.box.width);
+      box[k][4] = float(a.box.yaw);
+      vel[k][0] = float(a.velocity.x());
+      vel[k][1] = float(a.velocity.y());
+      const int64_t n = std::min<int64_t>(np, int64_t(a.future.size()));
+      for (int64_t j = 0; j < n; ++j) {
+        const bool ok = size_t(j) < a.future_valid.size() && a.future_valid[size_t(j)] != 0;
+        fv[k][j] = ok;
+        if (!ok) continue;
+        fut[k][j][0] = float(a.future[size_t(j)].x() - a.box.x);
+        fut[k][j][1] = float(a.future[size_t(j)].y() - a.box.y);
+      }
+    }
+  }
+
+  // Ego future.
+  t.ego_future = torch::zeros({kp, 2});
+  t.ego_future_valid = torch::zeros({kp}, torch::kBool);
+  const int64_t ne = std::min<int64_t>(kp, int64_t(s.ego_future.size()));
+  for (int64_t j = 0; j < ne; ++j) {
+    const bool ok =
+        size_t(j) < s.ego_future_valid.size() && s.ego_future_valid[size_t(j)] != 0;
+    t.ego_future_valid[j] = ok;
+    if (!ok) continue;
+    t.ego_future[j][0] = float(s.ego_future[size_t(j)].x());
+    t.ego_future[j][1] = float(s.ego_future[size_t(j)].y());
+  }
+  t.command = int64_t(s.command);
+  return t;
+}
+
+CameraTensors cameraTensors(const Shard& shard, const DatasetSample& sample,
+                            const InvDriverConfig& cfg) {
+  const int64_t c = cfg.num_cameras, h = cfg.image_height, w = cfg.image_width;
+  if (int64_t(shard.rig.size()) != c || int64_t(sample.jpeg.size()) != c)
+    throw ShardError("shard of " + shard.scenario + " has " + std::to_string(shard.rig.size()) +
+                     " cameras and " + std::to_string(sample.jpeg.size()) +
+                     " images per sample; the model expects " + std::to_string(c));
+  const auto images = decodeImages(shard, sample);
+  CameraTensors out;
+  out.images = torch::empty({c, 3, h, w});
+  out.intrinsics = torch::zeros({c, 3, 3});
+  out.extrinsics = torch::zeros({c, 4, 4});
+  auto k_acc = out.intrinsics.accessor<float, 3>();
+  auto e_acc = out.extrinsics.accessor<float, 3>();
+  for (int64_t i = 0; i < c; ++i) {
+    const CameraImage& im = images[size_t(i)];
+    const ShardCamera& cam = shard.rig[size_t(i)];
+    cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<uint8_t*>(im.rgb.data()));
+    cv::Mat sized = rgb;
+    if (im.width != w || im.height != h)
+      cv::resize(rgb, sized, cv::Size(int(w), int(h)), 0, 0,
+                 (w < im.width && h < im.height) ? cv::INTER_AREA : cv::INTER_LINEAR);
+    cv::Mat f;
+    sized.convertTo(f, CV_32FC3, 1.0 / 255.0);
+    // (H, W, 3) -> (3, H, W), normalised.
+    auto hwc = torch::from_blob(f.data, {h, w, 3}, torch::kFloat);
+    auto mean = torch::tensor({kImageMean[0], kImageMean[1], kImageMean[2]});
+    auto stdv = torch::tensor({kImageStd[0], kImageStd[1], kImageStd[2]});
+    out.images[i] = ((hwc - mean) / stdv).permute({2, 0, 1});
+
+    // Intrinsics are in pixels of the rig's image size; scale them to the model's (the pixel
+    // grid's origin is the top-left corner, so cx, cy scale like fx, fy).
+    const double cw = cam.width > 0 ? cam.width : im.width;
+    const double ch = cam.height > 0 ? cam.height : im.height;
+    const double sx = double(w) / cw, sy = double(h) / ch;
+    for (int q = 0; q < 3; ++q) {
+      k_acc[i][0][q] = float(cam.K[size_t(q)] * sx);
+      k_acc[i][1][q] = float(cam.K[size_t(3 + q)] * sy);
+      k_acc[i][2][q] = float(cam.K[size_t(6 + q)]);
+    }
+    Eigen::Matrix4d c2e;
+    for (int r = 0; r < 4; ++r)
+      for (int q = 0; q < 4; ++q) c2e(r, q) = cam.camera_to_ego[size_t(4 * r + q)];
+    const Eigen::Matrix4d e2c = c2e.inverse();
+    for (int r = 0; r < 4; ++r)
+      for (int q = 0; q < 4; ++q) e_acc[i][r][q] = float(e2c(r, q));
+  }
+  return out;
+}
+
+Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,
+                bool with_images) {
+  Batch b;
+  const int64_t n = int64_t(samples.size());
+  std::vector<torch::Tensor> images, intr, extr;
+  b.input.ego_status = torch::empty({n, 3});
+  b.input.command = torch::empty({n}, torch::kLong);
+  for (int64_t i = 0; i < n; ++i) {
+    const Shard& shard = *samples[size_t(i)].first;
+    const DatasetSample& s = *samples[size_t(i)].second;
+    if (with_images) {
+      auto cams = cameraTensors(shard, s, cfg);
+      images.push_back(cams.images);
+      intr.push_back(cams.intrinsics);
+      extr.push_back(cams.extrinsics);
+    }
+    b.input.ego_status[i][0] = s.speed;
+    b.input.ego_status[i][1] = s.accel;
+    b.input.ego_status[i][2] = s.yaw_rate;
+    b.input.command[i] = int64_t(s.command);
+    b.targets.push_back(makeTargets(s, cfg));
+  }
+  if (with_images && n > 0) {
+    b.input.images = torch::stack(images);
+    b.input.intrinsics = torch::stack(intr);
+    b.input.extrinsics = torch::stack(extr);
+  }
+  return b;
+}
+
+}  // namespace invd

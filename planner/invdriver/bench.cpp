@@ -1,0 +1,113 @@
+#include "planner/invdriver/bench.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <random>
+#include <vector>
+
+#include "planner/invdriver/inference.h"
+#include "planner/invdriver/intra_attention.h"
+
+namespace invd {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+template <typename F>
+double meanMs(F&& f, int iterations) {
+  f();  // warm-up
+  const auto t0 = Clock::now();
+  for (int i = 0; i < iterations; ++i) f();
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / iterations;
+}
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const size_t i = std::min(v.size() - 1, size_t(q * double(v.size() - 1) + 0.5));
+  return v[i];
+}
+
+}  // namespace
+
+AttentionBenchResult benchIntraAttention(int groups, int points, int dim, int heads, int threads,
+                                         int iterations) {
+  torch::set_num_threads(std::max(1, threads));
+  torch::manual_seed(0);
+  IntraAttentionOptions o;
+  o.dim = dim;
+  o.heads = heads;
+  IntraAttention layer(o);
+  layer->eval();
+  torch::InferenceMode guard;
+  auto x = torch::randn({1, int64_t(groups) * points, dim});
+  auto pos = torch::randn({1, int64_t(groups) * points, dim});
+  AttentionBenchResult r;
+  r.groups = groups;
+  r.points = points;
+  r.dim = dim;
+  r.heads = heads;
+  r.threads = threads;
+  r.iterations = iterations;
+  layer->setMode(AttentionMode::grouped);
+  auto a = layer(x, points, pos);
+  r.grouped_ms = meanMs([&] { layer(x, points, pos); }, iterations);
+  layer->setMode(AttentionMode::dense_masked);
+  auto b = layer(x, points, pos);
+  r.dense_masked_ms = meanMs([&] { layer(x, points, pos); }, iterations);
+  layer->setMode(AttentionMode::full);
+  r.full_ms = meanMs([&] { layer(x, points, pos); }, iterations);
+  r.speedup = r.dense_masked_ms / std::max(r.grouped_ms, 1e-9);
+  r.max_abs_diff = (a - b).abs().max().item<double>();
+  return r;
+}
+
+InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, int iterations,
+                                    int warmup) {
+  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
+  InvDriverPlannerOptions opts;
+  opts.threads = threads;
+  InvDriverPlanner planner(config, rig, opts);
+  Observation obs;
+  obs.speed = 8;
+  std::mt19937 rng(1);
+  std::uniform_int_distribution<int> byte(0, 255);
+  for (const Camera& cam : rig.cameras) {
+    CameraImage img;
+    img.camera = cam.name;
+    img.width = cam.width;
+    img.height = cam.height;
+    img.rgb.resize(size_t(cam.width) * size_t(cam.height) * 3);
+    for (auto& v : img.rgb) v = uint8_t(byte(rng));
+    obs.images.push_back(std::move(img));
+  }
+  const Scene scene;
+  for (int i = 0; i < warmup; ++i) planner.plan(obs, scene);
+  std::vector<double> total, model, pre;
+  for (int i = 0; i < iterations; ++i) {
+    const auto t0 = Clock::now();
+    planner.plan(obs, scene);
+    total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    model.push_back(planner.lastTiming().model_ms);
+    pre.push_back(planner.lastTiming().preprocess_ms);
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double s = 0;
+    for (double x : v) s += x;
+    return v.empty() ? 0.0 : s / double(v.size());
+  };
+  InferenceBenchResult r;
+  r.threads = threads;
+  r.iterations = iterations;
+  r.parameters = planner.parameterCount();
+  r.planner_ms_mean = mean(total);
+  r.planner_ms_p50 = percentile(total, 0.5);
+  r.planner_ms_p95 = percentile(total, 0.95);
+  r.planner_ms_min = *std::min_element(total.begin(), total.end());
+  r.model_ms_mean = mean(model);
+  r.preprocess_ms_mean = mean(pre);
+  return r;
+}
+
+}  // namespace invd

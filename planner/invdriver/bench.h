@@ -1,0 +1,34 @@
+// Micro-benchmarks of InVDriver for `invdrive bench planner`: grouped vs dense_masked (and full)
+// intra-instance attention at the map decoder's size, and per-frame inference. Torch-free header.
+#pragma once
+
+#include <cstdint>
+
+#include "planner/invdriver/config.h"
+
+namespace invd {
+
+struct AttentionBenchResult {
+  int groups = 0, points = 0, dim = 0, heads = 0, threads = 0, iterations = 0;
+  double grouped_ms = 0, dense_masked_ms = 0, full_ms = 0;  // mean per forward
+  double speedup = 0;        // dense_masked_ms / grouped_ms ("attention_speedup")
+  double max_abs_diff = 0;   // grouped vs dense_masked outputs
+};
+
+// One IntraAttention layer on (1, groups * points, dim) under inference mode.
+AttentionBenchResult benchIntraAttention(int groups = 100, int points = 20, int dim = 64,
+                                         int heads = 4, int threads = 2, int iterations = 20);
+
+struct InferenceBenchResult {
+  int threads = 0, iterations = 0;
+  int64_t parameters = 0;
+  double planner_ms_mean = 0, planner_ms_p50 = 0, planner_ms_p95 = 0, planner_ms_min = 0;
+  double model_ms_mean = 0, preprocess_ms_mean = 0;
+};
+
+// InvDriverPlanner::plan on synthetic six-camera frames (the nuScenes-like rig at the config's
+// image size, random weights), after `warmup` untimed frames.
+InferenceBenchResult benchInference(const InvDriverConfig& config, int threads = 2,
+                                    int iterations = 20, int warmup = 3);
+
+}  // namespace invd

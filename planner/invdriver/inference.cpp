@@ -1,0 +1,208 @@
+#include "planner/invdriver/inference.h"
+
+#include <torch/torch.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+
+#include "planner/invdriver/layers.h"
+#include "planner/invdriver/model.h"
+
+namespace invd {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+// VAD's image normalisation (ImageNet mean / std on 0..255 RGB).
+const float kMean[3] = {123.675f, 116.28f, 103.53f};
+const float kStd[3] = {58.395f, 57.12f, 57.375f};
+
+}  // namespace
+
+struct InvDriverPlanner::Impl {
+  InvDriverConfig config;
+  InvDriverPlannerOptions options;
+  CameraRig rig;
+  InvDriverModel model{nullptr};
+  torch::Tensor intrinsics, extrinsics, mean, std;
+  Timing timing;
+
+  Impl(const InvDriverConfig& c, const CameraRig& r, const InvDriverPlannerOptions& o)
+      : config(c), options(o), rig(r) {
+    validate(config);
+    if (int(rig.cameras.size()) != config.num_cameras)
+      throw std::invalid_argument("InvDriverPlanner: the rig has " +
+                                  std::to_string(rig.cameras.size()) + " cameras, the model " +
+                                  std::to_string(config.num_cameras));
+    torch::set_num_threads(std::max(1, options.threads));
+    torch::manual_seed(options.seed);
+    model = InvDriverModel(config);
+    if (!options.checkpoint.empty()) loadCheckpoint(options.checkpoint, model);
+    model->eval();
+    // Intrinsics scaled from each camera's image size to the model input size.
+    const int n = config.num_cameras;
+    intrinsics = torch::zeros({1, n, 3, 3});
+    extrinsics = torch::zeros({1, n, 4, 4});
+    auto k = intrinsics.accessor<float, 4>();
+    auto t = extrinsics.accessor<float, 4>();
+    for (int i = 0; i < n; ++i) {
+      const Camera& cam = rig.cameras[size_t(i)];
+      const double sx = double(config.image_width) / cam.width;
+      const double sy = double(config.image_height) / cam.height;
+      const Eigen::Matrix3d kk = cam.K();
+      const Eigen::Matrix4d tt = cam.egoToCamera();
+      for (int r = 0; r < 3; ++r)
+        for (int q = 0; q < 3; ++q) k[0][i][r][q] = float(kk(r, q) * (r == 0 ? sx : r == 1 ? sy : 1.0));
+      for (int r = 0; r < 4; ++r)
+        for (int q = 0; q < 4; ++q) t[0][i][r][q] = float(tt(r, q));
+    }
+    mean = torch::tensor({kMean[0], kMean[1], kMean[2]}).view({1, 3, 1, 1});
+    std = torch::tensor({kStd[0], kStd[1], kStd[2]}).view({1, 3, 1, 1});
+  }
+
+  torch::Tensor images(const Observation& obs) const {
+    std::vector<torch::Tensor> views;
+    for (size_t i = 0; i < rig.cameras.size(); ++i) {
+      const Camera& cam = rig.cameras[i];
+      const CameraImage* img = nullptr;
+      for (const auto& im : obs.images)
+        if (im.camera == cam.name) img = &im;
+      if (!img && obs.images.size() == rig.cameras.size() && obs.images[i].camera.empty())
+        img = &obs.images[i];  // unnamed images: rig order
+      if (!img) throw std::invalid_argument("InvDriverPlanner: no image for camera " + cam.name);
+      if (img->width != cam.width || img->height != cam.height ||
+          img->rgb.size() != size_t(img->width) * size_t(img->height) * 3)
+        throw std::invalid_argument("InvDriverPlanner: image " + cam.name + " is " +
+                                    std::to_string(img->width) + "x" +
+                                    std::to_string(img->height) + ", the rig says " +
+                                    std::to_string(cam.width) + "x" + std::to_string(cam.height));
+      auto t = torch::from_blob(const_cast<uint8_t*>(img->rgb.data()),
+                                {1, img->height, img->width, 3}, torch::kUInt8)
+                   .permute({0, 3, 1, 2})
+                   .to(torch::kFloat);
+      if (img->width != config.image_width || img->height != config.image_height) {
+        const bool down = img->width > config.image_width || img->height > config.image_height;
+        t = torch::nn::functional::interpolate(
+            t, torch::nn::functional::InterpolateFuncOptions()
+                   .size(std::vector<int64_t>{config.image_height, config.image_width})
+                   .mode(torch::kBilinear)
+                   .align_corners(false)
+                   .antialias(down));
+      }
+      views.push_back((t - mean) / std);
+    }
+    return torch::cat(views, 0).unsqueeze(0);  // (1, C, 3, H, W)
+  }
+
+  Plan postprocess(const ModelOutput& out, int command) const {
+    Plan plan;
+    plan.dt = config.plan_dt;
+    auto traj = out.plan[0].contiguous();  // (K, P, 2)
+    auto tr = traj.accessor<float, 3>();
+    for (int64_t m = 0; m < traj.size(0); ++m) {
+      Trajectory t;
+      for (int64_t p = 0; p < traj.size(1); ++p) t.points.emplace_back(tr[m][p][0], tr[m][p][1]);
+      t.score = m == command ? 1.0 : 0.0;
+      plan.modes.push_back(std::move(t));
+    }
+    plan.chosen = command;
+
+    const BevRange range = BevRange::of(config);
+    auto map_scores = torch::sigmoid(out.map_logits[0]);  // (M, C)
+    auto [mscore, mcls] = map_scores.max(-1);
+    auto mpts = range.denormalize(out.map_points[0]).contiguous();  // (M, P, 2)
+    auto ms = mscore.accessor<float, 1>();
+    auto mc = mcls.accessor<int64_t, 1>();
+    auto mp = mpts.accessor<float, 3>();
+    for (int64_t i = 0; i < mpts.size(0); ++i) {
+      if (ms[i] < options.map_score_threshold) continue;
+      MapElement e;
+      e.cls = MapClass(mc[i]);
+      e.closed = e.cls == MapClass::ped_crossing;
+      for (int64_t p = 0; p < mpts.size(1); ++p) e.points.emplace_back(mp[i][p][0], mp[i][p][1]);
+      plan.debug.map.push_back(std::move(e));
+    }
+
+    auto agent_scores = torch::sigmoid(out.agent_logits[0]);
+    auto [ascore, acls] = agent_scores.max(-1);
+    auto boxes = out.agent_boxes[0].contiguous();
+    auto motion = out.motion[0].contiguous();  // (A, N_I, N_P, 2)
+    auto mode_scores = torch::softmax(out.motion_logits[0], -1).contiguous();
+    auto as = ascore.accessor<float, 1>();
+    auto ac = acls.accessor<int64_t, 1>();
+    auto bx = boxes.accessor<float, 2>();
+    auto mo = motion.accessor<float, 4>();
+    auto msc = mode_scores.accessor<float, 2>();
+    for (int64_t i = 0; i < boxes.size(0); ++i) {
+      if (as[i] < options.agent_score_threshold) continue;
+      Agent a;
+      a.id = "det" + std::to_string(i);
+      a.cls = AgentClass(ac[i]);
+      a.box.x = bx[i][0];
+      a.box.y = bx[i][1];
+      a.box.length = std::exp(double(bx[i][2]));
+      a.box.width = std::exp(double(bx[i][3]));
+      a.box.yaw = std::atan2(double(bx[i][4]), double(bx[i][5]));
+      a.velocity = Vec2(bx[i][6], bx[i][7]);
+      a.speed = a.velocity.norm();
+      std::vector<int64_t> order(size_t(motion.size(1)));
+      std::iota(order.begin(), order.end(), 0);
+      std::sort(order.begin(), order.end(), [&](int64_t x, int64_t y) { return msc[i][x] > msc[i][y]; });
+      std::vector<Polyline> futures;
+      for (int64_t m : order) {
+        Polyline f;
+        for (int64_t p = 0; p < motion.size(2); ++p)
+          f.emplace_back(a.box.x + mo[i][m][p][0], a.box.y + mo[i][m][p][1]);
+        futures.push_back(std::move(f));
+      }
+      plan.debug.agents.push_back(std::move(a));
+      plan.debug.agent_futures.push_back(std::move(futures));
+    }
+    return plan;
+  }
+};
+
+InvDriverPlanner::InvDriverPlanner(const InvDriverConfig& config, const CameraRig& rig,
+                                   const InvDriverPlannerOptions& options)
+    : impl_(std::make_unique<Impl>(config, rig, options)) {}
+
+InvDriverPlanner::~InvDriverPlanner() = default;
+
+std::unique_ptr<InvDriverPlanner> InvDriverPlanner::fromCheckpoint(
+    const std::string& checkpoint, const CameraRig& rig, InvDriverPlannerOptions options) {
+  options.checkpoint = checkpoint;
+  return std::make_unique<InvDriverPlanner>(readCheckpointConfig(checkpoint), rig, options);
+}
+
+Plan InvDriverPlanner::plan(const Observation& obs, const Scene&) {
+  Impl& m = *impl_;
+  torch::InferenceMode guard;
+  auto t0 = Clock::now();
+  ModelInput in;
+  in.images = m.images(obs);
+  in.intrinsics = m.intrinsics;
+  in.extrinsics = m.extrinsics;
+  in.ego_status = torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
+  const int command = int(obs.command);
+  in.command = torch::full({1}, command, torch::kLong);
+  m.timing.preprocess_ms = msSince(t0);
+  auto t1 = Clock::now();
+  ModelOutput out = m.model(in);
+  m.timing.model_ms = msSince(t1);
+  auto t2 = Clock::now();
+  Plan plan = m.postprocess(out, command);
+  m.timing.postprocess_ms = msSince(t2);
+  return plan;
+}
+
+const InvDriverConfig& InvDriverPlanner::config() const { return impl_->config; }
+int64_t InvDriverPlanner::parameterCount() const { return invd::parameterCount(*impl_->model); }
+InvDriverPlanner::Timing InvDriverPlanner::lastTiming() const { return impl_->timing; }
+
+}  // namespace invd

@@ -1,0 +1,58 @@
+// InVDriver as a Planner: builds the model's tensors from an Observation (six uint8 images in
+// the rig's camera names, ego status, command), runs it, and converts its outputs to world
+// types. Torch-free header (pimpl), so the loop and tools include it cheaply.
+#pragma once
+
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "planner/invdriver/config.h"
+#include "planner/planner.h"
+#include "sim/world/camera_rig.h"
+
+namespace invd {
+
+struct InvDriverPlannerOptions {
+  std::string checkpoint;  // empty: freshly initialised weights (tests, benchmarks)
+  int threads = 2;         // torch::set_num_threads on construction
+  double map_score_threshold = 0.5;    // debug map elements shown
+  double agent_score_threshold = 0.5;  // debug agents shown
+  uint64_t seed = 0;                   // initialisation when there is no checkpoint
+};
+
+class InvDriverPlanner : public Planner {
+ public:
+  // The rig gives each camera's intrinsics at its own width x height and its extrinsics; images
+  // in the Observation are matched to it by camera name and resized to the model's input size.
+  // Throws std::runtime_error if the checkpoint's architecture differs from `config`.
+  InvDriverPlanner(const InvDriverConfig& config, const CameraRig& rig,
+                   const InvDriverPlannerOptions& options = {});
+  ~InvDriverPlanner() override;
+  // The model built from the config stored in the checkpoint.
+  static std::unique_ptr<InvDriverPlanner> fromCheckpoint(const std::string& checkpoint,
+                                                          const CameraRig& rig,
+                                                          InvDriverPlannerOptions options = {});
+
+  std::string name() const override { return "invdriver"; }
+  bool needsImages() const override { return true; }
+  // All K_I modes (scores: 1 for the command's mode, 0 for the others; the command selects the
+  // mode), chosen = the command's mode, debug: map elements and agents with their futures (ego
+  // frame) above the score thresholds. Throws std::invalid_argument if a camera image is missing
+  // or its size differs from the rig's.
+  Plan plan(const Observation& obs, const Scene& scene) override;
+
+  const InvDriverConfig& config() const;
+  int64_t parameterCount() const;
+  struct Timing {
+    double preprocess_ms = 0, model_ms = 0, postprocess_ms = 0;
+    double total() const { return preprocess_ms + model_ms + postprocess_ms; }
+  };
+  Timing lastTiming() const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace invd

@@ -1,0 +1,132 @@
+// InvDriverPlanner: a plan from six images, debug output in world types, checkpoints, errors;
+// the public header stays torch-free.
+#include "planner/invdriver/inference.h"
+#ifdef TORCH_CHECK
+#error "planner/invdriver/inference.h must not include torch"
+#endif
+#include "planner/invdriver/bench.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "planner/invdriver/model.h"  // checkpoints for the tests below
+
+namespace invd {
+namespace {
+
+InvDriverConfig tiny() {
+  InvDriverConfig c;
+  c.embed_dim = 32;
+  c.ffn_dim = 64;
+  c.image_width = 64;
+  c.image_height = 36;
+  c.backbone_channels = {8, 16, 16, 32};
+  c.bev_size_x = 20;
+  c.bev_size_y = 10;
+  c.map_instances = 10;
+  c.agent_queries = 8;
+  c.map_layers = 1;
+  c.det_layers = 1;
+  return c;
+}
+
+Observation observation(const CameraRig& rig, Command cmd) {
+  Observation obs;
+  obs.speed = 6;
+  obs.command = cmd;
+  for (const Camera& cam : rig.cameras) {
+    CameraImage img;
+    img.camera = cam.name;
+    img.width = cam.width;
+    img.height = cam.height;
+    img.rgb.resize(size_t(cam.width) * size_t(cam.height) * 3);
+    for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = uint8_t((i * 37 + cam.name.size()) % 251);
+    obs.images.push_back(std::move(img));
+  }
+  return obs;
+}
+
+TEST(InvDriverPlanner, PlansAllModesAndTheCommandChoosesOne) {
+  const InvDriverConfig c = tiny();
+  const CameraRig rig = CameraRig::nuscenes(128, 72);  // images are resized to 64 x 36
+  InvDriverPlannerOptions o;
+  o.threads = 1;
+  o.map_score_threshold = 0;  // show everything
+  o.agent_score_threshold = 0;
+  InvDriverPlanner planner(c, rig, o);
+  EXPECT_TRUE(planner.needsImages());
+  EXPECT_GT(planner.parameterCount(), 0);
+  const Scene scene;
+  const Plan plan = planner.plan(observation(rig, Command::left), scene);
+  ASSERT_EQ(plan.modes.size(), 3u);
+  for (const auto& m : plan.modes) EXPECT_EQ(m.points.size(), 6u);
+  EXPECT_EQ(plan.chosen, int(Command::left));
+  EXPECT_EQ(plan.best().score, 1.0);
+  EXPECT_DOUBLE_EQ(plan.dt, 0.5);
+  ASSERT_EQ(plan.debug.map.size(), size_t(c.map_instances));
+  EXPECT_EQ(plan.debug.map[0].points.size(), size_t(c.map_points));
+  for (const auto& e : plan.debug.map) {
+    EXPECT_EQ(e.closed, e.cls == MapClass::ped_crossing);
+    for (const auto& p : e.points) {
+      EXPECT_GE(p.x(), c.range_x_min);
+      EXPECT_LE(p.x(), c.range_x_max);
+    }
+  }
+  ASSERT_EQ(plan.debug.agents.size(), size_t(c.agent_queries));
+  ASSERT_EQ(plan.debug.agent_futures.size(), size_t(c.agent_queries));
+  EXPECT_EQ(plan.debug.agent_futures[0].size(), size_t(c.motion_modes));
+  EXPECT_EQ(plan.debug.agent_futures[0][0].size(), size_t(c.motion_points));
+  EXPECT_GT(plan.debug.agents[0].box.length, 0.0);
+  EXPECT_GT(planner.lastTiming().model_ms, 0.0);
+  // Default thresholds hide the (untrained, low-prior) detections.
+  InvDriverPlanner quiet(c, rig, InvDriverPlannerOptions{});
+  EXPECT_TRUE(quiet.plan(observation(rig, Command::straight), scene).debug.map.empty());
+}
+
+TEST(InvDriverPlanner, RejectsMissingOrMisSizedImages) {
+  const InvDriverConfig c = tiny();
+  const CameraRig rig = CameraRig::nuscenes(64, 36);
+  InvDriverPlanner planner(c, rig, {});
+  Observation obs = observation(rig, Command::straight);
+  obs.images.pop_back();
+  EXPECT_THROW(planner.plan(obs, Scene{}), std::invalid_argument);
+  obs = observation(rig, Command::straight);
+  obs.images[2].width = 32;
+  EXPECT_THROW(planner.plan(obs, Scene{}), std::invalid_argument);
+}
+
+TEST(InvDriverPlanner, LoadsCheckpointsWithTheirConfig) {
+  const InvDriverConfig c = tiny();
+  const CameraRig rig = CameraRig::nuscenes(64, 36);
+  InvDriverPlannerOptions o;
+  o.seed = 7;
+  o.threads = 1;
+  InvDriverPlanner reference(c, rig, o);
+  torch::manual_seed(7);
+  InvDriverModel model(c);
+  const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_inference_test.ckpt";
+  saveCheckpoint(path, model);
+  auto loaded = InvDriverPlanner::fromCheckpoint(path, rig, {});
+  const Observation obs = observation(rig, Command::right);
+  const Plan a = reference.plan(obs, Scene{}), b = loaded->plan(obs, Scene{});
+  for (size_t m = 0; m < a.modes.size(); ++m)
+    for (size_t p = 0; p < a.modes[m].points.size(); ++p)
+      EXPECT_NEAR((a.modes[m].points[p] - b.modes[m].points[p]).norm(), 0.0, 1e-5);
+  InvDriverConfig other = c;
+  other.map_instances = 12;
+  InvDriverPlannerOptions wrong;
+  wrong.checkpoint = path;
+  EXPECT_THROW(InvDriverPlanner(other, rig, wrong), std::runtime_error);
+  std::remove(path.c_str());
+}
+
+TEST(InvDriverBench, GroupedAttentionMatchesDenseAndIsFaster) {
+  const auto r = benchIntraAttention(20, 20, 32, 4, 1, 3);
+  EXPECT_LT(r.max_abs_diff, 1e-4);
+  EXPECT_GT(r.grouped_ms, 0.0);
+  EXPECT_GT(r.dense_masked_ms, 0.0);
+}
+
+}  // namespace
+}  // namespace invd

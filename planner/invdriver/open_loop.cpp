@@ -519,7 +519,7 @@ std::vector<OpenLoopPrediction> decodePredictions(const ModelOutput& out,
   auto mo = motion.accessor<float, 5>();
   auto pl = plan.accessor<float, 4>();
   const double sx = cfg.range_x_max - cfg.range_x_min, sy = cfg.range_y_max - cfg.range_y_min;
-  std::vector<OpenLoopPrediction> preds(size_t(b));
+  std::vector<OpenLoopPrediction> preds(static_cast<size_t>(b));
   for (int64_t i = 0; i < b; ++i) {
     OpenLoopPrediction& p = preds[size_t(i)];
     p.perception = true;
@@ -549,7 +549,7 @@ std::vector<OpenLoopPrediction> decodePredictions(const ModelOutput& out,
       ag.speed = ag.velocity.norm();
       p.agents.push_back(ag);
       p.agent_scores.push_back(apr[i][a][best]);
-      std::vector<Polyline> fut(size_t(modes));
+      std::vector<Polyline> fut(static_cast<size_t>(modes));
       for (int64_t k = 0; k < modes; ++k)
         for (int64_t t = 0; t < np; ++t)
           fut[size_t(k)].emplace_back(ag.box.x + mo[i][a][k][t][0], ag.box.y + mo[i][a][k][t][1]);

@@ -99,3 +99,37 @@ TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {
 
 }  // namespace
 }  // namespace invd
+
+namespace invd {
+namespace {
+
+TEST(DatasetCommand, BuildsInspectsResumesAndReportsADamagedShard) {
+  const fs::path out = freshDir("invd_dataset_cli");
+  const std::string suite = kSource + "/scenarios/suites/smoke.yaml";
+  ASSERT_EQ(sh(kInvdrive + " dataset " + suite + " --workers 2 --width 48 --height 32 --out " +
+               out.string()), 0);
+  const auto index = readJson(out / "index.json");
+  EXPECT_EQ(index["rollouts"].size(), 3u);
+  EXPECT_GT(index["samples"].get<int>(), 20);
+  EXPECT_EQ(sh(kInvdrive + " dataset --inspect " + out.string()), 0);
+  const fs::path shard = out / "shards/smoke-arterial-straight__s0.shard";
+  ASSERT_TRUE(fs::exists(shard));
+  const auto written = fs::last_write_time(shard);
+  ASSERT_EQ(sh(kInvdrive + " dataset " + suite + " --resume --width 48 --height 32 --out " +
+               out.string()), 0);
+  EXPECT_EQ(fs::last_write_time(shard), written);  // resumed, not re-recorded
+  const fs::path png = out / "preview";
+  EXPECT_EQ(sh(kInvdrive + " dataset --preview " + out.string() + " --count 2 --out " +
+               png.string()), 0);
+  EXPECT_FALSE(fs::is_empty(png));
+  {
+    std::fstream f(shard, std::ios::in | std::ios::out | std::ios::binary);
+    f.seekp(100);
+    f.put('#');
+  }
+  EXPECT_EQ(sh(kInvdrive + " dataset --inspect " + out.string()), 1);  // reported, not read
+  EXPECT_EQ(sh(kInvdrive + " dataset " + suite + " --width 0 --out " + out.string()), 2);
+}
+
+}  // namespace
+}  // namespace invd

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/baselines.h"
+#include "planner/invdriver/bench.h"
 #include "render/memory.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
@@ -153,6 +154,27 @@ void registerRender() {
   }
 }
 
+void registerPlanner(const InvDriverConfig& config) {
+  benchmark::RegisterBenchmark("planner/intra_attention_100x20", [](benchmark::State& st) {
+    AttentionBenchResult r;
+    for (auto _ : st) r = benchIntraAttention(100, 20, 64, 4, 2, 20);
+    st.counters["grouped_ms"] = r.grouped_ms;
+    st.counters["dense_masked_ms"] = r.dense_masked_ms;
+    st.counters["full_ms"] = r.full_ms;
+    st.counters["attention_speedup"] = r.speedup;
+    st.counters["max_abs_diff"] = r.max_abs_diff;
+  })->Iterations(1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("planner/inference_cpu_profile", [config](benchmark::State& st) {
+    InferenceBenchResult r;
+    for (auto _ : st) r = benchInference(config, 2, 30, 3);
+    st.counters["planner_ms_mean"] = r.planner_ms_mean;
+    st.counters["planner_ms_p95"] = r.planner_ms_p95;
+    st.counters["model_ms_mean"] = r.model_ms_mean;
+    st.counters["parameters"] = double(r.parameters);
+    st.counters["rss_mb"] = double(renderMemory()) / (1024.0 * 1024.0);
+  })->Iterations(1)->Unit(benchmark::kMillisecond);
+}
+
 }  // namespace
 
 int cmdBench(const std::string& area, bool json, const std::string& program,
@@ -165,6 +187,7 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
   benchmark::Initialize(&argc, argv.data());
   if (area == "sim") registerSim(program);
   if (area == "render") registerRender();
+  if (area == "planner") registerPlanner(loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml"));
   CollectingReporter reporter(json);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
@@ -181,6 +204,16 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
           return v;
       return -1.0;
     };
+    if (area == "planner") {
+      for (const char* k : {"grouped_ms", "dense_masked_ms", "full_ms", "attention_speedup",
+                            "max_abs_diff"})
+        out[k] = get(std::string("planner/intra_attention_100x20/") + k);
+      for (const char* k : {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters",
+                            "rss_mb"})
+        out[k] = get(std::string("planner/inference_cpu_profile/") + k);
+      std::printf("%s\n", out.dump(2).c_str());
+      return 0;
+    }
     if (area == "render") {
       out["render_fps"] = get("render/six_views_176x99/render_fps");
       out["render_frame_ms"] = get("render/six_views_176x99/frame_ms");

@@ -6,6 +6,7 @@
 #include <fstream>
 #include <map>
 #include <memory>
+#include <thread>
 
 #include "planner/baselines.h"
 #include "sim/loop/results.h"
@@ -57,7 +58,10 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   std::vector<SuiteJob> jobs;
   LoopConfig loop;
   try {
-    makeBaselinePlanner(a.planner);
+    if (a.planner == "invdriver" && a.weights.empty())
+      throw ConfigError("--planner invdriver needs --weights CHECKPOINT");
+    if (!a.weights.empty() && !fs::exists(a.weights))
+      throw ConfigError(a.weights + ": no such checkpoint");
     loop = loopConfigFrom(a.loop_config);
     jobs = planJobs(a.target, a.seed, &suite);
   } catch (const std::exception& e) {
@@ -72,7 +76,10 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   o.resume = a.resume;
   o.timeout_factor = loop.timeout_factor;
   o.min_timeout = loop.min_timeout;
-  o.child_args = {"--planner", a.planner};
+  const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
+  const int threads = a.threads > 0 ? a.threads : std::max(1, cores / std::max(1, a.workers));
+  o.child_args = {"--planner", a.planner, "--threads", std::to_string(threads)};
+  if (!a.weights.empty()) o.child_args.insert(o.child_args.end(), {"--weights", a.weights});
   if (!a.loop_config.empty()) o.child_args.insert(o.child_args.end(), {"--loop-config", a.loop_config});
   if (a.log) o.child_args.push_back("--log");
   if (a.video)
@@ -82,7 +89,10 @@ int cmdRun(const RunArgs& a, const std::string& program) {
                                              std::to_string(a.height)});
   spdlog::info("{}: {} runs with {} on {} worker(s) -> {}", suite, jobs.size(), a.planner,
                a.workers, a.out);
-  SuiteReport report{suite, a.planner, "", runSuiteJobs(jobs, o)};
+  if (a.planner == "invdriver" && !a.video)
+    o.child_args.insert(o.child_args.end(), {"--width", std::to_string(a.width), "--height",
+                                             std::to_string(a.height)});
+  SuiteReport report{suite, a.planner, a.weights, runSuiteJobs(jobs, o)};
   writeSuiteOutputs(report, a.out);
   int errors = 0;
   for (const auto& r : report.scenarios) errors += r["status"] != "ok";
@@ -118,7 +128,8 @@ int cmdRunOne(const RunArgs& a) {
   std::unique_ptr<Planner> planner;
   LoopConfig loop;
   try {
-    planner = makeBaselinePlanner(a.planner);
+    planner = makePlanner(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height),
+                          a.threads > 0 ? a.threads : 2);
     loop = loopConfigFrom(a.loop_config);
     spec = loadScenario(a.target);
     net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));

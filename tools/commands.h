@@ -4,6 +4,8 @@
 #include <string>
 #include <vector>
 
+#include "planner/invdriver/config.h"
+#include "planner/planner.h"
 #include "sim/loop/config.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/suite_runner.h"
@@ -22,7 +24,30 @@ struct RunArgs {
   bool video = false;
   int video_every = 1;
   int width = 176, height = 99;  // camera images (video, image planners)
+  std::string weights;           // learned planners
+  int threads = 0;               // torch threads of a learned planner; 0: cores / workers
 };
+
+struct TrainArgs {
+  std::string config = "planner/configs/cpu.yaml", data, eval, out;
+  bool resume = false, ego_mlp = false;
+  int threads = 2, seed = 0, batch = 2, steps = 3000, warmup = 200, stage1_steps = 0;
+  int eval_every = 500;
+  double lr = 2e-4, time_budget = 0, checkpoint_minutes = 5;
+};
+
+struct EvalArgs {
+  std::string weights, ego_mlp_weights, data, out;
+  int threads = 2, max_samples = -1;
+};
+
+// Planner names the command line knows, and the factory (InVDriver from a checkpoint).
+std::vector<std::string> plannerNames();
+std::unique_ptr<Planner> makePlanner(const std::string& name, const std::string& weights,
+                                     const CameraRig& rig, int threads);
+int cmdTrain(const TrainArgs& args);
+InvDriverConfig loadInvDriverConfig(const std::string& path);
+int cmdEval(const EvalArgs& args);
 
 struct DatasetArgs {
   std::string target;  // suite (dataset) or scenario (dataset-one)

@@ -17,8 +17,12 @@ std::string selfPath() {
 }
 
 void addRunOptions(CLI::App* cmd, invd::RunArgs& a) {
-  cmd->add_option("--planner", a.planner, "planner: sumo-expert, idm, constant-velocity")
-      ->check(CLI::IsMember(invd::baselinePlannerNames()));
+  cmd->add_option("--planner", a.planner, "sumo-expert, idm, constant-velocity, invdriver")
+      ->check(CLI::IsMember(invd::plannerNames()));
+  cmd->add_option("--weights", a.weights, "checkpoint of a learned planner")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--threads", a.threads, "threads of a learned planner (default: cores / workers)")
+      ->check(CLI::Range(1, 64));
   cmd->add_option("--seed", a.seed, "override every seed")->check(CLI::NonNegativeNumber);
   cmd->add_option("--loop-config", a.loop_config, "closed-loop settings YAML")
       ->check(CLI::ExistingFile);
@@ -33,6 +37,9 @@ void addRunOptions(CLI::App* cmd, invd::RunArgs& a) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // OpenMP threads that spin while waiting slow everything down when suite workers share the
+  // two cores; a user's own setting wins.
+  setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
   CLI::App app{"InvDrive: closed-loop driving simulation with SUMO traffic"};
   app.require_subcommand(1);
   invd::RunArgs run;
@@ -99,11 +106,46 @@ int main(int argc, char** argv) {
   render_cmd->add_option("--width", render_w, "image width")->check(CLI::Range(16, 4096));
   render_cmd->add_option("--height", render_h, "image height")->check(CLI::Range(16, 4096));
 
+  invd::TrainArgs tr;
+  auto* train_cmd = app.add_subcommand("train", "train InVDriver (or the ego-MLP baseline)");
+  train_cmd->add_option("--config", tr.config, "model config YAML (planner/configs/)")
+      ->check(CLI::ExistingFile);
+  train_cmd->add_option("--data", tr.data, "training split folder")->required()
+      ->check(CLI::ExistingDirectory);
+  train_cmd->add_option("--eval", tr.eval, "validation split folder")->check(CLI::ExistingDirectory);
+  train_cmd->add_option("--out", tr.out, "checkpoint path")->required();
+  train_cmd->add_flag("--resume", tr.resume, "continue where the last run stopped");
+  train_cmd->add_flag("--ego-mlp", tr.ego_mlp, "train the ego-status-only MLP baseline");
+  train_cmd->add_option("--threads", tr.threads, "torch threads")->check(CLI::Range(1, 64));
+  train_cmd->add_option("--seed", tr.seed, "seed")->check(CLI::NonNegativeNumber);
+  train_cmd->add_option("--batch", tr.batch, "batch size")->check(CLI::Range(1, 256));
+  train_cmd->add_option("--steps", tr.steps, "optimizer steps")->check(CLI::Range(1, 10000000));
+  train_cmd->add_option("--warmup", tr.warmup, "warm-up steps")->check(CLI::NonNegativeNumber);
+  train_cmd->add_option("--stage1-steps", tr.stage1_steps,
+                        "steps with planning losses off (VAD's first stage)")
+      ->check(CLI::NonNegativeNumber);
+  train_cmd->add_option("--lr", tr.lr, "peak learning rate")->check(CLI::PositiveNumber);
+  train_cmd->add_option("--eval-every", tr.eval_every, "validation every N steps");
+  train_cmd->add_option("--time-budget", tr.time_budget, "minutes; stop cleanly when reached")
+      ->check(CLI::NonNegativeNumber);
+  train_cmd->add_option("--checkpoint-minutes", tr.checkpoint_minutes, "checkpoint period")
+      ->check(CLI::PositiveNumber);
+
+  invd::EvalArgs ev;
+  auto* eval_cmd = app.add_subcommand("eval", "open-loop evaluation on a dataset split");
+  eval_cmd->add_option("--weights", ev.weights, "InVDriver checkpoint")->check(CLI::ExistingFile);
+  eval_cmd->add_option("--ego-mlp-weights", ev.ego_mlp_weights, "ego-MLP checkpoint")
+      ->check(CLI::ExistingFile);
+  eval_cmd->add_option("--data", ev.data, "split folder")->required()->check(CLI::ExistingDirectory);
+  eval_cmd->add_option("--out", ev.out, "output folder")->required();
+  eval_cmd->add_option("--threads", ev.threads, "torch threads")->check(CLI::Range(1, 64));
+  eval_cmd->add_option("--max-samples", ev.max_samples, "evaluate this many samples");
+
   std::string area;
   bool bench_json = false;
   std::vector<std::string> bench_args;
   auto* bench_cmd = app.add_subcommand("bench", "benchmarks (Google Benchmark)");
-  bench_cmd->add_option("area", area, "sim")->required()->check(CLI::IsMember({"sim", "render"}));
+  bench_cmd->add_option("area", area, "sim")->required()->check(CLI::IsMember({"sim", "render", "planner"}));
   bench_cmd->add_flag("--json", bench_json, "print one JSON object of named figures");
   bench_cmd->add_option("--benchmark-args", bench_args, "passed to Google Benchmark");
 
@@ -130,6 +172,8 @@ int main(int argc, char** argv) {
     if (*render_cmd)
       return invd::cmdRender(render_scenario, render_at, render_seed, render_w, render_h,
                              render_out);
+    if (*train_cmd) return invd::cmdTrain(tr);
+    if (*eval_cmd) return invd::cmdEval(ev);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);
     if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);

@@ -9,6 +9,7 @@
 
 #include "planner/invdriver/inference.h"
 #include "planner/invdriver/intra_attention.h"
+#include "planner/invdriver/runtime.h"
 
 namespace invd {
 namespace {
@@ -33,6 +34,7 @@ double percentile(std::vector<double> v, double q) {
 
 AttentionBenchResult benchIntraAttention(int groups, int points, int dim, int heads, int threads,
                                          int iterations) {
+  retainFreedMemory();
   torch::set_num_threads(std::max(1, threads));
   torch::manual_seed(0);
   IntraAttentionOptions o;

@@ -15,7 +15,8 @@ struct AttentionBenchResult {
   double max_abs_diff = 0;   // grouped vs dense_masked outputs
 };
 
-// One IntraAttention layer on (1, groups * points, dim) under inference mode.
+// One IntraAttention layer on (1, groups * points, dim) under inference mode. Both benchmarks
+// call retainFreedMemory() (runtime.h) first.
 AttentionBenchResult benchIntraAttention(int groups = 100, int points = 20, int dim = 64,
                                          int heads = 4, int threads = 2, int iterations = 20);
 

@@ -46,20 +46,33 @@ BevLayerImpl::BevLayerImpl(const InvDriverConfig& c)
 }
 
 torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor& pos,
-                                    const torch::Tensor& value, const torch::Tensor& grid,
-                                    const torch::Tensor& valid) {
+                                    const torch::Tensor& value, const BevVisibility& vis) {
   const int64_t b = q.size(0), n = q.size(1), d = q.size(2);
-  // Sample every camera at every pillar point: (B, C, d, N, Z).
-  auto v = value_proj(value.permute({0, 2, 3, 1})).permute({0, 3, 1, 2});
-  auto sampled = torch::grid_sampler(v, grid, 0, 0, false).view({b, cams_, d, n, heights_});
+  auto v = value_proj(value.permute({0, 2, 3, 1})).permute({0, 3, 1, 2}).contiguous();
   // Learned per-camera/per-height weights, softmax over the valid points only; a cell no camera
   // sees gets zero.
   auto logits = weights(q + pos).view({b, n, cams_, heights_});
-  logits = logits.masked_fill(valid.logical_not(), -1e4);
-  auto w = torch::softmax(logits.flatten(2), -1).view({b, n, cams_, heights_}) *
-           valid.to(q.scalar_type());
-  auto agg = torch::einsum("bcdnz,bncz->bnd", {sampled, w});
-  auto x = norm(q + out_proj(agg));
+  logits = logits.masked_fill(vis.valid.logical_not(), -1e4);
+  auto w = torch::softmax(logits.flatten(2), -1).view({b, n, cams_, heights_});
+  // Sample each camera at its visible pillar points and add them, weighted, into their cells.
+  std::vector<torch::Tensor> rows;
+  for (int64_t i = 0; i < b; ++i) {
+    std::vector<torch::Tensor> cells, contrib;
+    for (int64_t c = 0; c < cams_; ++c) {
+      const size_t k = size_t(i * cams_ + c);
+      if (vis.cell[k].numel() == 0) continue;
+      auto s = torch::grid_sampler(v.narrow(0, int64_t(k), 1), vis.grid[k], 0, 0, false)
+                   .view({d, -1})
+                   .t();  // (K, d)
+      auto wk = w[i].select(1, c).reshape({n * heights_}).index_select(0, vis.point[k]);
+      cells.push_back(vis.cell[k]);
+      contrib.push_back(s * wk.unsqueeze(1));
+    }
+    auto row = torch::zeros({n, d}, q.options());
+    if (!cells.empty()) row = row.index_add(0, torch::cat(cells), torch::cat(contrib));
+    rows.push_back(row);
+  }
+  auto x = norm(q + out_proj(torch::stack(rows)));
   // Convolutional refinement on the grid.
   if (!refine->is_empty()) {
     auto grid2d = x.transpose(1, 2).reshape({b, d, size_y_, size_x_});
@@ -115,19 +128,35 @@ std::pair<torch::Tensor, torch::Tensor> BevEncoderImpl::project(
   return {grid, valid.view({b, cams, n, z})};
 }
 
+BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
+                                         const torch::Tensor& extrinsics) const {
+  auto [grid, valid] = project(intrinsics, extrinsics);
+  const int64_t bc = grid.size(0), z = int64_t(config_.pillar_heights.size());
+  BevVisibility vis;
+  vis.valid = valid.permute({0, 2, 1, 3});  // (B, N, C, Z)
+  auto flat_valid = valid.flatten(0, 1).flatten(1);  // (B*C, N*Z)
+  auto flat_grid = grid.view({bc, -1, 2});
+  for (int64_t k = 0; k < bc; ++k) {
+    auto idx = flat_valid[k].nonzero().squeeze(1);
+    vis.point.push_back(idx);
+    vis.cell.push_back(idx.floor_divide(z));
+    vis.grid.push_back(flat_grid[k].index_select(0, idx).view({1, 1, -1, 2}));
+  }
+  return vis;
+}
+
 torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
                                       const torch::Tensor& intrinsics,
                                       const torch::Tensor& extrinsics) {
   TORCH_CHECK(features.dim() == 5 && features.size(1) == config_.num_cameras,
               "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
-  auto [grid, valid] = project(intrinsics.to(features.scalar_type()),
-                               extrinsics.to(features.scalar_type()));
-  auto valid_nc = valid.permute({0, 2, 1, 3});  // (B, N, C, Z)
+  const BevVisibility vis = visibility(intrinsics.to(features.scalar_type()),
+                                       extrinsics.to(features.scalar_type()));
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
   auto pos = pos_enc(cells01).unsqueeze(0);
   auto x = queries.unsqueeze(0).expand({b, -1, -1});
-  for (const auto& layer : *layers) x = layer->as<BevLayer>()->forward(x, pos, value, grid, valid_nc);
+  for (const auto& layer : *layers) x = layer->as<BevLayer>()->forward(x, pos, value, vis);
   return x.transpose(1, 2).reshape({b, d, config_.bev_size_y, config_.bev_size_x});
 }
 

@@ -6,20 +6,29 @@
 #include <torch/torch.h>
 
 #include <utility>
+#include <vector>
 
 #include "planner/invdriver/config.h"
 #include "planner/invdriver/layers.h"
 
 namespace invd {
 
+// The pillar points that land inside each camera (typically ~1/5 of all): sampling only these
+// is ~5x cheaper than sampling every (cell, height, camera) and masking.
+struct BevVisibility {
+  torch::Tensor valid;                 // (B, N, C, Z) bool
+  std::vector<torch::Tensor> grid;     // per (b, c): (1, 1, K, 2) grid_sample coordinates
+  std::vector<torch::Tensor> point;    // per (b, c): (K) flat (cell * Z + height) indices
+  std::vector<torch::Tensor> cell;     // per (b, c): (K) cell indices
+};
+
 // One BEV encoder layer: spatial cross-attention -> residual conv blocks -> FFN.
 class BevLayerImpl : public torch::nn::Module {
  public:
   BevLayerImpl(const InvDriverConfig& config);
-  // q (B, N, d), pos (1, N, d), value (B*C, d, Hf, Wf), grid (B*C, N, Z, 2), valid (B, N, C, Z).
+  // q (B, N, d), pos (1, N, d), value (B*C, d, Hf, Wf).
   torch::Tensor forward(const torch::Tensor& q, const torch::Tensor& pos,
-                        const torch::Tensor& value, const torch::Tensor& grid,
-                        const torch::Tensor& valid);
+                        const torch::Tensor& value, const BevVisibility& vis);
   torch::nn::Linear weights{nullptr}, value_proj{nullptr}, out_proj{nullptr};
   torch::nn::LayerNorm norm{nullptr};
   torch::nn::Sequential refine{nullptr};
@@ -41,6 +50,7 @@ class BevEncoderImpl : public torch::nn::Module {
   // validity (B, C, N, Z): in front of the camera (depth > 0.1 m) and inside the image.
   std::pair<torch::Tensor, torch::Tensor> project(const torch::Tensor& intrinsics,
                                                   const torch::Tensor& extrinsics) const;
+  BevVisibility visibility(const torch::Tensor& intrinsics, const torch::Tensor& extrinsics) const;
   // Cell centres, (N, 2) metres, row-major over (y, x).
   torch::Tensor cellCentres() const;
 

@@ -10,6 +10,7 @@
 
 #include "planner/invdriver/layers.h"
 #include "planner/invdriver/model.h"
+#include "planner/invdriver/runtime.h"
 
 namespace invd {
 namespace {
@@ -40,6 +41,7 @@ struct InvDriverPlanner::Impl {
       throw std::invalid_argument("InvDriverPlanner: the rig has " +
                                   std::to_string(rig.cameras.size()) + " cameras, the model " +
                                   std::to_string(config.num_cameras));
+    if (options.retain_freed_memory) retainFreedMemory();
     torch::set_num_threads(std::max(1, options.threads));
     torch::manual_seed(options.seed);
     model = InvDriverModel(config);

@@ -19,6 +19,7 @@ struct InvDriverPlannerOptions {
   double map_score_threshold = 0.5;    // debug map elements shown
   double agent_score_threshold = 0.5;  // debug agents shown
   uint64_t seed = 0;                   // initialisation when there is no checkpoint
+  bool retain_freed_memory = true;     // call retainFreedMemory() (runtime.h) on construction
 };
 
 class InvDriverPlanner : public Planner {

@@ -36,10 +36,15 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
                                               const torch::Tensor& mask) {
   const int64_t b = query.size(0), nq = query.size(1), nk = key.size(1);
   const int64_t dh = dim_ / heads_;
-  auto q = q_proj(query).view({b, nq, heads_, dh}).transpose(1, 2);
-  auto k = k_proj(key).view({b, nk, heads_, dh}).transpose(1, 2);
-  auto v = v_proj(value).view({b, nk, heads_, dh}).transpose(1, 2);
-  auto scores = torch::matmul(q * (1.0 / std::sqrt(double(dh))), k.transpose(-2, -1));
+  // Contiguous (B, h, N, dh) operands: LibTorch's batched matmul is ~2x slower on the strided
+  // views.
+  auto q = (q_proj(query) * (1.0 / std::sqrt(double(dh))))
+               .view({b, nq, heads_, dh})
+               .transpose(1, 2)
+               .contiguous();
+  auto k = k_proj(key).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
+  auto v = v_proj(value).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
+  auto scores = torch::matmul(q, k.transpose(-2, -1));
   if (mask.defined()) scores = scores + mask;
   auto attn = torch::softmax(scores, -1);
   if (dropout_ > 0 && is_training()) attn = torch::dropout(attn, dropout_, true);

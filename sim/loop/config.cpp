@@ -217,6 +217,38 @@ SuiteSpec loadSuite(const std::string& path) {
   return s;
 }
 
+namespace {
+
+nlohmann::json yamlToJson(const YAML::Node& n) {
+  if (n.IsMap()) {
+    nlohmann::json j = nlohmann::json::object();
+    for (const auto& kv : n) j[kv.first.as<std::string>()] = yamlToJson(kv.second);
+    return j;
+  }
+  if (n.IsSequence()) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const auto& v : n) j.push_back(yamlToJson(v));
+    return j;
+  }
+  if (!n.IsScalar()) return nullptr;
+  const std::string s = n.Scalar();
+  if (n.Tag() == "!") return s;  // quoted
+  if (s == "true" || s == "false") return s == "true";
+  try {
+    size_t used = 0;
+    const long long i = std::stoll(s, &used);
+    if (used == s.size()) return i;
+    const double d = std::stod(s, &used);
+    if (used == s.size()) return d;
+  } catch (const std::exception&) {
+  }
+  return s;
+}
+
+}  // namespace
+
+nlohmann::json loadYamlAsJson(const std::string& path) { return yamlToJson(parseFile(path)); }
+
 LoopConfig loadLoopConfig(const std::string& path) {
   const YAML::Node root = parseFile(path);
   Reader r(root, path, "");

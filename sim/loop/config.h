@@ -2,6 +2,7 @@
 // suites and the closed-loop settings. Errors name the file, line and key (ConfigError).
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -36,5 +37,8 @@ SuiteSpec loadSuite(const std::string& path);
 // A scenario file or a suite file (a suite has a `scenarios:` key).
 bool isSuiteFile(const std::string& path);
 LoopConfig loadLoopConfig(const std::string& path);
+// A YAML file as JSON (scalars typed: bool, integer, number, else string), for configs whose
+// struct lives in a torch-free library with its own JSON reader (planner/configs/*.yaml).
+nlohmann::json loadYamlAsJson(const std::string& path);
 
 }  // namespace invd

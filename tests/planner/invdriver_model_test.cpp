@@ -166,3 +166,42 @@ TEST(InvDriverModel, CheckpointRoundTripAndArchitectureCheck) {
 
 }  // namespace
 }  // namespace invd
+
+namespace invd {
+namespace {
+
+// The sparse spatial cross-attention (visible points only) equals sampling everything densely
+// and masking.
+TEST(InvDriverModel, SparseSpatialCrossAttentionEqualsDenseReference) {
+  InvDriverConfig c = tiny();
+  c.bev_conv_blocks = 0;
+  torch::manual_seed(4);
+  BevEncoder bev(c);
+  auto layer = bev->layers[0]->as<BevLayer>();
+  {
+    torch::NoGradGuard no_grad;  // non-trivial per-camera/per-height weights
+    layer->weights->weight.normal_(0, 0.3);
+  }
+  auto in = randomInput(c, 2);
+  const int64_t cams = c.num_cameras, d = c.embed_dim, z = int64_t(c.pillar_heights.size());
+  auto feats = torch::randn({2, cams, d, 3, 4});
+  auto value = feats.flatten(0, 1);
+  const int64_t n = int64_t(c.bev_size_x) * c.bev_size_y;
+  auto q = torch::randn({2, n, d}), pos = torch::randn({1, n, d});
+  auto vis = bev->visibility(in.intrinsics, in.extrinsics);
+  auto sparse = layer->forward(q, pos, value, vis);
+  // Dense reference.
+  auto [grid, valid] = bev->project(in.intrinsics, in.extrinsics);
+  auto v = layer->value_proj(value.permute({0, 2, 3, 1})).permute({0, 3, 1, 2});
+  auto sampled = torch::grid_sampler(v, grid, 0, 0, false).view({2, cams, d, n, z});
+  auto vnc = valid.permute({0, 2, 1, 3});
+  auto logits = layer->weights(q + pos).view({2, n, cams, z}).masked_fill(vnc.logical_not(), -1e4);
+  auto w = torch::softmax(logits.flatten(2), -1).view({2, n, cams, z}) * vnc.to(torch::kFloat);
+  auto agg = torch::einsum("bcdnz,bncz->bnd", {sampled, w});
+  auto dense = layer->ffn(layer->norm(q + layer->out_proj(agg)));
+  EXPECT_LT((sparse - dense).abs().max().item<float>(), 1e-4);
+  EXPECT_GT(vis.cell[1].numel(), 0);
+}
+
+}  // namespace
+}  // namespace invd

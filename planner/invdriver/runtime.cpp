@@ -1,0 +1,23 @@
+#include "planner/invdriver/runtime.h"
+
+#include <climits>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
+
+namespace invd {
+
+bool retainFreedMemory(size_t threshold_bytes) {
+#if defined(__GLIBC__)
+  const int v = threshold_bytes > size_t(INT_MAX) ? INT_MAX : int(threshold_bytes);
+  const bool mmap_ok = mallopt(M_MMAP_THRESHOLD, v) == 1;
+  const bool trim_ok = mallopt(M_TRIM_THRESHOLD, v) == 1;
+  return mmap_ok && trim_ok;
+#else
+  (void)threshold_bytes;
+  return false;
+#endif
+}
+
+}  // namespace invd

@@ -1,0 +1,282 @@
+// Open-loop metrics on hand-made cases (L2, collisions with the expert exclusion, Chamfer, map
+// and detection AP, motion, smoothness), the model output decoding and evaluate() end to end.
+#include <gtest/gtest.h>
+#include <torch/torch.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "invdriver_synthetic.h"
+#include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/model.h"
+#include "planner/invdriver/open_loop.h"
+
+namespace invd {
+namespace {
+using namespace invd::synthetic;
+namespace fs = std::filesystem;
+
+// An expert driving straight at 4 m/s, no agents, one divider.
+DatasetSample straightSample() {
+  DatasetSample s;
+  s.speed = 4;
+  for (int t = 1; t <= kFutureSteps; ++t) s.ego_future.emplace_back(2.0 * t, 0.0);
+  s.ego_future_valid.assign(kFutureSteps, 1);
+  s.map.push_back({MapClass::divider, line({-30, 1.75}, {30, 1.75}), false});
+  return s;
+}
+
+SampleAgent parked(double x, double y) {
+  SampleAgent a;
+  a.id = "parked";
+  a.box = {x, y, 0, 4.5, 1.8};
+  a.future.assign(kFutureSteps, Vec2(x, y));
+  a.future_valid.assign(kFutureSteps, 1);
+  return a;
+}
+
+TEST(OpenLoop, L2OfTheExpertIsZeroAndOfAnOffsetPlanOne) {
+  const DatasetSample s = straightSample();
+  OpenLoopEvaluator exact, offset;
+  OpenLoopPrediction p;
+  p.plan = s.ego_future;
+  exact.add(s, p);
+  for (auto& q : p.plan) q.y() += 1.0;
+  offset.add(s, p);
+  const auto a = exact.result(), b = offset.result();
+  for (const char* k : {"l2_1s", "l2_2s", "l2_3s", "l2_avg", "col_avg"}) {
+    EXPECT_DOUBLE_EQ(a[k].get<double>(), 0.0) << k;
+  }
+  for (const char* k : {"l2_1s", "l2_2s", "l2_3s", "l2_avg"}) EXPECT_NEAR(b[k].get<double>(), 1.0, 1e-12) << k;
+  EXPECT_EQ(a["plan_samples"], 1);
+  // Without perception those figures are null.
+  EXPECT_TRUE(a["map_map"].is_null());
+  EXPECT_TRUE(a["det_ap"].is_null());
+  EXPECT_TRUE(a["min_ade"].is_null());
+  EXPECT_TRUE(a["smooth_map"].is_null());
+  EXPECT_DOUBLE_EQ(a["smooth_plan"].get<double>(), 0.0);
+
+  // L2 at t averages the steps up to t: errors 1..6 m -> 1.5, 2.5, 3.5.
+  OpenLoopEvaluator growing;
+  p.plan = s.ego_future;
+  for (int t = 0; t < kFutureSteps; ++t) p.plan[size_t(t)].y() += t + 1;
+  growing.add(s, p);
+  EXPECT_DOUBLE_EQ(growing.result()["l2_1s"].get<double>(), 1.5);
+  EXPECT_DOUBLE_EQ(growing.result()["l2_3s"].get<double>(), 3.5);
+  EXPECT_DOUBLE_EQ(growing.result()["l2_avg"].get<double>(), 2.5);
+
+  // An incomplete expert future leaves the sample out of the planning figures.
+  DatasetSample cut = s;
+  cut.ego_future_valid[5] = 0;
+  OpenLoopEvaluator none;
+  none.add(cut, p);
+  EXPECT_TRUE(none.result()["l2_1s"].is_null());
+  EXPECT_EQ(none.result()["plan_samples"], 0);
+}
+
+TEST(OpenLoop, CollisionWithAGroundTruthAgent) {
+  // A car parked 2.5 m left of the lane centre, 9 m ahead: the expert passes it; a plan that
+  // swerves left into it collides at the steps it overlaps.
+  DatasetSample s = straightSample();
+  s.agents.push_back(parked(9.0, 2.5));
+  OpenLoopPrediction p;
+  p.plan = s.ego_future;
+  for (auto& q : p.plan) q.y() = 2.5;
+  OpenLoopEvaluator ev;
+  ev.add(s, p);
+  const auto r = ev.result();
+  // Ego box centre = rear axle + 1.3 m: at x 4, ..., 12 (heading 0) the box spans
+  // [x - 0.74, x + 3.34]; the agent spans [6.75, 11.25]: steps 2 (x 4), 3, 4, 5 (x 10) overlap;
+  // 6 (x 12: from 11.26) does not, nor step 1 (x 2, heading 51 deg from the origin).
+  EXPECT_DOUBLE_EQ(r["col_1s"].get<double>(), 0.5);        // steps 1, 2
+  EXPECT_DOUBLE_EQ(r["col_2s"].get<double>(), 0.75);       // steps 1..4
+  EXPECT_NEAR(r["col_3s"].get<double>(), 4.0 / 6.0, 1e-12);
+  OpenLoopEvaluator expert;
+  OpenLoopPrediction e;
+  e.plan = s.ego_future;
+  expert.add(s, e);
+  EXPECT_DOUBLE_EQ(expert.result()["col_3s"].get<double>(), 0.0);
+
+  // Steps where the expert itself collides are excluded (a car in the lane 10 m ahead; the
+  // plan stays far to the right and never collides).
+  DatasetSample blocked = straightSample();
+  blocked.agents.push_back(parked(10.0, 0.0));
+  OpenLoopEvaluator ex;
+  OpenLoopPrediction wide;
+  wide.plan = blocked.ego_future;
+  for (auto& q : wide.plan) q.y() = -5;
+  ex.add(blocked, wide);
+  // Expert boxes: step 1 [1.26, 5.34] vs agent [7.75, 12.25] no; step 2 [3.26, 7.34] no;
+  // step 3 [5.26, 9.34] yes: steps 3..6 are excluded, 1 and 2 count, without collision.
+  EXPECT_DOUBLE_EQ(ex.result()["col_3s"].get<double>(), 0.0);
+  OpenLoopEvaluator ex2;
+  OpenLoopPrediction straight;
+  straight.plan = blocked.ego_future;
+  ex2.add(blocked, straight);  // the expert's own plan: every counted step is collision-free
+  EXPECT_DOUBLE_EQ(ex2.result()["col_3s"].get<double>(), 0.0);
+}
+
+TEST(OpenLoop, GeometryPieces) {
+  EXPECT_TRUE(boxesIntersect({0, 0, 0, 4, 2}, {3.9, 0, 0, 4, 2}));
+  EXPECT_FALSE(boxesIntersect({0, 0, 0, 4, 2}, {4.1, 0, 0, 4, 2}));
+  EXPECT_TRUE(boxesIntersect({0, 0, 0, 4, 2}, {0, 2.3, 0.785, 2, 2}));   // rotated corner reaches
+  EXPECT_FALSE(boxesIntersect({0, 0, 0, 4, 2}, {2.9, 2.1, 0.785, 1, 1}));  // diagonal gap
+  const auto boxes = egoBoxesAlong({{0, 2}, {0, 4}}, EgoGeometry{});
+  EXPECT_NEAR(boxes[0].yaw, M_PI / 2, 1e-12);
+  EXPECT_NEAR(boxes[0].y, 3.3, 1e-12);
+
+  // Chamfer of a polyline shifted sideways by d is d; shifted along itself, close to zero.
+  const Polyline a = line({0, 0}, {10, 0}, 20), b = line({0, 0.7}, {10, 0.7}, 7);
+  EXPECT_NEAR(chamferDistance(a, false, b, false), 0.7, 1e-9);
+  EXPECT_NEAR(chamferDistance(a, false, a, false), 0.0, 1e-12);
+  Polyline reversed(a.rbegin(), a.rend());
+  EXPECT_NEAR(chamferDistance(a, false, reversed, false), 0.0, 1e-9);
+  const Polyline sq = {{0, 0}, {2, 0}, {2, 2}, {0, 2}};
+  const Polyline sq_shift = {{0.5, 0}, {2.5, 0}, {2.5, 2}, {0.5, 2}};
+  const double c = chamferDistance(sq, true, sq_shift, true);
+  EXPECT_GT(c, 0.1);
+  EXPECT_LT(c, 0.5);
+
+  const auto straight = headingChanges({{0, 0}, {1, 0}, {2, 0}, {3, 0}});
+  EXPECT_DOUBLE_EQ(straight.first, 0.0);
+  EXPECT_DOUBLE_EQ(straight.second, 2.0);
+  const auto zig = headingChanges({{0, 0}, {1, 1}, {2, 0}, {3, 1}});
+  EXPECT_NEAR(zig.first / zig.second, M_PI / 2, 1e-12);
+
+  EXPECT_DOUBLE_EQ(apArea({{0.9, true}, {0.8, true}}, 2), 1.0);
+  EXPECT_DOUBLE_EQ(apArea({{0.9, true}, {0.8, false}}, 2), 0.5);
+  EXPECT_DOUBLE_EQ(apArea({{0.9, false}, {0.8, true}}, 1), 0.5);
+  EXPECT_DOUBLE_EQ(apNuScenes({{0.9, true}, {0.8, true}}, 2), 1.0);
+  EXPECT_DOUBLE_EQ(apNuScenes({{0.9, false}}, 2), 0.0);
+  EXPECT_DOUBLE_EQ(apNuScenes({}, 2), 0.0);
+  // Half recall at full precision: recalls above 0.5 get precision 0.
+  EXPECT_NEAR(apNuScenes({{0.9, true}}, 2), (0.9 * 40) / 90 / 0.9, 1e-9);
+}
+
+OpenLoopPrediction perfectPerception(const DatasetSample& s) {
+  OpenLoopPrediction p;
+  p.perception = true;
+  p.plan = s.ego_future;
+  for (const auto& m : s.map) {
+    p.map.push_back({m.cls, m.points, m.closed});
+    p.map_scores.push_back(0.9);
+  }
+  for (const auto& a : s.agents) {
+    Agent g;
+    g.cls = a.cls;
+    g.box = a.box;
+    p.agents.push_back(g);
+    p.agent_scores.push_back(0.8);
+    p.futures.push_back({Polyline(a.future.begin(), a.future.end())});
+  }
+  return p;
+}
+
+TEST(OpenLoop, PerfectPerceptionScoresOne) {
+  OpenLoopEvaluator ev;
+  for (int k = 0; k < 3; ++k) {
+    const DatasetSample s = syntheticSample(k, 16, 16);
+    ev.add(s, perfectPerception(s));
+  }
+  const auto r = ev.result();
+  EXPECT_DOUBLE_EQ(r["map_ap_divider"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r["map_ap_ped_crossing"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r["map_ap_boundary"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r["map_map"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r["det_ap"].get<double>(), 1.0);
+  EXPECT_NEAR(r["min_ade"].get<double>(), 0.0, 1e-12);
+  EXPECT_NEAR(r["min_fde"].get<double>(), 0.0, 1e-12);
+  EXPECT_DOUBLE_EQ(r["miss_rate"].get<double>(), 0.0);
+  EXPECT_EQ(r["motion_matched"], 6);
+  EXPECT_NEAR(r["smooth_map"].get<double>(), r["smooth_map_gt"].get<double>(), 1e-12);
+
+  // Map elements 1.2 m off: a match at 1.5 m only; boxes 1.5 m off: at 2 and 4 m only; futures
+  // 3 m off (with a second, exact mode for the first agent): misses except that one.
+  OpenLoopEvaluator off;
+  const DatasetSample s = syntheticSample(0, 16, 16);
+  OpenLoopPrediction p = perfectPerception(s);
+  for (auto& m : p.map)
+    for (auto& q : m.points) q.y() += 1.2;
+  for (auto& a : p.agents) a.box.x += 1.5;
+  for (auto& f : p.futures)
+    for (auto& q : f[0]) q.y() += 3;
+  p.futures[0].push_back(Polyline(s.agents[0].future.begin(), s.agents[0].future.end()));
+  off.add(s, p);
+  const auto o = off.result();
+  EXPECT_NEAR(o["map_ap_divider"].get<double>(), 1.0 / 3, 1e-12);
+  EXPECT_NEAR(o["map_ap_boundary"].get<double>(), 1.0 / 3, 1e-12);
+  EXPECT_NEAR(o["det_ap"].get<double>(), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(o["miss_rate"].get<double>(), 0.5);
+  EXPECT_NEAR(o["min_fde"].get<double>(), 1.5, 1e-12);  // (0 + 3) / 2
+
+  // A duplicate with a lower score is a false positive.
+  OpenLoopEvaluator dup;
+  OpenLoopPrediction d = perfectPerception(s);
+  d.map.push_back(d.map[0]);
+  d.map_scores.push_back(0.95);  // ranks first: TP, then its original FP, the other TP
+  dup.add(s, d);
+  EXPECT_NEAR(dup.result()["map_ap_divider"].get<double>(), 0.5 + 0.5 * 2 / 3, 1e-12);
+  d.map_scores.back() = 0.1;     // ranks last: precision drops only after full recall
+  OpenLoopEvaluator dup2;
+  dup2.add(s, d);
+  EXPECT_DOUBLE_EQ(dup2.result()["map_ap_divider"].get<double>(), 1.0);
+
+  const std::string md = OpenLoopEvaluator::markdown({{"perfect", r}, {"const", OpenLoopEvaluator().result()}});
+  EXPECT_NE(md.find("| perfect |"), std::string::npos);
+  EXPECT_NE(md.find("map_map"), std::string::npos);
+  EXPECT_NE(md.find("–"), std::string::npos);
+}
+
+TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
+  torch::set_num_threads(1);
+  torch::manual_seed(0);
+  const std::string dir = tempDir("openloop");
+  writeSyntheticShard(dir + "/data", "a", 0, 3, 64, 36);
+  const InvDriverConfig c = tinyConfig();
+  InvDriverModel model(c);
+  saveCheckpoint(dir + "/model.pt", model);
+  EgoMlp mlp;
+  saveEgoMlp(dir + "/mlp.pt", mlp);
+
+  // Decoding: map points in metres, box sizes from logs, futures absolute, the command's plan.
+  model->eval();
+  torch::NoGradGuard no_grad;
+  auto in = randomInput(c, 2);
+  in.command = torch::tensor({0, 2}, torch::kLong);
+  const ModelOutput out = model->forward(in);
+  const auto preds = decodePredictions(out, in.command, c);
+  ASSERT_EQ(preds.size(), 2u);
+  ASSERT_EQ(preds[1].map.size(), 10u);
+  ASSERT_EQ(preds[1].agents.size(), 8u);
+  ASSERT_EQ(preds[1].futures[0].size(), size_t(c.motion_modes));
+  EXPECT_EQ(preds[1].chosen, 2);
+  EXPECT_NEAR(preds[1].plan[3].x(), out.plan[1][2][3][0].item<float>(), 1e-6);
+  EXPECT_NEAR(preds[0].map[4].points[2].x(), -30 + 60 * out.map_points[0][4][2][0].item<float>(), 1e-4);
+  EXPECT_NEAR(preds[0].agents[3].box.length, std::exp(out.agent_boxes[0][3][2].item<float>()), 1e-4);
+  EXPECT_NEAR(preds[0].futures[3][1][2].y(),
+              out.agent_boxes[0][3][1].item<float>() + out.motion[0][3][1][2][1].item<float>(), 1e-4);
+
+  EvalOptions o;
+  o.weights = dir + "/model.pt";
+  o.ego_mlp_weights = dir + "/mlp.pt";
+  o.data_dir = dir + "/data";
+  o.out_dir = dir + "/eval";
+  o.threads = 1;
+  o.bev_images = 2;
+  ASSERT_EQ(evaluate(o), 0);
+  std::ifstream in_json(dir + "/eval/open_loop.json");
+  const auto j = nlohmann::json::parse(in_json);
+  EXPECT_EQ(j["samples"], 3);
+  EXPECT_TRUE(j["planners"]["invdriver"]["map_map"].is_number());
+  EXPECT_TRUE(j["planners"]["constant-velocity"]["map_map"].is_null());
+  EXPECT_TRUE(j["planners"]["ego-mlp"]["l2_1s"].is_number());
+  // Constant velocity on a straight road at constant speed is the expert for k = 0 (straight).
+  EXPECT_TRUE(j["planners"]["constant-velocity"]["l2_3s"].is_number());
+  EXPECT_TRUE(fs::exists(dir + "/eval/open_loop.md"));
+  EXPECT_TRUE(fs::exists(dir + "/eval/bev_00.png"));
+  EXPECT_TRUE(fs::exists(dir + "/eval/bev_01.png"));
+  fs::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace invd

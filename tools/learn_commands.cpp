@@ -1,0 +1,90 @@
+// invdrive train / eval and the InVDriver planner for run: the commands that reach LibTorch
+// (kept in this one file so the other tools compile without its headers).
+#include <spdlog/spdlog.h>
+
+#include "planner/baselines.h"
+#include "planner/invdriver/inference.h"
+#include "planner/invdriver/open_loop.h"
+#include "planner/invdriver/train.h"
+#include "tools/commands.h"
+
+namespace invd {
+
+InvDriverConfig loadInvDriverConfig(const std::string& path) {
+  try {
+    InvDriverConfig c = fromJson(loadYamlAsJson(path));
+    validate(c);
+    return c;
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const std::exception& e) {
+    throw ConfigError(path + ": " + e.what());
+  }
+}
+
+std::vector<std::string> plannerNames() {
+  auto names = baselinePlannerNames();
+  names.push_back("invdriver");
+  return names;
+}
+
+std::unique_ptr<Planner> makePlanner(const std::string& name, const std::string& weights,
+                                     const CameraRig& rig, int threads) {
+  if (name != "invdriver") return makeBaselinePlanner(name);
+  if (weights.empty()) throw ConfigError("--planner invdriver needs --weights CHECKPOINT");
+  InvDriverPlannerOptions o;
+  o.threads = threads;
+  return InvDriverPlanner::fromCheckpoint(weights, rig, o);
+}
+
+int cmdTrain(const TrainArgs& a) {
+  TrainOptions o;
+  try {
+    if (!a.ego_mlp) o.model = loadInvDriverConfig(a.config);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  if (listShards(a.data).empty()) {
+    spdlog::error("{}: no shards (run invdrive dataset first)", a.data);
+    return 2;
+  }
+  o.config_path = a.config;
+  o.ego_mlp = a.ego_mlp;
+  o.data_dir = a.data;
+  o.eval_dir = a.eval;
+  o.out = a.out;
+  o.threads = a.threads;
+  o.seed = uint64_t(a.seed);
+  o.resume = a.resume;
+  o.batch_size = a.batch;
+  o.steps = a.steps;
+  o.lr = a.lr;
+  o.warmup_steps = a.warmup;
+  o.stage1_steps = a.stage1_steps;
+  o.eval_every = a.eval_every;
+  o.time_budget_minutes = a.time_budget;
+  o.checkpoint_minutes = a.checkpoint_minutes;
+  TrainSummary summary;
+  const int rc = train(o, &summary);
+  spdlog::info("train: step {} of {} ({}), {:.2f} samples/s, checkpoint {}", summary.step, a.steps,
+               summary.finished ? "finished" : "stopped", summary.samples_per_s, a.out);
+  return rc;
+}
+
+int cmdEval(const EvalArgs& a) {
+  EvalOptions o;
+  o.weights = a.weights;
+  o.ego_mlp_weights = a.ego_mlp_weights;
+  o.data_dir = a.data;
+  o.out_dir = a.out;
+  o.threads = a.threads;
+  o.max_samples = a.max_samples;
+  if (listShards(a.data).empty()) {
+    spdlog::error("{}: no shards", a.data);
+    return 2;
+  }
+  return evaluate(o) == 0 ? 0 : 2;
+}
+
+}  // namespace invd

@@ -17,11 +17,11 @@ namespace invd {
 constexpr int64_t kBoxCode = 8;
 
 struct AgentDecoderOutput {
-  torch::Tensor logits;    // (B, N_O, classes), sigmoid scores (no background class)
-  torch::Tensor boxes;     // (B, N_O, 8), box code above
-  torch::Tensor centres01; // (B, N_O, 2) normalised centres (the last reference points)
-  torch::Tensor features;  // (B, N_O, d)
-  torch::Tensor pos;       // (B, N_O, d) query positional embedding
+  torch::Tensor logits;     // (B, N_O, classes), sigmoid scores (no background class)
+  torch::Tensor boxes;      // (B, N_O, 8), box code above
+  torch::Tensor centres01;  // (B, N_O, 2) normalised centres (the last reference points)
+  torch::Tensor features;   // (B, N_O, d)
+  torch::Tensor pos;        // (B, N_O, d) query positional embedding
   std::vector<torch::Tensor> layer_logits, layer_boxes;
 };
 

@@ -48,8 +48,8 @@ BackboneImpl::BackboneImpl(const InvDriverConfig& config) {
     stride_ *= 2;
   }
   body = register_module("body", seq);
-  proj = register_module("proj",
-                         torch::nn::Conv2d(torch::nn::Conv2dOptions(in, config.embed_dim, 1)));
+  proj =
+      register_module("proj", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, config.embed_dim, 1)));
 }
 
 torch::Tensor BackboneImpl::forward(const torch::Tensor& images) {

@@ -11,8 +11,8 @@ namespace invd {
 struct AttentionBenchResult {
   int groups = 0, points = 0, dim = 0, heads = 0, threads = 0, iterations = 0;
   double grouped_ms = 0, dense_masked_ms = 0, full_ms = 0;  // mean per forward
-  double speedup = 0;        // dense_masked_ms / grouped_ms ("attention_speedup")
-  double max_abs_diff = 0;   // grouped vs dense_masked outputs
+  double speedup = 0;       // dense_masked_ms / grouped_ms ("attention_speedup")
+  double max_abs_diff = 0;  // grouped vs dense_masked outputs
 };
 
 // One IntraAttention layer on (1, groups * points, dim) under inference mode. Both benchmarks

@@ -114,14 +114,14 @@ std::pair<torch::Tensor, torch::Tensor> BevEncoderImpl::project(
   const int64_t b = intrinsics.size(0), cams = intrinsics.size(1);
   const int64_t n = int64_t(config_.bev_size_x) * config_.bev_size_y;
   const int64_t z = int64_t(config_.pillar_heights.size());
-  auto cam = torch::matmul(extrinsics, pillars.t());                      // (B, C, 4, N*Z)
-  auto uvw = torch::matmul(intrinsics, cam.narrow(2, 0, 3));              // (B, C, 3, N*Z)
+  auto cam = torch::matmul(extrinsics, pillars.t());          // (B, C, 4, N*Z)
+  auto uvw = torch::matmul(intrinsics, cam.narrow(2, 0, 3));  // (B, C, 3, N*Z)
   auto depth = uvw.select(2, 2);
   auto safe = depth.clamp_min(1e-3);
   auto u = uvw.select(2, 0) / safe, v = uvw.select(2, 1) / safe;
   const double w = config_.image_width, h = config_.image_height;
-  auto valid = (depth > 0.1).logical_and(u >= 0).logical_and(u <= w).logical_and(v >= 0)
-                   .logical_and(v <= h);
+  auto valid =
+      (depth > 0.1).logical_and(u >= 0).logical_and(u <= w).logical_and(v >= 0).logical_and(v <= h);
   auto grid = torch::stack({u / w * 2 - 1, v / h * 2 - 1}, -1)
                   .masked_fill(valid.logical_not().unsqueeze(-1), -2.0)
                   .view({b * cams, n, z, 2});
@@ -133,7 +133,7 @@ BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
   auto [grid, valid] = project(intrinsics, extrinsics);
   const int64_t bc = grid.size(0), z = int64_t(config_.pillar_heights.size());
   BevVisibility vis;
-  vis.valid = valid.permute({0, 2, 1, 3});  // (B, N, C, Z)
+  vis.valid = valid.permute({0, 2, 1, 3});           // (B, N, C, Z)
   auto flat_valid = valid.flatten(0, 1).flatten(1);  // (B*C, N*Z)
   auto flat_grid = grid.view({bc, -1, 2});
   for (int64_t k = 0; k < bc; ++k) {
@@ -151,8 +151,8 @@ torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
   TORCH_CHECK(features.dim() == 5 && features.size(1) == config_.num_cameras,
               "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
-  const BevVisibility vis = visibility(intrinsics.to(features.scalar_type()),
-                                       extrinsics.to(features.scalar_type()));
+  const BevVisibility vis =
+      visibility(intrinsics.to(features.scalar_type()), extrinsics.to(features.scalar_type()));
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
   auto pos = pos_enc(cells01).unsqueeze(0);
   auto x = queries.unsqueeze(0).expand({b, -1, -1});

@@ -16,10 +16,10 @@ namespace invd {
 // The pillar points that land inside each camera (typically ~1/5 of all): sampling only these
 // is ~5x cheaper than sampling every (cell, height, camera) and masking.
 struct BevVisibility {
-  torch::Tensor valid;                 // (B, N, C, Z) bool
-  std::vector<torch::Tensor> grid;     // per (b, c): (1, 1, K, 2) grid_sample coordinates
-  std::vector<torch::Tensor> point;    // per (b, c): (K) flat (cell * Z + height) indices
-  std::vector<torch::Tensor> cell;     // per (b, c): (K) cell indices
+  torch::Tensor valid;               // (B, N, C, Z) bool
+  std::vector<torch::Tensor> grid;   // per (b, c): (1, 1, K, 2) grid_sample coordinates
+  std::vector<torch::Tensor> point;  // per (b, c): (K) flat (cell * Z + height) indices
+  std::vector<torch::Tensor> cell;   // per (b, c): (K) cell indices
 };
 
 // One BEV encoder layer: spatial cross-attention -> residual conv blocks -> FFN.

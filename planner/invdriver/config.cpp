@@ -8,24 +8,27 @@
 namespace invd {
 namespace {
 
+// clang-format off
 // Fields that change parameters, shapes or the meaning of outputs (checked on checkpoint load).
-#define INVD_ARCH_FIELDS(X)                                                                     \
-  X(embed_dim) X(num_heads) X(ffn_dim) X(num_cameras) X(backbone_channels) X(backbone_blocks)  \
-  X(bev_size_x) X(bev_size_y) X(range_x_min) X(range_x_max) X(range_y_min) X(range_y_max)      \
-  X(pillar_heights) X(bev_layers) X(bev_conv_blocks) X(map_instances) X(map_points)            \
-  X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)            \
-  X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)                \
+#define INVD_ARCH_FIELDS(X)                                                                    \
+  X(embed_dim) X(num_heads) X(ffn_dim) X(num_cameras) X(backbone_channels) X(backbone_blocks) \
+  X(bev_size_x) X(bev_size_y) X(range_x_min) X(range_x_max) X(range_y_min) X(range_y_max)     \
+  X(pillar_heights) X(bev_layers) X(bev_conv_blocks) X(map_instances) X(map_points)           \
+  X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)           \
+  X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob)
 
 #define INVD_LOSS_FIELDS(X)                                                                    \
-  X(map_cls) X(map_pts) X(map_dir) X(det_cls) X(det_box) X(motion_reg) X(motion_cls)           \
-  X(plan_l1) X(plan_collision) X(plan_boundary) X(plan_direction) X(match_map_cls)             \
-  X(match_map_pts) X(match_det_cls) X(match_det_box) X(focal_alpha) X(focal_gamma)             \
-  X(velocity_code_weight) X(score_threshold) X(collision_lateral) X(collision_longitudinal)     \
-  X(collision_radius) X(boundary_distance) X(direction_distance) X(direction_min_motion)
+  X(map_cls) X(map_pts) X(map_dir) X(det_cls) X(det_box) X(motion_reg) X(motion_cls)          \
+  X(plan_l1) X(plan_collision) X(plan_boundary) X(plan_direction) X(match_map_cls)            \
+  X(match_map_pts) X(match_det_cls) X(match_det_box) X(focal_alpha) X(focal_gamma)            \
+  X(velocity_code_weight) X(score_threshold) X(collision_lateral) X(collision_longitudinal)    \
+  X(collision_radius) X(boundary_distance) X(direction_distance) X(direction_min_motion)      \
+  X(aux_layers)
+// clang-format on
 
 template <typename T>
 void readField(const nlohmann::json& j, const char* key, T* out, const std::string& where) {
@@ -162,14 +165,15 @@ InvDriverConfig fromJson(const nlohmann::json& j) {
     c = profileByName(p);
   }
   std::set<std::string> known = {"profile", "attention_mode", "loss"};
-#define INVD_GET(f)                                 \
-  known.insert(#f);                                 \
+#define INVD_GET(f) \
+  known.insert(#f); \
   if (j.contains(#f)) readField(j, #f, &c.f, "");
   INVD_ARCH_FIELDS(INVD_GET)
   INVD_OTHER_FIELDS(INVD_GET)
 #undef INVD_GET
   for (auto it = j.begin(); it != j.end(); ++it)
-    if (!known.count(it.key())) throw std::invalid_argument("InvDriverConfig: unknown key '" + it.key() + "'");
+    if (!known.count(it.key()))
+      throw std::invalid_argument("InvDriverConfig: unknown key '" + it.key() + "'");
   if (j.contains("attention_mode")) {
     std::string m;
     readField(j, "attention_mode", &m, "");
@@ -179,8 +183,8 @@ InvDriverConfig fromJson(const nlohmann::json& j) {
     const nlohmann::json& l = j.at("loss");
     if (!l.is_object()) throw std::invalid_argument("InvDriverConfig: loss is not an object");
     std::set<std::string> known_loss;
-#define INVD_GET(f)          \
-  known_loss.insert(#f);     \
+#define INVD_GET(f)      \
+  known_loss.insert(#f); \
   if (l.contains(#f)) readField(l, #f, &c.loss.f, "loss.");
     INVD_LOSS_FIELDS(INVD_GET)
 #undef INVD_GET

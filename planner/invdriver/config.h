@@ -39,13 +39,16 @@ struct LossConfig {
   double focal_gamma = 2.0;
   double velocity_code_weight = 0.2;  // box L1 weight of vx, vy (VAD's code weights)
   // Planning constraints (VAD's values; ego frame x forward, so lateral is y).
-  double score_threshold = 0.5;        // agents / map elements taken into account
-  double collision_lateral = 1.5;      // m, on |dy|
-  double collision_longitudinal = 3.0; // m, on |dx|
-  double collision_radius = 3.0;       // m, agents farther than this at step t are ignored
-  double boundary_distance = 1.0;      // m
-  double direction_distance = 2.0;     // m, divider point farther than this: no loss
-  double direction_min_motion = 1.0;   // m, ego moving less than this: no loss
+  double score_threshold = 0.5;         // agents / map elements taken into account
+  double collision_lateral = 1.5;       // m, on |dy|
+  double collision_longitudinal = 3.0;  // m, on |dx|
+  double collision_radius = 3.0;        // m, agents farther than this at step t are ignored
+  double boundary_distance = 1.0;       // m
+  double direction_distance = 2.0;      // m, divider point farther than this: no loss
+  double direction_min_motion = 1.0;    // m, ego moving less than this: no loss
+  // Deep supervision as in VAD/MapTR: the map and detection losses also on every earlier decoder
+  // layer's outputs (summed into "aux_map" and "aux_det").
+  bool aux_layers = true;
 };
 
 struct InvDriverConfig {

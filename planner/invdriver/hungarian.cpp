@@ -26,7 +26,8 @@ std::vector<int> solveTall(const std::vector<double>& a, int n, int m) {
       int j1 = 0;
       for (int j = 1; j <= m; ++j) {
         if (used[size_t(j)]) continue;
-        const double cur = a[size_t(i0 - 1) * size_t(m) + size_t(j - 1)] - u[size_t(i0)] - v[size_t(j)];
+        const double cur =
+            a[size_t(i0 - 1) * size_t(m) + size_t(j - 1)] - u[size_t(i0)] - v[size_t(j)];
         if (cur < minv[size_t(j)]) {
           minv[size_t(j)] = cur;
           way[size_t(j)] = j0;
@@ -72,7 +73,8 @@ std::vector<int> solveAssignment(const std::vector<double>& cost, int rows, int 
   // More rows than columns: solve the transpose, then invert the assignment.
   std::vector<double> t(cost.size());
   for (int i = 0; i < rows; ++i)
-    for (int j = 0; j < cols; ++j) t[size_t(j) * size_t(rows) + size_t(i)] = cost[size_t(i) * size_t(cols) + size_t(j)];
+    for (int j = 0; j < cols; ++j)
+      t[size_t(j) * size_t(rows) + size_t(i)] = cost[size_t(i) * size_t(cols) + size_t(j)];
   const std::vector<int> col_to_row = solveTall(t, cols, rows);
   std::vector<int> row_to_col(size_t(rows), -1);
   for (int j = 0; j < cols; ++j) row_to_col[size_t(col_to_row[size_t(j)])] = j;
@@ -83,7 +85,8 @@ double assignmentCost(const std::vector<double>& cost, int rows, int cols,
                       const std::vector<int>& row_to_col) {
   double total = 0;
   for (int i = 0; i < rows && size_t(i) < row_to_col.size(); ++i)
-    if (row_to_col[size_t(i)] >= 0) total += cost[size_t(i) * size_t(cols) + size_t(row_to_col[size_t(i)])];
+    if (row_to_col[size_t(i)] >= 0)
+      total += cost[size_t(i) * size_t(cols) + size_t(row_to_col[size_t(i)])];
   return total;
 }
 

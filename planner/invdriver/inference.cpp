@@ -60,7 +60,8 @@ struct InvDriverPlanner::Impl {
       const Eigen::Matrix3d kk = cam.K();
       const Eigen::Matrix4d tt = cam.egoToCamera();
       for (int r = 0; r < 3; ++r)
-        for (int q = 0; q < 3; ++q) k[0][i][r][q] = float(kk(r, q) * (r == 0 ? sx : r == 1 ? sy : 1.0));
+        for (int q = 0; q < 3; ++q)
+          k[0][i][r][q] = float(kk(r, q) * (r == 0 ? sx : r == 1 ? sy : 1.0));
       for (int r = 0; r < 4; ++r)
         for (int q = 0; q < 4; ++q) t[0][i][r][q] = float(tt(r, q));
     }
@@ -81,9 +82,9 @@ struct InvDriverPlanner::Impl {
       if (img->width != cam.width || img->height != cam.height ||
           img->rgb.size() != size_t(img->width) * size_t(img->height) * 3)
         throw std::invalid_argument("InvDriverPlanner: image " + cam.name + " is " +
-                                    std::to_string(img->width) + "x" +
-                                    std::to_string(img->height) + ", the rig says " +
-                                    std::to_string(cam.width) + "x" + std::to_string(cam.height));
+                                    std::to_string(img->width) + "x" + std::to_string(img->height) +
+                                    ", the rig says " + std::to_string(cam.width) + "x" +
+                                    std::to_string(cam.height));
       auto t = torch::from_blob(const_cast<uint8_t*>(img->rgb.data()),
                                 {1, img->height, img->width, 3}, torch::kUInt8)
                    .permute({0, 3, 1, 2})
@@ -155,7 +156,8 @@ struct InvDriverPlanner::Impl {
       a.speed = a.velocity.norm();
       std::vector<int64_t> order(size_t(motion.size(1)));
       std::iota(order.begin(), order.end(), 0);
-      std::sort(order.begin(), order.end(), [&](int64_t x, int64_t y) { return msc[i][x] > msc[i][y]; });
+      std::sort(order.begin(), order.end(),
+                [&](int64_t x, int64_t y) { return msc[i][x] > msc[i][y]; });
       std::vector<Polyline> futures;
       for (int64_t m : order) {
         Polyline f;
@@ -190,7 +192,8 @@ Plan InvDriverPlanner::plan(const Observation& obs, const Scene&) {
   in.images = m.images(obs);
   in.intrinsics = m.intrinsics;
   in.extrinsics = m.extrinsics;
-  in.ego_status = torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
+  in.ego_status =
+      torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
   const int command = int(obs.command);
   in.command = torch::full({1}, command, torch::kLong);
   m.timing.preprocess_ms = msSince(t0);

@@ -14,8 +14,8 @@
 namespace invd {
 
 struct InvDriverPlannerOptions {
-  std::string checkpoint;  // empty: freshly initialised weights (tests, benchmarks)
-  int threads = 2;         // torch::set_num_threads on construction
+  std::string checkpoint;              // empty: freshly initialised weights (tests, benchmarks)
+  int threads = 2;                     // torch::set_num_threads on construction
   double map_score_threshold = 0.5;    // debug map elements shown
   double agent_score_threshold = 0.5;  // debug agents shown
   uint64_t seed = 0;                   // initialisation when there is no checkpoint

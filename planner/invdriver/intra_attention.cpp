@@ -54,15 +54,15 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
 
 torch::Tensor blockDiagonalMask(int64_t groups, int64_t group_size,
                                 const torch::TensorOptions& options) {
-  auto id = torch::arange(groups * group_size, options.dtype(torch::kLong)).floor_divide(group_size);
+  auto id =
+      torch::arange(groups * group_size, options.dtype(torch::kLong)).floor_divide(group_size);
   auto same = id.unsqueeze(1) == id.unsqueeze(0);
   return torch::zeros({groups * group_size, groups * group_size}, options)
       .masked_fill(same.logical_not(), kNegInf);
 }
 
 IntraAttentionImpl::IntraAttentionImpl(const IntraAttentionOptions& options) : options_(options) {
-  attn = register_module("attn",
-                         MultiHeadAttention(options.dim, options.heads, options.dropout));
+  attn = register_module("attn", MultiHeadAttention(options.dim, options.heads, options.dropout));
   norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({options.dim})));
 }
 
@@ -75,7 +75,8 @@ torch::Tensor IntraAttentionImpl::forward(const torch::Tensor& x, int64_t group_
   const int64_t g = n / group_size, p = group_size;
   const auto qk = pos.defined() ? x + pos : x;
   const bool block = is_training() && options_.block_prob > 0;
-  const auto blocked = block ? randomBlocks(b, g, p, options_.block_prob, x.device()) : torch::Tensor();
+  const auto blocked =
+      block ? randomBlocks(b, g, p, options_.block_prob, x.device()) : torch::Tensor();
   torch::Tensor out;
   if (options_.mode == AttentionMode::grouped) {
     torch::Tensor mask;
@@ -90,7 +91,8 @@ torch::Tensor IntraAttentionImpl::forward(const torch::Tensor& x, int64_t group_
     if (block) {
       // Place each group's random blocks on its diagonal block of the (G*P, G*P) matrix.
       auto eye_g = torch::eye(g, torch::TensorOptions().dtype(torch::kBool).device(x.device()));
-      auto big = blocked.unsqueeze(3).logical_and(eye_g.view({1, g, 1, g, 1})).reshape({b, 1, n, n});
+      auto big =
+          blocked.unsqueeze(3).logical_and(eye_g.view({1, g, 1, g, 1})).reshape({b, 1, n, n});
       auto extra = torch::zeros({b, 1, n, n}, x.options()).masked_fill(big, kNegInf);
       mask = mask.defined() ? mask + extra : extra;
     }

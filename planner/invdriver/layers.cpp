@@ -81,7 +81,8 @@ torch::Tensor BevSamplingAttentionImpl::forward(const torch::Tensor& query,
   auto w = torch::softmax(weights(q).view({b, n, heads_, points_}), -1)
                .permute({0, 2, 1, 3})
                .reshape({b * heads_, 1, n, points_});
-  auto out = (sampled * w).sum(-1)  // (B*h, dh, N)
+  auto out = (sampled * w)
+                 .sum(-1)  // (B*h, dh, N)
                  .view({b, heads_ * dh, n})
                  .transpose(1, 2);
   return norm(query + out_proj(out));
@@ -96,7 +97,7 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x) { return fc2(torch::relu(
 
 torch::Tensor sineEncoding(const torch::Tensor& pos01, int64_t num_freqs) {
   auto freqs = torch::pow(2.0, torch::arange(num_freqs, pos01.options())) * kPi;  // (F)
-  auto p = pos01.unsqueeze(-1) * freqs;  // (..., 2, F)
+  auto p = pos01.unsqueeze(-1) * freqs;                                           // (..., 2, F)
   auto enc = torch::cat({p.sin(), p.cos()}, -1);
   return enc.flatten(-2);  // (..., 4F)
 }

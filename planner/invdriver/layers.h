@@ -81,8 +81,8 @@ struct BevRange {
   static BevRange of(const InvDriverConfig& c) {
     return {c.range_x_min, c.range_x_max, c.range_y_min, c.range_y_max};
   }
-  torch::Tensor normalize(const torch::Tensor& xy) const;    // (..., 2) metres -> [0, 1]
-  torch::Tensor denormalize(const torch::Tensor& n) const;   // (..., 2) [0, 1] -> metres
+  torch::Tensor normalize(const torch::Tensor& xy) const;   // (..., 2) metres -> [0, 1]
+  torch::Tensor denormalize(const torch::Tensor& n) const;  // (..., 2) [0, 1] -> metres
 };
 
 // The per-module intra attention options from the model config.

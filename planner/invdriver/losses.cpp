@@ -66,8 +66,7 @@ torch::Tensor gatherElements(const torch::Tensor& elements, const torch::Tensor&
 
 // Positions before each step: the origin, then the plan's points.
 torch::Tensor stepStarts(const torch::Tensor& ego) {
-  return torch::cat({torch::zeros_like(ego.narrow(1, 0, 1)), ego.narrow(1, 0, ego.size(1) - 1)},
-                    1);
+  return torch::cat({torch::zeros_like(ego.narrow(1, 0, 1)), ego.narrow(1, 0, ego.size(1) - 1)}, 1);
 }
 
 torch::Tensor scalar0(const torch::Tensor& like) { return torch::zeros({}, like.options()); }
@@ -80,8 +79,7 @@ torch::Tensor sigmoidFocalLoss(const torch::Tensor& logits, const torch::Tensor&
   auto p = torch::sigmoid(logits);
   auto pt = (1 - p) * targets + p * (1 - targets);
   auto w = (alpha * targets + (1 - alpha) * (1 - targets)) * pt.pow(gamma);
-  auto bce = torch::binary_cross_entropy_with_logits(logits, targets, {}, {},
-                                                     at::Reduction::None);
+  auto bce = torch::binary_cross_entropy_with_logits(logits, targets, {}, {}, at::Reduction::None);
   return (bce * w).sum();
 }
 
@@ -101,10 +99,11 @@ torch::Tensor equivalentOrderings(const torch::Tensor& points, const torch::Tens
 
 torch::Tensor encodeBoxes(const torch::Tensor& boxes, const torch::Tensor& velocity) {
   auto yaw = boxes.select(1, 4);
-  return torch::stack({boxes.select(1, 0), boxes.select(1, 1), boxes.select(1, 2).clamp_min(0.1).log(),
-                       boxes.select(1, 3).clamp_min(0.1).log(), yaw.sin(), yaw.cos(),
-                       velocity.select(1, 0), velocity.select(1, 1)},
-                      1);
+  return torch::stack(
+      {boxes.select(1, 0), boxes.select(1, 1), boxes.select(1, 2).clamp_min(0.1).log(),
+       boxes.select(1, 3).clamp_min(0.1).log(), yaw.sin(), yaw.cos(), velocity.select(1, 0),
+       velocity.select(1, 1)},
+      1);
 }
 
 LossTerms mapLosses(const torch::Tensor& points01, const torch::Tensor& logits,
@@ -112,7 +111,8 @@ LossTerms mapLosses(const torch::Tensor& points01, const torch::Tensor& logits,
   const LossConfig& l = c.loss;
   const BevRange range = BevRange::of(c);
   const int64_t b = points01.size(0), m = points01.size(1), p = points01.size(2);
-  TORCH_CHECK(int64_t(targets.size()) == b, "mapLosses: ", targets.size(), " targets for batch ", b);
+  TORCH_CHECK(int64_t(targets.size()) == b, "mapLosses: ", targets.size(), " targets for batch ",
+              b);
   auto cls_targets = torch::zeros_like(logits);
   auto l1 = scalar0(points01), dir = scalar0(points01);
   int64_t npos = 0;
@@ -123,19 +123,20 @@ LossTerms mapLosses(const torch::Tensor& points01, const torch::Tensor& logits,
     TORCH_CHECK(t.map_points.size(1) == p, "mapLosses: targets have ", t.map_points.size(1),
                 " points per element, the model ", p);
     auto labels = t.map_labels.to(torch::kLong);
-    auto orders = equivalentOrderings(range.normalize(t.map_points.to(points01.options())),
-                                      t.map_closed);
+    auto orders =
+        equivalentOrderings(range.normalize(t.map_points.to(points01.options())), t.map_closed);
     const int64_t s = orders.size(1);
     auto pred = points01[i];
     Match match;
     torch::Tensor shift;
     {
       torch::NoGradGuard no_grad;
-      auto dist = torch::cdist(pred.reshape({m, p * 2}), orders.reshape({n * s, p * 2}), 1)
-                      .view({m, n, s});
+      auto dist =
+          torch::cdist(pred.reshape({m, p * 2}), orders.reshape({n * s, p * 2}), 1).view({m, n, s});
       auto [min_l1, best] = dist.min(2);
-      match = hungarian(l.match_map_cls * focalCost(logits[i], labels, l.focal_alpha, l.focal_gamma) +
-                        l.match_map_pts * min_l1);
+      match =
+          hungarian(l.match_map_cls * focalCost(logits[i], labels, l.focal_alpha, l.focal_gamma) +
+                    l.match_map_pts * min_l1);
       shift = best.index({match.pred, match.gt});
     }
     const int64_t k = match.pred.numel();
@@ -155,7 +156,8 @@ LossTerms mapLosses(const torch::Tensor& points01, const torch::Tensor& logits,
   }
   const double norm = double(std::max<int64_t>(npos, 1));
   LossTerms out;
-  out["map_cls"] = l.map_cls * sigmoidFocalLoss(logits, cls_targets, l.focal_alpha, l.focal_gamma) / norm;
+  out["map_cls"] =
+      l.map_cls * sigmoidFocalLoss(logits, cls_targets, l.focal_alpha, l.focal_gamma) / norm;
   out["map_pts"] = l.map_pts * l1 / norm;
   out["map_dir"] = l.map_dir * dir / norm;
   return out;
@@ -166,7 +168,8 @@ LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
                       const std::vector<SampleTargets>& targets, const InvDriverConfig& c) {
   const LossConfig& l = c.loss;
   const int64_t b = logits.size(0);
-  TORCH_CHECK(int64_t(targets.size()) == b, "agentLosses: ", targets.size(), " targets for batch ", b);
+  TORCH_CHECK(int64_t(targets.size()) == b, "agentLosses: ", targets.size(), " targets for batch ",
+              b);
   const int64_t modes = motion.size(2), steps = motion.size(3);
   auto code_w = torch::ones({kBoxCode}, boxes.options());
   code_w.narrow(0, 6, 2).fill_(l.velocity_code_weight);
@@ -183,21 +186,23 @@ LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
     {
       torch::NoGradGuard no_grad;
       auto box_cost = torch::cdist(boxes[i].narrow(1, 0, 6), gt.narrow(1, 0, 6), 1);
-      match = hungarian(l.match_det_cls * focalCost(logits[i], labels, l.focal_alpha, l.focal_gamma) +
-                        l.match_det_box * box_cost);
+      match =
+          hungarian(l.match_det_cls * focalCost(logits[i], labels, l.focal_alpha, l.focal_gamma) +
+                    l.match_det_box * box_cost);
     }
     const int64_t k = match.pred.numel();
     cls_targets[i].index_put_({match.pred, labels.index_select(0, match.gt)},
                               torch::ones({k}, logits.options()));
-    box = box + ((boxes[i].index_select(0, match.pred) - gt.index_select(0, match.gt)).abs() *
-                 code_w).sum();
+    box =
+        box + ((boxes[i].index_select(0, match.pred) - gt.index_select(0, match.gt)).abs() * code_w)
+                  .sum();
     npos += k;
 
     // Motion: best of N_I modes (lowest ADE over the valid steps) against the matched future.
     if (!t.agent_future.defined()) continue;
     TORCH_CHECK(t.agent_future.size(1) == steps, "agentLosses: targets have ",
                 t.agent_future.size(1), " future steps, the model ", steps);
-    auto fut = t.agent_future.to(boxes.options()).index_select(0, match.gt);      // (k, T, 2)
+    auto fut = t.agent_future.to(boxes.options()).index_select(0, match.gt);          // (k, T, 2)
     auto valid = t.agent_future_valid.to(boxes.options()).index_select(0, match.gt);  // (k, T)
     auto has = valid.sum(1) > 0;
     if (!has.any().item<bool>()) continue;
@@ -222,7 +227,8 @@ LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
   }
   const double np = double(std::max<int64_t>(npos, 1)), nm = double(std::max<int64_t>(nmot, 1));
   LossTerms out;
-  out["det_cls"] = l.det_cls * sigmoidFocalLoss(logits, cls_targets, l.focal_alpha, l.focal_gamma) / np;
+  out["det_cls"] =
+      l.det_cls * sigmoidFocalLoss(logits, cls_targets, l.focal_alpha, l.focal_gamma) / np;
   out["det_box"] = l.det_box * box / np;
   out["motion_reg"] = l.motion_reg * reg / nm;
   out["motion_cls"] = l.motion_cls * mcls / nm;
@@ -237,7 +243,9 @@ torch::Tensor planCollisionCost(const torch::Tensor& ego, const torch::Tensor& a
   torch::Tensor keep;
   {
     torch::NoGradGuard no_grad;
-    keep = valid.to(torch::kBool).unsqueeze(-1).logical_and((e - agents).norm(2, -1) <= l.collision_radius);
+    keep = valid.to(torch::kBool)
+               .unsqueeze(-1)
+               .logical_and((e - agents).norm(2, -1) <= l.collision_radius);
   }
   auto dx = (e.select(-1, 0) - agents.select(-1, 0)).abs().masked_fill(keep.logical_not(), kFar);
   auto dy = (e.select(-1, 1) - agents.select(-1, 1)).abs().masked_fill(keep.logical_not(), kFar);
@@ -251,9 +259,9 @@ torch::Tensor planBoundaryCost(const torch::Tensor& ego, const torch::Tensor& bo
   const int64_t b = ego.size(0), t = ego.size(1);
   if (boundaries.size(1) == 0) return torch::zeros({b, t}, ego.options());
   auto pts = boundaries.masked_fill(valid.to(torch::kBool).logical_not().view({b, -1, 1, 1}), kFar);
-  auto diff = ego.view({b, t, 1, 1, 2}) - pts.unsqueeze(1);   // (B, T, V, P, 2)
-  auto dist = (diff.pow(2).sum(-1) + 1e-12).sqrt();            // (B, T, V, P)
-  auto d_inst = std::get<0>(dist.min(-1));                     // (B, T, V)
+  auto diff = ego.view({b, t, 1, 1, 2}) - pts.unsqueeze(1);  // (B, T, V, P, 2)
+  auto dist = (diff.pow(2).sum(-1) + 1e-12).sqrt();          // (B, T, V, P)
+  auto d_inst = std::get<0>(dist.min(-1));                   // (B, T, V)
   auto cost = (l.boundary_distance - std::get<0>(d_inst.min(-1))).clamp_min(0);
   torch::Tensor crossed;
   {
@@ -277,9 +285,9 @@ torch::Tensor planDirectionCost(const torch::Tensor& ego, const torch::Tensor& d
     torch::NoGradGuard no_grad;
     auto pts = dividers.masked_fill(valid.to(torch::kBool).logical_not().view({b, -1, 1, 1}), kFar);
     auto dist = (ego.view({b, t, 1, 1, 2}) - pts.unsqueeze(1)).norm(2, -1);  // (B, T, V, P)
-    auto inst = gatherElements(pts, std::get<0>(dist.min(-1)).argmin(-1));  // (B, T, P, 2)
+    auto inst = gatherElements(pts, std::get<0>(dist.min(-1)).argmin(-1));   // (B, T, P, 2)
     const int64_t p = inst.size(2);
-    auto [dmin, idx] = (ego.unsqueeze(2) - inst).norm(2, -1).min(-1);       // (B, T)
+    auto [dmin, idx] = (ego.unsqueeze(2) - inst).norm(2, -1).min(-1);  // (B, T)
     auto s = idx.clamp_max(p - 2);
     auto a = inst.gather(2, s.view({b, t, 1, 1}).expand({b, t, 1, 2})).squeeze(2);
     auto e = inst.gather(2, (s + 1).view({b, t, 1, 1}).expand({b, t, 1, 2})).squeeze(2);
@@ -302,9 +310,25 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
                         const InvDriverConfig& c, bool plan_losses) {
   const LossConfig& l = c.loss;
   LossTerms terms = mapLosses(out.map_points, out.map_logits, targets, c);
-  for (auto& kv : agentLosses(out.agent_logits, out.agent_boxes, out.motion, out.motion_logits,
-                              targets, c))
+  for (auto& kv :
+       agentLosses(out.agent_logits, out.agent_boxes, out.motion, out.motion_logits, targets, c))
     terms[kv.first] = kv.second;
+  if (l.aux_layers) {
+    // Deep supervision of the earlier decoder layers (each matched on its own).
+    const auto& mp = out.map.layer_points;
+    for (size_t i = 0; i + 1 < mp.size(); ++i) {
+      auto t = mapLosses(mp[i], out.map.layer_logits[i], targets, c);
+      auto sum = t["map_cls"] + t["map_pts"] + t["map_dir"];
+      terms["aux_map"] = terms.count("aux_map") ? terms["aux_map"] + sum : sum;
+    }
+    const auto& ab = out.agents.layer_boxes;
+    for (size_t i = 0; i + 1 < ab.size(); ++i) {
+      auto t =
+          agentLosses(out.agents.layer_logits[i], ab[i], out.motion, out.motion_logits, targets, c);
+      auto sum = t["det_cls"] + t["det_box"];
+      terms["aux_det"] = terms.count("aux_det") ? terms["aux_det"] + sum : sum;
+    }
+  }
 
   // Planning: the command's mode against the ego future.
   const int64_t b = out.plan.size(0), kp = out.plan.size(2);
@@ -315,11 +339,12 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
     fut.push_back(t.ego_future.to(out.plan.options()));
     fut_valid.push_back(t.ego_future_valid.to(out.plan.options()));
   }
-  auto cmd = torch::tensor(cmds, torch::TensorOptions().dtype(torch::kLong).device(out.plan.device()));
+  auto cmd =
+      torch::tensor(cmds, torch::TensorOptions().dtype(torch::kLong).device(out.plan.device()));
   auto ego = out.plan.gather(1, cmd.view({b, 1, 1, 1}).expand({b, 1, kp, 2})).squeeze(1);
   auto gt = torch::stack(fut), valid = torch::stack(fut_valid);
-  terms["plan_l1"] = l.plan_l1 * ((ego - gt).abs() * valid.unsqueeze(-1)).sum() /
-                     (2 * valid.sum()).clamp_min(1);
+  terms["plan_l1"] =
+      l.plan_l1 * ((ego - gt).abs() * valid.unsqueeze(-1)).sum() / (2 * valid.sum()).clamp_min(1);
   if (plan_losses) {
     // Constraints read the predicted agents and map without moving them (ego plan gradients only).
     auto agent_score = std::get<0>(torch::sigmoid(out.agent_logits.detach()).max(-1));
@@ -332,14 +357,17 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
                     .narrow(2, 0, steps);
     auto agents = out.agent_boxes.detach().narrow(2, 0, 2).unsqueeze(2) + traj;
     auto ego_s = ego.narrow(1, 0, steps);
-    terms["plan_collision"] = l.plan_collision * planCollisionCost(ego_s, agents, agent_ok, l).mean();
+    terms["plan_collision"] =
+        l.plan_collision * planCollisionCost(ego_s, agents, agent_ok, l).mean();
     const BevRange range = BevRange::of(c);
     auto map_score = torch::sigmoid(out.map_logits.detach());
     auto map_pts = range.denormalize(out.map_points.detach());
     terms["plan_boundary"] =
-        l.plan_boundary * planBoundaryCost(ego, map_pts, map_score.select(-1, 2) >= l.score_threshold, l).mean();
+        l.plan_boundary *
+        planBoundaryCost(ego, map_pts, map_score.select(-1, 2) >= l.score_threshold, l).mean();
     terms["plan_direction"] =
-        l.plan_direction * planDirectionCost(ego, map_pts, map_score.select(-1, 0) >= l.score_threshold, l).mean();
+        l.plan_direction *
+        planDirectionCost(ego, map_pts, map_score.select(-1, 0) >= l.score_threshold, l).mean();
   }
   auto total = scalar0(out.plan);
   for (const auto& kv : terms) total = total + kv.second;

@@ -30,8 +30,10 @@ struct SampleTargets {
 };
 
 // Named, weighted loss terms; "total" is their sum. Keys: map_cls, map_pts, map_dir, det_cls,
-// det_box, motion_reg, motion_cls, plan_l1 and, with planning constraints, plan_collision,
-// plan_boundary, plan_direction.
+// det_box, motion_reg, motion_cls, plan_l1, with planning constraints plan_collision,
+// plan_boundary, plan_direction, and with loss.aux_layers (and more than one decoder layer)
+// aux_map (map_cls + map_pts + map_dir over the earlier map layers) and aux_det (det_cls +
+// det_box over the earlier detection layers). All are scalars.
 using LossTerms = std::map<std::string, torch::Tensor>;
 
 // VAD trains perception and prediction first (plan_losses = false: no planning terms), then all.

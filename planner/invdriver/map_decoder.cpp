@@ -31,7 +31,8 @@ MapDecoderImpl::MapDecoderImpl(const InvDriverConfig& c) : config_(c) {
   instance_embed = register_parameter("instance_embed", torch::randn({g, 2 * d}));
   point_embed = register_parameter("point_embed", torch::randn({g * p, 2 * d}));
   reference = register_module("reference", torch::nn::Linear(d, 2));
-  if (c.perception_intra) query_init = register_module("query_init", IntraAttention(intraOptions(c)));
+  if (c.perception_intra)
+    query_init = register_module("query_init", IntraAttention(intraOptions(c)));
   layers = register_module("layers", torch::nn::ModuleList());
   reg_heads = register_module("reg_heads", torch::nn::ModuleList());
   cls_heads = register_module("cls_heads", torch::nn::ModuleList());

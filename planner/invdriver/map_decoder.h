@@ -14,9 +14,9 @@
 namespace invd {
 
 struct MapDecoderOutput {
-  torch::Tensor points;    // (B, M_I, M_P, 2) normalised [0, 1] over (x, y) of the range
-  torch::Tensor logits;    // (B, M_I, classes), sigmoid scores
-  torch::Tensor features;  // (B, M_I * M_P, d) point query features
+  torch::Tensor points;             // (B, M_I, M_P, 2) normalised [0, 1] over (x, y) of the range
+  torch::Tensor logits;             // (B, M_I, classes), sigmoid scores
+  torch::Tensor features;           // (B, M_I * M_P, d) point query features
   torch::Tensor instance_features;  // (B, M_I, d): mean over each instance's points
   std::vector<torch::Tensor> layer_points, layer_logits;  // per decoder layer (deep supervision)
 };

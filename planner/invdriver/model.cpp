@@ -19,8 +19,7 @@ InvDriverModelImpl::InvDriverModelImpl(const InvDriverConfig& config) : config_(
 
 ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   const auto& c = config_;
-  TORCH_CHECK(in.images.dim() == 5 && in.images.size(1) == c.num_cameras &&
-                  in.images.size(2) == 3,
+  TORCH_CHECK(in.images.dim() == 5 && in.images.size(1) == c.num_cameras && in.images.size(2) == 3,
               "InvDriverModel: images must be (B, ", c.num_cameras, ", 3, H, W)");
   const int64_t b = in.images.size(0);
   TORCH_CHECK(in.ego_status.sizes() == torch::IntArrayRef({b, 3}),
@@ -40,8 +39,8 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   // Instance positions for positional encodings come from the predictions (no gradient).
   auto map_centres = out.map.points.mean(2).detach();
   auto agent_centres = out.agents.centres01.detach();
-  auto motion = motion_decoder(out.agents.features, agent_centres, out.map.instance_features,
-                               map_centres);
+  auto motion =
+      motion_decoder(out.agents.features, agent_centres, out.map.instance_features, map_centres);
   out.motion = motion.trajectories;
   out.motion_logits = motion.logits;
 

@@ -25,17 +25,17 @@ struct ModelInput {
 };
 
 struct ModelOutput {
-  torch::Tensor bev;                // (B, d, Hb, Wb)
-  torch::Tensor map_points;         // (B, M_I, M_P, 2) normalised [0, 1] over the range
-  torch::Tensor map_logits;         // (B, M_I, 3)
-  torch::Tensor agent_logits;       // (B, N_O, 6)
-  torch::Tensor agent_boxes;        // (B, N_O, 8): x, y, log l, log w, sin, cos, vx, vy
-  torch::Tensor motion;             // (B, N_O, N_I, N_P, 2) metres, relative to the agent centre
-  torch::Tensor motion_logits;      // (B, N_O, N_I)
-  torch::Tensor plan;               // (B, K_I, K_P, 2) ego-frame positions, metres
-  torch::Tensor plan_chosen;        // (B, K_P, 2): the command's mode
-  MapDecoderOutput map;             // with per-layer outputs
-  AgentDecoderOutput agents;        // with per-layer outputs
+  torch::Tensor bev;            // (B, d, Hb, Wb)
+  torch::Tensor map_points;     // (B, M_I, M_P, 2) normalised [0, 1] over the range
+  torch::Tensor map_logits;     // (B, M_I, 3)
+  torch::Tensor agent_logits;   // (B, N_O, 6)
+  torch::Tensor agent_boxes;    // (B, N_O, 8): x, y, log l, log w, sin, cos, vx, vy
+  torch::Tensor motion;         // (B, N_O, N_I, N_P, 2) metres, relative to the agent centre
+  torch::Tensor motion_logits;  // (B, N_O, N_I)
+  torch::Tensor plan;           // (B, K_I, K_P, 2) ego-frame positions, metres
+  torch::Tensor plan_chosen;    // (B, K_P, 2): the command's mode
+  MapDecoderOutput map;         // with per-layer outputs
+  AgentDecoderOutput agents;    // with per-layer outputs
 };
 
 class InvDriverModelImpl : public torch::nn::Module {

@@ -2,7 +2,8 @@
 
 namespace invd {
 
-MotionDecoderLayerImpl::MotionDecoderLayerImpl(const InvDriverConfig& c) : points_(c.motion_points) {
+MotionDecoderLayerImpl::MotionDecoderLayerImpl(const InvDriverConfig& c)
+    : points_(c.motion_points) {
   const int64_t d = c.embed_dim;
   map_cross = register_module("map_cross", AttentionBlock(d, c.num_heads, c.dropout));
   if (c.prediction_intra) intra = register_module("intra", IntraAttention(intraOptions(c)));
@@ -39,7 +40,9 @@ MotionDecoderOutput MotionDecoderImpl::forward(const torch::Tensor& agent_featur
   auto x = agent_features.view({b, a, 1, 1, d}) + mode_embed.view({1, 1, m, 1, d}) +
            point_embed.view({1, 1, 1, p, d});
   x = x.reshape({b, a * m * p, d});
-  auto pos = agent_pos(agent_centres01).view({b, a, 1, d}).expand({b, a, m * p, d})
+  auto pos = agent_pos(agent_centres01)
+                 .view({b, a, 1, d})
+                 .expand({b, a, m * p, d})
                  .reshape({b, a * m * p, d});
   auto mpos = map_pos(map_centres01);
   for (const auto& layer : *layers)

@@ -12,9 +12,9 @@
 namespace invd {
 
 struct MotionDecoderOutput {
-  torch::Tensor trajectories;  // (B, N_O, N_I, N_P, 2) metres, relative to the agent centre
-  torch::Tensor logits;        // (B, N_O, N_I) mode scores
-  torch::Tensor mode_features; // (B, N_O, N_I, d): mean over each mode's points
+  torch::Tensor trajectories;   // (B, N_O, N_I, N_P, 2) metres, relative to the agent centre
+  torch::Tensor logits;         // (B, N_O, N_I) mode scores
+  torch::Tensor mode_features;  // (B, N_O, N_I, d): mean over each mode's points
 };
 
 class MotionDecoderLayerImpl : public torch::nn::Module {

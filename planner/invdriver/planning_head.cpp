@@ -26,7 +26,8 @@ PlanningHeadImpl::PlanningHeadImpl(const InvDriverConfig& c) : config_(c) {
   mode_embed = register_parameter("mode_embed", torch::randn({c.plan_modes, d}));
   point_embed = register_parameter("point_embed", torch::randn({c.plan_points, d}));
   status_mlp = register_module("status_mlp", Mlp(3, d, d));
-  query_norm = register_module("query_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
+  query_norm =
+      register_module("query_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
   ego_pos = register_module("ego_pos", PositionEncoder(d));
   agent_pos = register_module("agent_pos", PositionEncoder(d));
   map_pos = register_module("map_pos", PositionEncoder(d));
@@ -68,8 +69,7 @@ torch::Tensor PlanningHeadImpl::forward(const torch::Tensor& ego_status,
                                         const torch::Tensor& agent_centres01,
                                         const torch::Tensor& map_features,
                                         const torch::Tensor& map_centres01) {
-  return decode(queries(ego_status), agent_features, agent_centres01, map_features,
-                map_centres01);
+  return decode(queries(ego_status), agent_features, agent_centres01, map_features, map_centres01);
 }
 
 }  // namespace invd

@@ -1,6 +1,9 @@
 #include "planner/invdriver/runtime.h"
 
+#include <cctype>
 #include <climits>
+#include <cstdlib>
+#include <string>
 
 #if defined(__GLIBC__)
 #include <malloc.h>
@@ -18,6 +21,14 @@ bool retainFreedMemory(size_t threshold_bytes) {
   (void)threshold_bytes;
   return false;
 #endif
+}
+
+bool ompWaitPolicyPassive() {
+  const char* v = std::getenv("OMP_WAIT_POLICY");
+  if (!v) return false;
+  std::string s(v);
+  for (auto& ch : s) ch = char(std::toupper(static_cast<unsigned char>(ch)));
+  return s == "PASSIVE";
 }
 
 }  // namespace invd

@@ -12,4 +12,11 @@ namespace invd {
 // resident memory then stays at its peak); call once at start-up. Returns false if glibc refused.
 bool retainFreedMemory(size_t threshold_bytes = size_t(1) << 30);
 
+// LibTorch's intra-op threads are OpenMP (libgomp) threads that spin while they wait. On the
+// shared 2-core machine with other processes running (load ~3.5), two torch threads ran a frame
+// in ~1.6 s instead of ~80 ms; with OMP_WAIT_POLICY=PASSIVE they took ~85 ms. libgomp reads the
+// variable when the process starts, so a parent must set it in the environment of its children
+// (suite workers). True if this process runs with it.
+bool ompWaitPolicyPassive();
+
 }  // namespace invd

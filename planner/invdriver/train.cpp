@@ -338,7 +338,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     plotLossCsv(csv, png);
   };
 
-  auto validate = [&]() -> std::pair<double, double> {
+  auto validation = [&]() -> std::pair<double, double> {
     if (val.empty()) return {-1, -1};
     torch::NoGradGuard no_grad;
     module.eval();
@@ -371,8 +371,9 @@ int train(const TrainOptions& o, TrainSummary* summary) {
 
   const auto loop_start = Clock::now();
   auto last_ckpt = loop_start;
-  int window_samples = 0;
+  int window_samples = 0, window_steps = 0;
   double window_secs = 0, busy_secs = 0, sps = 0;
+  std::map<std::string, double> window_sum;  // loss terms summed since the last progress line
   int done_samples = 0;
   std::string stop_reason;
   module.train();
@@ -432,7 +433,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     double val_total = -1, val_plan = -1;
     if ((o.eval_every > 0 && step % o.eval_every == 0) || step == o.steps) {
       try {
-        std::tie(val_total, val_plan) = validate();
+        std::tie(val_total, val_plan) = validation();
       } catch (const std::exception& e) {
         return fail(std::string("validation: ") + e.what());
       }
@@ -445,6 +446,8 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     log.row(step, epoch, lr, values, gnorm, sps, val_total, val_plan);
     sum.last = values;
     sum.step = step;
+    for (const auto& kv : values) window_sum[kv.first] += kv.second;
+    ++window_steps;
 
     if (!o.quiet && (step % std::max(1, o.log_every) == 0 || step == o.steps)) {
       std::ostringstream s;
@@ -452,12 +455,13 @@ int train(const TrainOptions& o, TrainSummary* summary) {
       s.precision(4);
       s << "[train] step " << step << "/" << o.steps << " ep ";
       s.precision(2);
-      s << epoch << (plan_losses ? "" : " stage1") << " | total ";
+      s << epoch << (plan_losses ? "" : " stage1") << " | mean of " << window_steps
+        << ": total ";
       s.precision(4);
-      s << values["total"];
+      s << window_sum["total"] / window_steps;
       for (const auto& t : trainee->terms()) {
-        auto it = values.find(t);
-        if (it != values.end()) s << " " << t << " " << it->second;
+        auto it = window_sum.find(t);
+        if (it != window_sum.end()) s << " " << t << " " << it->second / window_steps;
       }
       s.unsetf(std::ios::fixed);
       s.precision(3);
@@ -465,7 +469,9 @@ int train(const TrainOptions& o, TrainSummary* summary) {
         << hms(busy_secs / std::max(1, step - sum.start_step) * (o.steps - step));
       std::cerr << s.str() << "\n";
       window_samples = 0;
+      window_steps = 0;
       window_secs = 0;
+      window_sum.clear();
     }
     if (o.checkpoint_minutes > 0 && seconds(last_ckpt, Clock::now()) >= 60 * o.checkpoint_minutes) {
       checkpoint(step);
@@ -516,13 +522,15 @@ bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
     const char* name;
     cv::Scalar colour;  // BGR
     bool smooth, markers;
+    const char* label;
   };
-  const std::vector<Series> wanted = {{"total", {40, 40, 200}, true, false},
-                                      {"val_total", {20, 140, 20}, false, true},
-                                      {"map_pts", {200, 120, 0}, true, false},
-                                      {"det_box", {160, 0, 160}, true, false},
-                                      {"motion_reg", {0, 140, 200}, true, false},
-                                      {"plan_l1", {90, 90, 90}, true, false}};
+  const std::vector<Series> wanted = {{"total", {190, 190, 245}, false, false, "total (raw)"},
+                                      {"total", {40, 40, 200}, true, false, nullptr},
+                                      {"val_total", {20, 140, 20}, false, true, nullptr},
+                                      {"map_pts", {200, 120, 0}, true, false, nullptr},
+                                      {"det_box", {160, 0, 160}, true, false, nullptr},
+                                      {"motion_reg", {0, 140, 200}, true, false, nullptr},
+                                      {"plan_l1", {90, 90, 90}, true, false, nullptr}};
   std::vector<std::pair<const Series*, std::vector<std::pair<double, double>>>> draw;
   double x_max = 1, y_lo = 1e30, y_hi = -1e30;
   for (const auto& s : wanted) {
@@ -530,8 +538,8 @@ bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
     if (it == names.end()) continue;
     auto pts = cols[size_t(it - names.begin())];
     if (pts.empty()) continue;
-    if (s.smooth && pts.size() > 50) {  // running mean over ~1/100 of the run
-      const size_t w = std::max<size_t>(1, pts.size() / 100);
+    if (s.smooth && pts.size() >= 20) {  // running geometric mean over ~1/50 of the run
+      const size_t w = std::max<size_t>(2, pts.size() / 50);
       std::vector<std::pair<double, double>> sm;
       double acc = 0;
       for (size_t i = 0; i < pts.size(); ++i) {
@@ -585,12 +593,12 @@ bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
   for (const auto& [s, pts] : draw) {
     std::vector<cv::Point> poly;
     for (const auto& p : pts) poly.emplace_back(px(p.first), py(p.second));
-    cv::polylines(img, poly, false, s->colour, s->markers ? 1 : 2, cv::LINE_AA);
+    cv::polylines(img, poly, false, s->colour, s->markers || !s->smooth ? 1 : 2, cv::LINE_AA);
     if (s->markers)
       for (const auto& q : poly) cv::circle(img, q, 3, s->colour, cv::FILLED, cv::LINE_AA);
     cv::line(img, {w - right + 10, legend_y}, {w - right + 35, legend_y}, s->colour, 2);
-    cv::putText(img, s->name, {w - right + 40, legend_y + 4}, font, 0.45, {40, 40, 40}, 1,
-                cv::LINE_AA);
+    cv::putText(img, s->label ? s->label : s->name, {w - right + 40, legend_y + 4}, font, 0.45,
+                {40, 40, 40}, 1, cv::LINE_AA);
     legend_y += 20;
   }
   return cv::imwrite(png_path, img);

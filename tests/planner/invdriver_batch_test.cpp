@@ -121,27 +121,25 @@ TEST(ShardDataset, SkipsDamagedShardsAndShufflesDeterministically) {
   EXPECT_EQ(data.numShards(), 2u);
   ASSERT_EQ(data.skipped().size(), 1u);
   EXPECT_NE(data.skipped()[0].find("checksum"), std::string::npos);
-  EXPECT_DOUBLE_EQ(data.get(4).sample->speed, 5.0);  // sample k = 4 is b's second
+  EXPECT_DOUBLE_EQ(data.get(4).sample->speed, 8.0);  // sample k = 4 (b's second): speed 4 + k
 
   const auto e0 = data.epochOrder(7, 0), e0b = data.epochOrder(7, 0), e1 = data.epochOrder(7, 1);
   EXPECT_EQ(e0, e0b);
   EXPECT_NE(e0, e1);
   EXPECT_EQ(std::set<size_t>(e0.begin(), e0.end()).size(), 7u);
-  // Pinned: std::mt19937_64 and drawIndex are specified bit-for-bit, so is the order.
+  // Pinned: std::mt19937_64 and drawIndex are specified bit-for-bit, so is the order on every
+  // platform and standard library.
   std::mt19937_64 rng(42);
   std::vector<size_t> v{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
   shuffleIndices(v, rng);
-  std::vector<size_t> again{0, 1, 2, 3, 4, 5, 6, 7, 8, 9};
-  std::mt19937_64 rng2(42);
-  shuffleIndices(again, rng2);
-  EXPECT_EQ(v, again);
+  EXPECT_EQ(v, (std::vector<size_t>{1, 7, 9, 0, 3, 8, 4, 2, 5, 6}));
   std::mt19937_64 r3(1);
   for (int i = 0; i < 1000; ++i) EXPECT_LT(drawIndex(r3, 3), 3u);
 
   // Streaming: the same samples, shard-blocked order.
   ShardDataset stream(dir, /*preload=*/false);
   EXPECT_EQ(stream.size(), 7u);
-  EXPECT_DOUBLE_EQ(stream.get(4).sample->speed, 5.0);
+  EXPECT_DOUBLE_EQ(stream.get(4).sample->speed, 8.0);
   EXPECT_EQ(stream.get(6).sample->jpeg, data.get(6).sample->jpeg);
   const auto so = stream.epochOrder(7, 0);
   EXPECT_EQ(std::set<size_t>(so.begin(), so.end()).size(), 7u);

@@ -4,12 +4,11 @@
 #ifdef TORCH_CHECK
 #error "planner/invdriver/inference.h must not include torch"
 #endif
-#include "planner/invdriver/bench.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdio>
 
+#include "planner/invdriver/bench.h"
 #include "planner/invdriver/model.h"  // checkpoints for the tests below
 
 namespace invd {
@@ -41,7 +40,8 @@ Observation observation(const CameraRig& rig, Command cmd) {
     img.width = cam.width;
     img.height = cam.height;
     img.rgb.resize(size_t(cam.width) * size_t(cam.height) * 3);
-    for (size_t i = 0; i < img.rgb.size(); ++i) img.rgb[i] = uint8_t((i * 37 + cam.name.size()) % 251);
+    for (size_t i = 0; i < img.rgb.size(); ++i)
+      img.rgb[i] = uint8_t((i * 37 + cam.name.size()) % 251);
     obs.images.push_back(std::move(img));
   }
   return obs;

@@ -24,8 +24,8 @@ InvDriverConfig smallConfig() {
   c.bev_size_y = 10;
   c.map_instances = 10;
   c.agent_queries = 8;
-  c.map_layers = 1;
-  c.det_layers = 1;
+  c.map_layers = 2;  // aux losses
+  c.det_layers = 2;
   return c;
 }
 
@@ -130,9 +130,11 @@ torch::Tensor straightPlan(double step = 2.5) {
 TEST(InvDriverLosses, CollisionConstraint) {
   const LossConfig l;
   auto ego = straightPlan().unsqueeze(0);  // (1, 6, 2) along +x
-  auto at = [](double x, double y) { return torch::tensor({float(x), float(y)}).expand({1, 1, 6, 2}); };
+  auto at = [](double x, double y) {
+    return torch::tensor({float(x), float(y)}).expand({1, 1, 6, 2});
+  };
   auto yes = torch::ones({1, 1}, torch::kBool), no = torch::zeros({1, 1}, torch::kBool);
-  EXPECT_EQ(planCollisionCost(ego, at(5, 6), yes, l).sum().item<double>(), 0.0);  // beside
+  EXPECT_EQ(planCollisionCost(ego, at(5, 6), yes, l).sum().item<double>(), 0.0);   // beside
   EXPECT_EQ(planCollisionCost(ego, at(40, 0), yes, l).sum().item<double>(), 0.0);  // far ahead
   auto hit = planCollisionCost(ego, at(5, 0.5), yes, l);
   EXPECT_GT(hit.sum().item<double>(), 0.0);
@@ -156,8 +158,9 @@ TEST(InvDriverLosses, BoundaryConstraint) {
   // A plan that crosses a boundary across its path at x = 5.5 during step 2 and then lingers
   // near it: the cost counts before the crossing only.
   auto across = line(5.5, -10, 5.5, 10).view({1, 1, kP, 2});
-  auto ego2 = torch::tensor({{2.5f, 0.f}, {5.f, 0.f}, {6.f, 0.f}, {6.2f, 0.f}, {6.4f, 0.f}, {6.6f, 0.f}})
-                  .unsqueeze(0);
+  auto ego2 =
+      torch::tensor({{2.5f, 0.f}, {5.f, 0.f}, {6.f, 0.f}, {6.2f, 0.f}, {6.4f, 0.f}, {6.6f, 0.f}})
+          .unsqueeze(0);
   auto cost = planBoundaryCost(ego2, across, yes, l);
   EXPECT_GT(cost[0][1].item<double>(), 0.0);
   for (int t = 2; t < 6; ++t) EXPECT_EQ(cost[0][t].item<double>(), 0.0) << t;
@@ -181,7 +184,8 @@ TEST(InvDriverLosses, DirectionConstraint) {
   EXPECT_NEAR(cost[0][0].item<double>(), a, 1e-4);  // first point 1.25 m from the divider
   EXPECT_EQ(planDirectionCost(slanted, div(12, false), yes, l).sum().item<double>(), 0.0);  // far
   EXPECT_EQ(planDirectionCost(slanted, div(1, false), torch::zeros({1, 1}, torch::kBool), l)
-                .sum().item<double>(),
+                .sum()
+                .item<double>(),
             0.0);
   // A (nearly) static ego: no loss, and no NaN gradient from zero-length steps.
   auto still = torch::zeros({1, 6, 2}).requires_grad_(true);
@@ -218,7 +222,7 @@ TEST(InvDriverLosses, EndToEndOnModelOutputs) {
   auto terms = computeLosses(out, targets, c, true);
   for (const char* k : {"map_cls", "map_pts", "map_dir", "det_cls", "det_box", "motion_reg",
                         "motion_cls", "plan_l1", "plan_collision", "plan_boundary",
-                        "plan_direction", "total"}) {
+                        "plan_direction", "aux_map", "aux_det", "total"}) {
     ASSERT_TRUE(terms.count(k)) << k;
     EXPECT_TRUE(std::isfinite(terms[k].item<double>())) << k;
   }

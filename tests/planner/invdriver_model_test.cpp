@@ -107,9 +107,10 @@ TEST(InvDriverModel, PlanningIntraAttentionKeepsModesApart) {
   auto q = head->queries(torch::tensor({{5.0, 0.5, 0.1}}));
   auto q2 = q.clone();
   q2.slice(1, 0, kp) += torch::randn({1, kp, d});  // change mode 0's queries only
-  auto a = head->decode(q, agents, acent, map, mcent), b = head->decode(q2, agents, acent, map, mcent);
+  auto a = head->decode(q, agents, acent, map, mcent),
+       b = head->decode(q2, agents, acent, map, mcent);
   EXPECT_EQ((a[0][1] - b[0][1]).abs().max().item<float>(), 0.f);  // mode 1 untouched
-  EXPECT_GT((a[0][0] - b[0][0]).abs().max().item<float>(), 0.f);   // mode 0 moved
+  EXPECT_GT((a[0][0] - b[0][0]).abs().max().item<float>(), 0.f);  // mode 0 moved
   // With the unmasked ablation the modes interact.
   for (auto& m : head->modules())
     if (auto* ia = m->as<IntraAttention>()) ia->setMode(AttentionMode::full);

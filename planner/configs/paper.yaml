@@ -48,7 +48,6 @@ loss:
   det_cls: 2.0
   direction_distance: 2.0       # m, divider point farther: no loss
   direction_min_motion: 1.0     # m, ego moving less: no loss
-  aux_layers: true              # deep supervision of earlier decoder layers (VAD)
   focal_alpha: 0.25             # sigmoid focal loss
   focal_gamma: 2.0
   map_cls: 2.0                  # VAD's loss weights

@@ -46,9 +46,10 @@ struct LossConfig {
   double boundary_distance = 1.0;       // m
   double direction_distance = 2.0;      // m, divider point farther than this: no loss
   double direction_min_motion = 1.0;    // m, ego moving less than this: no loss
-  // Deep supervision as in VAD/MapTR: the map and detection losses also on every earlier decoder
-  // layer's outputs (summed into "aux_map" and "aux_det").
-  bool aux_layers = true;
+  // Deep supervision as in VAD/MapTR (which do it): the map and detection losses also on every
+  // earlier decoder layer's outputs (summed into "aux_map" and "aux_det"). Off by default so that
+  // runs started before it existed resume unchanged.
+  bool aux_layers = false;
 };
 
 struct InvDriverConfig {

@@ -571,7 +571,7 @@ std::vector<OpenLoopPrediction> decodePredictions(const ModelOutput& out,
 void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p, const std::string& title,
                      const std::string& path) {
   const double s = 10;  // px per metre
-  const int head = 40, w = int(2 * kRangeY * s), h = int(2 * kRangeX * s) + head;
+  const int head = 58, w = int(2 * kRangeY * s), h = int(2 * kRangeX * s) + head;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(28, 28, 28));
   auto px = [&](const Vec2& v) {
     return cv::Point(int(std::lround((kRangeY - v.y()) * s)),
@@ -629,9 +629,17 @@ void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p, const
   cv::polylines(img, poly(withOrigin(p.plan)), false, cv::Scalar(60, 60, 255), 2, cv::LINE_AA);
   for (const auto& q : p.plan) cv::circle(img, px(q), 3, cv::Scalar(60, 60, 255), cv::FILLED);
   cv::rectangle(img, {0, 0}, {w, head}, cv::Scalar(0, 0, 0), cv::FILLED);
-  cv::putText(img, title, {4, 15}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {240, 240, 240}, 1, cv::LINE_AA);
-  cv::putText(img, "GT grey/white, expert green, plan red", {4, 33}, cv::FONT_HERSHEY_SIMPLEX,
-              0.35, {180, 180, 180}, 1, cv::LINE_AA);
+  // The title wraps at "  " (two spaces) onto further lines.
+  int y = 14;
+  for (size_t from = 0; from < title.size() && y < head;) {
+    const size_t to = std::min(title.find("  ", from), title.size());
+    cv::putText(img, title.substr(from, to - from), {4, y}, cv::FONT_HERSHEY_SIMPLEX, 0.4,
+                {240, 240, 240}, 1, cv::LINE_AA);
+    y += 15;
+    from = to + 2;
+  }
+  cv::putText(img, "GT grey/white, expert green, plan red", {4, head - 6},
+              cv::FONT_HERSHEY_SIMPLEX, 0.33, {180, 180, 180}, 1, cv::LINE_AA);
   cv::imwrite(path, img);
 }
 
@@ -723,7 +731,7 @@ int evaluate(const EvalOptions& o) {
           std::snprintf(name, sizeof name, "bev_%02zu.png",
                         size_t(std::find(draw_at.begin(), draw_at.end(), i + j) - draw_at.begin()));
           char title[160];
-          std::snprintf(title, sizeof title, "%s  %s s%d  t=%.1fs  cmd %s",
+          std::snprintf(title, sizeof title, "%s  %s s%d t=%.1f s, command %s",
                         model ? "invdriver" : mlp ? "ego-mlp" : "constant-velocity",
                         refs[j].first->scenario.c_str(), refs[j].first->seed, s.time,
                         toString(s.command));

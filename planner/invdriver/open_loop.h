@@ -117,7 +117,8 @@ struct EvalOptions {
 int evaluate(const EvalOptions& options);
 
 // BEV drawing (x forward up, y left to the left): GT map grey, predicted map by class, GT agents
-// white outlines, predicted agents by score, the expert future and the planned modes.
+// white outlines, confident predicted agents green with their modes, the expert future and the
+// planned modes. The title is split onto lines at double spaces.
 void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p,
                      const std::string& title, const std::string& path);
 

@@ -26,6 +26,7 @@ InvDriverConfig smallConfig() {
   c.agent_queries = 8;
   c.map_layers = 2;  // aux losses
   c.det_layers = 2;
+  c.loss.aux_layers = true;
   return c;
 }
 
@@ -235,6 +236,9 @@ TEST(InvDriverLosses, EndToEndOnModelOutputs) {
   auto perception = computeLosses(model(randomInput(c, 2)), targets, c, false);
   EXPECT_EQ(perception.count("plan_collision"), 0u);
   EXPECT_EQ(perception.count("plan_l1"), 1u);
+  InvDriverConfig no_aux = c;
+  no_aux.loss.aux_layers = false;
+  EXPECT_EQ(computeLosses(model(randomInput(c, 2)), targets, no_aux, true).count("aux_map"), 0u);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
-// A dataset split as an indexed list of (shard, sample) pairs: shards are validated on load
-// (bad ones warned about and skipped), kept in memory or streamed, and shuffled per epoch from a
-// seed with a platform-independent draw (std::mt19937_64, own rejection sampling).
+// A dataset split as an indexed list of (shard, sample) pairs: validated shards (bad ones skipped
+// with a warning), in memory or streamed, with per-epoch shuffles identical on every platform.
 #pragma once
 
 #include <cstdint>

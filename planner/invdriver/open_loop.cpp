@@ -571,7 +571,7 @@ std::vector<OpenLoopPrediction> decodePredictions(const ModelOutput& out,
 void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p, const std::string& title,
                      const std::string& path) {
   const double s = 10;  // px per metre
-  const int head = 58, w = int(2 * kRangeY * s), h = int(2 * kRangeX * s) + head;
+  const int head = 66, w = int(2 * kRangeY * s), h = int(2 * kRangeX * s) + head;
   cv::Mat img(h, w, CV_8UC3, cv::Scalar(28, 28, 28));
   auto px = [&](const Vec2& v) {
     return cv::Point(int(std::lround((kRangeY - v.y()) * s)),
@@ -731,7 +731,7 @@ int evaluate(const EvalOptions& o) {
           std::snprintf(name, sizeof name, "bev_%02zu.png",
                         size_t(std::find(draw_at.begin(), draw_at.end(), i + j) - draw_at.begin()));
           char title[160];
-          std::snprintf(title, sizeof title, "%s  %s s%d t=%.1f s, command %s",
+          std::snprintf(title, sizeof title, "%s  %s s%d  t=%.1f s, command %s",
                         model ? "invdriver" : mlp ? "ego-mlp" : "constant-velocity",
                         refs[j].first->scenario.c_str(), refs[j].first->seed, s.time,
                         toString(s.command));

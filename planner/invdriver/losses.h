@@ -36,7 +36,7 @@ struct SampleTargets {
 // det_box over the earlier detection layers). All are scalars.
 using LossTerms = std::map<std::string, torch::Tensor>;
 
-// VAD trains perception and prediction first (plan_losses = false: no planning terms), then all.
+// plan_losses = false (VAD stage 1) drops the constraints; train.cpp also drops plan_l1 from total.
 LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
                         const InvDriverConfig& config, bool plan_losses = true);
 

@@ -10,23 +10,14 @@
 
 #include "planner/invdriver/bench.h"
 #include "planner/invdriver/model.h"  // checkpoints for the tests below
+#include "invdriver_synthetic.h"
 
 namespace invd {
 namespace {
 
 InvDriverConfig tiny() {
-  InvDriverConfig c;
-  c.embed_dim = 32;
-  c.ffn_dim = 64;
-  c.image_width = 64;
-  c.image_height = 36;
-  c.backbone_channels = {8, 16, 16, 32};
-  c.bev_size_x = 20;
-  c.bev_size_y = 10;
-  c.map_instances = 10;
-  c.agent_queries = 8;
-  c.map_layers = 1;
-  c.det_layers = 1;
+  InvDriverConfig c = synthetic::tinyConfig();
+  c.map_points = 20;  // the profile's point count
   return c;
 }
 

@@ -7,6 +7,7 @@
 
 #include "planner/invdriver/layers.h"
 #include "planner/invdriver/losses.h"
+#include "invdriver_synthetic.h"
 
 namespace invd {
 namespace {
@@ -14,16 +15,8 @@ namespace {
 constexpr int64_t kP = 20;
 
 InvDriverConfig smallConfig() {
-  InvDriverConfig c;
-  c.embed_dim = 32;
-  c.ffn_dim = 64;
-  c.image_width = 64;
-  c.image_height = 36;
-  c.backbone_channels = {8, 16, 16, 32};
-  c.bev_size_x = 20;
-  c.bev_size_y = 10;
-  c.map_instances = 10;
-  c.agent_queries = 8;
+  InvDriverConfig c = synthetic::tinyConfig();
+  c.map_points = kP;
   c.map_layers = 2;  // aux losses
   c.det_layers = 2;
   c.loss.aux_layers = true;

@@ -7,6 +7,7 @@
 
 #include "planner/invdriver/model.h"
 #include "sim/world/camera_rig.h"
+#include "invdriver_synthetic.h"
 
 namespace invd {
 namespace {
@@ -44,23 +45,7 @@ TEST(InvDriverModel, CpuProfileOutputShapes) {
   EXPECT_LE(out.map_points.max().item<float>(), 1.f);
 }
 
-InvDriverConfig tiny() {
-  InvDriverConfig c;
-  c.embed_dim = 32;
-  c.num_heads = 4;
-  c.ffn_dim = 64;
-  c.image_width = 64;
-  c.image_height = 36;
-  c.backbone_channels = {8, 16, 16, 32};
-  c.bev_size_x = 20;
-  c.bev_size_y = 10;
-  c.map_instances = 10;
-  c.map_points = 8;
-  c.agent_queries = 8;
-  c.map_layers = 1;
-  c.det_layers = 1;
-  return c;
-}
+InvDriverConfig tiny() { return synthetic::tinyConfig(); }
 
 TEST(InvDriverModel, IntraSwitchesRemoveTheAddedLayers) {
   const InvDriverConfig full = tiny();

@@ -205,7 +205,11 @@ int cmdTable(const std::vector<std::string>& results) {
     }
     const auto& agg = j.at("aggregate");
     char buf[64];
-    md += "| " + j.value("planner", "?") + " | " + j.value("suite", "?") + " | " +
+    // A learned planner is named with its weights, so that ablations stay apart.
+    std::string name = j.value("planner", "?");
+    const std::string weights = j.value("weights", "");
+    if (!weights.empty()) name += " (" + std::filesystem::path(weights).stem().string() + ")";
+    md += "| " + name + " | " + j.value("suite", "?") + " | " +
           std::to_string(agg.value("scenarios_ok", 0)) + " ok / " +
           std::to_string(agg.value("scenarios_error", 0)) + " err |";
     for (const auto& c : cols) {

@@ -16,6 +16,8 @@
 #include "planner/invdriver/batch.h"
 #include "planner/invdriver/dataset_index.h"
 #include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/layers.h"
+#include "planner/invdriver/runtime.h"
 #include "sim/world/polyline.h"
 
 namespace invd {
@@ -645,6 +647,45 @@ void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p, const
 
 // --- evaluate -----------------------------------------------------------------------------------
 
+namespace {
+
+// How much InVDriver reads its cameras: each sample is run again with the images (and rig) of the
+// next sample in its batch, keeping its own ego status and command. Mean displacement (m) of the
+// planned points, predicted map points and agent centres, and the plan's change as a share of
+// its change when the whole input is the other sample's (0: the plan ignores the images).
+struct ImageSwapProbe {
+  double plan = 0, plan_other = 0, map = 0, agent = 0;
+  int64_t batches = 0;
+  void add(const ModelOutput& out, InvDriverModel& model, const ModelInput& in,
+           const InvDriverConfig& cfg) {
+    ModelInput swapped = in;
+    swapped.images = in.images.roll(1, 0);
+    swapped.intrinsics = in.intrinsics.roll(1, 0);
+    swapped.extrinsics = in.extrinsics.roll(1, 0);
+    const ModelOutput s = model->forward(swapped);
+    const BevRange range = BevRange::of(cfg);
+    auto dist = [](const torch::Tensor& a, const torch::Tensor& b) {
+      return (a - b).norm(2, -1).mean().item<double>();
+    };
+    plan += dist(out.plan, s.plan);
+    plan_other += dist(out.plan, out.plan.roll(1, 0));
+    map += dist(range.denormalize(out.map_points), range.denormalize(s.map_points));
+    agent += dist(out.agent_boxes.narrow(-1, 0, 2), s.agent_boxes.narrow(-1, 0, 2));
+    ++batches;
+  }
+  json result() const {
+    if (batches == 0) return nullptr;
+    const double n = double(batches);
+    return {{"plan_m", plan / n},
+            {"plan_share", plan_other > 0 ? plan / plan_other : 0.0},
+            {"map_m", map / n},
+            {"agent_m", agent / n}};
+  }
+};
+
+}  // namespace
+
+
 int evaluate(const EvalOptions& o) {
   auto fail = [](const std::string& m) {
     std::cerr << "evaluate: " << m << "\n";
@@ -652,6 +693,7 @@ int evaluate(const EvalOptions& o) {
   };
   if (o.out_dir.empty()) return fail("no output folder");
   torch::set_num_threads(std::max(1, o.threads));
+  retainFreedMemory();
   ShardDataset data(o.data_dir, /*preload=*/false);
   if (data.size() == 0) return fail("no samples under " + o.data_dir + "/shards");
   const std::vector<size_t> idx =
@@ -682,6 +724,7 @@ int evaluate(const EvalOptions& o) {
     draw_at.push_back(size_t(k) * idx.size() / size_t(std::max(1, o.bev_images)) +
                       idx.size() / size_t(2 * std::max(1, o.bev_images)));
   double model_secs = 0;
+  ImageSwapProbe probe;
   const size_t bs = size_t(std::max(1, o.batch_size));
   const auto t_start = std::chrono::steady_clock::now();
   try {
@@ -700,6 +743,7 @@ int evaluate(const EvalOptions& o) {
         const ModelOutput out = model->forward(batch.input);
         model_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         inv = decodePredictions(out, batch.input.command, cfg);
+        if (refs.size() > 1) probe.add(out, model, batch.input, cfg);
       }
       if (mlp) {
         const Batch batch = makeBatch(refs, cfg, /*with_images=*/false);
@@ -757,6 +801,7 @@ int evaluate(const EvalOptions& o) {
   j["planners"] = json::object();
   for (const auto& [n, r] : rows) j["planners"][n] = r;
   if (model && !idx.empty()) j["invdriver_ms_per_sample"] = 1000 * model_secs / double(idx.size());
+  if (model) j["invdriver_image_swap"] = probe.result();
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   std::ofstream(fs::path(o.out_dir) / "open_loop.json") << j.dump(2) << "\n";
   std::ofstream md(fs::path(o.out_dir) / "open_loop.md");
@@ -768,6 +813,18 @@ int evaluate(const EvalOptions& o) {
         "samples with a full expert future); APs in [0, 1]; minADE/minFDE in m; smoothness: "
         "mean |heading change| per segment in rad (ground truth in brackets); – where a planner "
         "has no such output.\n";
+  if (model && !j["invdriver_image_swap"].is_null()) {
+    const json& sw = j["invdriver_image_swap"];
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "\nImage dependence: given the next sample's images (own ego status and "
+                  "command), InVDriver's planned points move %.3f m (%.2f of their move when "
+                  "the whole input is the next sample's), map points %.3f m, agent centres "
+                  "%.3f m.\n",
+                  sw["plan_m"].get<double>(), sw["plan_share"].get<double>(),
+                  sw["map_m"].get<double>(), sw["agent_m"].get<double>());
+    md << line;
+  }
   std::cerr << "evaluate: wrote " << (fs::path(o.out_dir) / "open_loop.json").string() << " and "
             << "open_loop.md\n";
   return 0;

@@ -20,6 +20,7 @@
 #include "planner/invdriver/batch.h"
 #include "planner/invdriver/dataset_index.h"
 #include "planner/invdriver/model.h"
+#include "planner/invdriver/runtime.h"
 
 namespace invd {
 namespace fs = std::filesystem;
@@ -231,6 +232,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   if (o.out.empty()) return fail("no output checkpoint path");
   if (o.batch_size <= 0 || o.steps <= 0) return fail("batch_size and steps must be positive");
   torch::set_num_threads(std::max(1, o.threads));
+  retainFreedMemory();  // reuse freed activations instead of page-faulting fresh ones every step
 
   // Model first, from the seed: a fresh run and a resumed one build it identically.
   torch::manual_seed(o.seed);

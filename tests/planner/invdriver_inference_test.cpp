@@ -8,9 +8,9 @@
 
 #include <cstdio>
 
+#include "invdriver_synthetic.h"
 #include "planner/invdriver/bench.h"
 #include "planner/invdriver/model.h"  // checkpoints for the tests below
-#include "invdriver_synthetic.h"
 
 namespace invd {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cmath>
 
+#include "invdriver_synthetic.h"
 #include "planner/invdriver/layers.h"
 #include "planner/invdriver/losses.h"
-#include "invdriver_synthetic.h"
 
 namespace invd {
 namespace {

@@ -5,9 +5,9 @@
 
 #include <cstdio>
 
+#include "invdriver_synthetic.h"
 #include "planner/invdriver/model.h"
 #include "sim/world/camera_rig.h"
-#include "invdriver_synthetic.h"
 
 namespace invd {
 namespace {

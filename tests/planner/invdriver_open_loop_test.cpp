@@ -272,6 +272,13 @@ TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
   EXPECT_TRUE(j["planners"]["ego-mlp"]["l2_1s"].is_number());
   // Constant velocity on a straight road at constant speed is the expert for k = 0 (straight).
   EXPECT_TRUE(j["planners"]["constant-velocity"]["l2_3s"].is_number());
+  // The image-swap probe: the synthetic samples' images differ, so even an untrained model's
+  // map points move when it is given its neighbour's images.
+  const auto& swap = j["invdriver_image_swap"];
+  ASSERT_TRUE(swap.is_object());
+  EXPECT_GT(swap["map_m"].get<double>(), 0.0);
+  EXPECT_GE(swap["plan_m"].get<double>(), 0.0);
+  EXPECT_GE(swap["plan_share"].get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(dir + "/eval/open_loop.md"));
   EXPECT_TRUE(fs::exists(dir + "/eval/bev_00.png"));
   EXPECT_TRUE(fs::exists(dir + "/eval/bev_01.png"));

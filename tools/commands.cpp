@@ -207,8 +207,9 @@ int cmdTable(const std::vector<std::string>& results) {
     char buf[64];
     // A learned planner is named with its weights, so that ablations stay apart.
     std::string name = j.value("planner", "?");
-    const std::string weights = j.value("weights", "");
-    if (!weights.empty()) name += " (" + std::filesystem::path(weights).stem().string() + ")";
+    const auto weights = j.value("weights", nlohmann::json());
+    if (weights.is_string() && !weights.get<std::string>().empty())
+      name += " (" + std::filesystem::path(weights.get<std::string>()).stem().string() + ")";
     md += "| " + name + " | " + j.value("suite", "?") + " | " +
           std::to_string(agg.value("scenarios_ok", 0)) + " ok / " +
           std::to_string(agg.value("scenarios_error", 0)) + " err |";

@@ -211,6 +211,11 @@ std::vector<std::shared_ptr<Shard>> validationSamples(const std::string& dir, si
 
 std::string trainStatePath(const std::string& out) { return out + ".train.pt"; }
 
+std::string lossLogPath(const std::string& out, const std::string& ext) {
+  const fs::path p(out);
+  return (p.parent_path() / (p.stem().string() + ".loss." + ext)).string();
+}
+
 double learningRate(const TrainOptions& o, int step) {
   const double floor = o.lr * o.min_lr_ratio;
   const double progress = o.steps > 0 ? std::min(1.0, double(step) / double(o.steps)) : 1.0;
@@ -263,9 +268,8 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   }
   const fs::path out_path(o.out);
   if (out_path.has_parent_path()) fs::create_directories(out_path.parent_path());
-  const std::string dir = out_path.has_parent_path() ? out_path.parent_path().string() : ".";
-  const std::string csv = (fs::path(dir) / "loss.csv").string();
-  const std::string png = (fs::path(dir) / "loss.png").string();
+  const std::string csv = lossLogPath(o.out, "csv");
+  const std::string png = lossLogPath(o.out, "png");
   const std::string sidecar = trainStatePath(o.out);
 
   auto state_json = [&](int step, double train_seconds) {

@@ -1,5 +1,5 @@
 // Training for InVDriver and the ego-MLP baseline: AdamW, linear warm-up + cosine schedule,
-// gradient clipping, VAD's two stages, validation, resumable checkpoints, loss.csv and a plot.
+// gradient clipping, VAD's two stages, validation, resumable checkpoints, a loss log and its plot.
 #pragma once
 
 #include <cstdint>
@@ -58,7 +58,7 @@ struct TrainSummary {
 // Returns 0 when the run finished or stopped cleanly (budget, stop_after_steps), 1 on bad
 // options or data, 2 when a loss or gradient became NaN/inf (nothing is saved: the last
 // checkpoint stays). Writes <out>, <out>.train.pt (resume state: model, optimizer, step, torch
-// RNG), loss.csv and loss.png beside <out>.
+// RNG), and the loss log and curve lossLogPath(<out>, "csv" / "png").
 int train(const TrainOptions& opts, TrainSummary* summary = nullptr);
 
 // The learning rate before optimizer step `step` (0-based).
@@ -69,5 +69,8 @@ bool plotLossCsv(const std::string& csv_path, const std::string& png_path);
 
 // Sidecar path of a checkpoint.
 std::string trainStatePath(const std::string& out);
+// The loss log ("csv") or its plot ("png") of a checkpoint: DIR/STEM.loss.EXT beside it, so
+// that several runs can share a folder.
+std::string lossLogPath(const std::string& out, const std::string& ext);
 
 }  // namespace invd

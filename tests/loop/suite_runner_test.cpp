@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 namespace invd {
@@ -44,6 +45,19 @@ TEST(SuiteRunner, SmokeSuiteWithTwoWorkersWritesEveryOutput) {
   EXPECT_TRUE(fs::exists(out / "results.csv"));
   EXPECT_TRUE(fs::exists(out / "report.md"));
   EXPECT_EQ(j["aggregate"]["scenarios_ok"], 3);
+
+  // `table` names a run with weights after them (ablations stay apart), a baseline plainly.
+  auto learned = j;
+  learned["weights"] = "planner/weights/ablations/invdriver-unmasked.pt";
+  std::ofstream(out / "learned.json") << learned.dump();
+  const fs::path table = out / "table.md";
+  ASSERT_EQ(sh("(" + kInvdrive + " table " + (out / "results.json").string() + " " +
+               (out / "learned.json").string() + " > " + table.string() + ")"),
+            0);
+  std::ifstream in(table);
+  const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("| idm | smoke | 3 ok / 0 err |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| idm (invdriver-unmasked) | smoke |"), std::string::npos) << md;
 }
 
 TEST(SuiteRunner, AFailingScenarioIsRecordedAndTheSuiteGoesOn) {

@@ -82,7 +82,7 @@ TEST_F(InvDriverTrain, LossFalls) {
   EXPECT_EQ(s.step, 36);
   EXPECT_GT(s.samples_per_s, 0);
   EXPECT_GE(s.val_total, 0);
-  const auto csv = readCsv(fs::path(o.out).parent_path() / "loss.csv");
+  const auto csv = readCsv(lossLogPath(o.out, "csv"));
   ASSERT_EQ(csv.size(), 37u);
   const size_t total = column(csv, "total"), val = column(csv, "val_total");
   double first = 0, last = 0;
@@ -93,7 +93,9 @@ TEST_F(InvDriverTrain, LossFalls) {
   EXPECT_TRUE(csv[11][val].empty());
   EXPECT_TRUE(fs::exists(o.out));
   EXPECT_TRUE(fs::exists(trainStatePath(o.out)));
-  EXPECT_GT(fs::file_size(fs::path(o.out).parent_path() / "loss.png"), 1000u);
+  EXPECT_GT(fs::file_size(lossLogPath(o.out, "png")), 1000u);
+  // Named after the checkpoint, so that two runs in one folder keep their own logs.
+  EXPECT_EQ(lossLogPath("w/ablations/no-intra.pt", "csv"), "w/ablations/no-intra.loss.csv");
   // The checkpoint loads into a model of its config.
   InvDriverModel m(readCheckpointConfig(o.out));
   EXPECT_NO_THROW(loadCheckpoint(o.out, m));
@@ -126,8 +128,8 @@ TEST_F(InvDriverTrain, ResumeContinuesBitForBit) {
   EXPECT_EQ(s2.start_step, 5);
   EXPECT_TRUE(s2.finished);
 
-  const auto a = readCsv(fs::path(straight.out).parent_path() / "loss.csv");
-  const auto b = readCsv(fs::path(cut.out).parent_path() / "loss.csv");
+  const auto a = readCsv(lossLogPath(straight.out, "csv"));
+  const auto b = readCsv(lossLogPath(cut.out, "csv"));
   ASSERT_EQ(a.size(), 11u);
   ASSERT_EQ(b.size(), 11u);
   const size_t sps = column(a, "samples_per_s");
@@ -191,7 +193,7 @@ TEST_F(InvDriverTrain, EgoMlpLearnsAndLoads) {
   o.eval_every = 0;
   TrainSummary s;
   ASSERT_EQ(train(o, &s), 0);
-  const auto csv = readCsv(fs::path(o.out).parent_path() / "loss.csv");
+  const auto csv = readCsv(lossLogPath(o.out, "csv"));
   const size_t total = column(csv, "total");
   const double first = std::stod(csv[1][total]), last = s.last.at("total");
   EXPECT_LT(last, 0.3 * first) << first << " -> " << last;

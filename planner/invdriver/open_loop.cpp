@@ -685,7 +685,6 @@ struct ImageSwapProbe {
 
 }  // namespace
 
-
 int evaluate(const EvalOptions& o) {
   auto fail = [](const std::string& m) {
     std::cerr << "evaluate: " << m << "\n";

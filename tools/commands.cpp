@@ -96,8 +96,8 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   writeSuiteOutputs(report, a.out);
   int errors = 0;
   for (const auto& r : report.scenarios) errors += r["status"] != "ok";
-  spdlog::info("report: {}/report.md ({} ok, {} errors)", a.out, jobs.size() - errors, errors);
-  return 0;
+  spdlog::info("report: {}/report.md ({} ok, {} failed)", a.out, jobs.size() - errors, errors);
+  return suiteExitCode(report.scenarios);
 }
 
 namespace {
@@ -108,6 +108,8 @@ void writeLogLine(std::ofstream& log, const Scene& s, const Plan* plan, const Ti
   j["ego"] = {s.ego.pose.x, s.ego.pose.y, s.ego.pose.yaw, s.ego.speed};
   j["progress"] = t.route_progress;
   j["off_road"] = t.off_road;
+  j["wrong_way"] = t.wrong_way;
+  j["in_corridor"] = t.in_corridor;
   nlohmann::json agents = nlohmann::json::array();
   for (const auto& a : s.agents)
     agents.push_back({a.id, toString(a.cls), a.box.x, a.box.y, a.box.yaw, a.box.length,
@@ -239,11 +241,11 @@ int cmdCompare(const std::string& a, const std::string& b, const std::string& ou
     } catch (const std::exception& e) {
       throw ConfigError(path + ": not JSON: " + e.what());
     }
-    std::vector<RunEntry> entries;
-    for (const auto& s : j.at("scenarios"))
-      if (s.value("status", "") == "ok")
-        entries.push_back({s["name"], s["seed"], s["metrics"]});
-    return entries;
+    try {
+      return compareEntries(j);
+    } catch (const std::exception& e) {
+      throw ConfigError(path + ": not a results.json: " + e.what());
+    }
   };
   nlohmann::json cmp;
   try {

@@ -1,6 +1,7 @@
 #include "sim/collision/drivable_area.h"
 
 #include <algorithm>
+#include <cmath>
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
@@ -22,6 +23,7 @@ using Entry = std::pair<BgBox, unsigned>;  // polygon bounding box, index into p
 struct DrivableAreaIndex::Impl {
   std::vector<BgPolygon> polygons;  // lanes first (same indices as DrivableArea::lanes)
   size_t lanes = 0;
+  std::vector<Polyline> centres;  // per lane, may be empty
   bgi::rtree<Entry, bgi::rstar<16>> tree;
 
   // 0 inside polygon i, else the distance to its boundary.
@@ -45,6 +47,8 @@ BgBox around(const Vec2& p, double r) {
 
 DrivableAreaIndex::DrivableAreaIndex(const DrivableArea& area) : impl_(new Impl) {
   impl_->lanes = area.lanes.size();
+  impl_->centres = area.lane_centres;
+  impl_->centres.resize(area.lanes.size());
   impl_->polygons.reserve(area.lanes.size() + area.junctions.size());
   std::vector<Entry> entries;
   auto add = [&](const Polyline& line) {
@@ -89,6 +93,42 @@ bool DrivableAreaIndex::cornersOffRoad(const Box2& box, double tolerance) const 
   for (const Vec2& c : box.corners())
     if (!nearDrivable(c, tolerance)) return true;
   return false;
+}
+
+std::vector<int> DrivableAreaIndex::lanesNear(const Vec2& p, double tolerance) const {
+  const BgPoint q(p.x(), p.y());
+  std::vector<int> out;
+  for (auto it = impl_->tree.qbegin(bgi::intersects(around(p, tolerance)));
+       it != impl_->tree.qend(); ++it)
+    if (it->second < impl_->lanes && impl_->distance(q, it->second) <= tolerance)
+      out.push_back(static_cast<int>(it->second));
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+bool DrivableAreaIndex::inJunction(const Vec2& p) const {
+  const BgPoint q(p.x(), p.y());
+  for (auto it = impl_->tree.qbegin(bgi::intersects(around(p, 0.0))); it != impl_->tree.qend();
+       ++it)
+    if (it->second >= impl_->lanes && impl_->distance(q, it->second) <= 0) return true;
+  return false;
+}
+
+double DrivableAreaIndex::laneDirection(int lane, const Vec2& p) const {
+  if (lane < 0 || size_t(lane) >= impl_->lanes) return std::numeric_limits<double>::quiet_NaN();
+  const Polyline& c = impl_->centres[size_t(lane)];
+  if (c.size() < 2) return std::numeric_limits<double>::quiet_NaN();
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 dir(1, 0);
+  for (size_t i = 0; i + 1 < c.size(); ++i) {
+    const Vec2 d = c[i + 1] - c[i];
+    const double len2 = d.squaredNorm();
+    if (len2 < 1e-12) continue;
+    const double u = std::clamp((p - c[i]).dot(d) / len2, 0.0, 1.0);
+    const double dist = (c[i] + u * d - p).squaredNorm();
+    if (dist < best) best = dist, dir = d;
+  }
+  return std::atan2(dir.y(), dir.x());
 }
 
 int DrivableAreaIndex::laneContainingBox(const Box2& box, double tolerance) const {

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <vector>
 
 #include "sim/world/types.h"
 
@@ -29,6 +30,13 @@ class DrivableAreaIndex {
   int laneContainingBox(const Box2& box, double tolerance = 0.1) const;
 
   size_t polygonCount() const;  // lanes and junctions used
+
+  // Lanes (indices into DrivableArea::lanes) whose polygon lies within `tolerance` of p.
+  std::vector<int> lanesNear(const Vec2& p, double tolerance) const;
+  bool inJunction(const Vec2& p) const;
+  // Driving direction (yaw) of a lane at the point of its centre line nearest p; NaN when the
+  // area gave the lane no centre line.
+  double laneDirection(int lane, const Vec2& p) const;
 
  private:
   struct Impl;

@@ -256,6 +256,14 @@ LoopConfig loadLoopConfig(const std::string& path) {
   c.replan_period = r.number("replan_period", c.replan_period, 0.1, 5.0);
   c.timeout_factor = r.number("timeout_factor", c.timeout_factor, 1, 1000);
   c.min_timeout = r.number("min_timeout", c.min_timeout, 1, 1e5);
+  c.on_collision = r.value<std::string>("on_collision", c.on_collision);
+  if (c.on_collision != "end" && c.on_collision != "continue")
+    r.fail(r.get("on_collision"), "on_collision", "must be end or continue");
+  c.route_deviation_time =
+      r.number("route_deviation_time", c.route_deviation_time, 0.1, 3600);
+  c.corridor_tolerance = r.number("corridor_tolerance", c.corridor_tolerance, 0, 10);
+  c.blocked_time = r.number("blocked_time", c.blocked_time, 1, 1e5);
+  c.blocked_speed = r.number("blocked_speed", c.blocked_speed, 0, 5);
   if (r.has("controller")) {
     Reader k(r.get("controller"), path, "controller");
     c.controller.lookahead_min = k.number("lookahead_min", c.controller.lookahead_min, 0.5, 50);

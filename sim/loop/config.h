@@ -26,6 +26,13 @@ struct SuiteSpec {
 struct LoopConfig {
   double step = 0.1;           // s
   double replan_period = 0.5;  // s
+  // The first collision with a vehicle or pedestrian ends the drive (end), or the ego drives on
+  // through it as before this rule (continue; SUMO's agents do not react to the contact).
+  std::string on_collision = "end";
+  double route_deviation_time = 2.0;  // s outside the route corridor that end the drive
+  double corridor_tolerance = 1.0;    // m the ego box centre may lie outside a corridor lane
+  double blocked_time = 60.0;         // s below blocked_speed that end the drive (blocked)
+  double blocked_speed = 0.1;         // m/s
   double timeout_factor = 20;  // a child may take this many times the scenario duration (wall)
   double min_timeout = 120;    // s
   ControllerConfig controller;

@@ -22,23 +22,80 @@ void writeFileAtomically(const std::string& path, const std::string& text) {
     throw std::runtime_error("cannot rename " + tmp + " to " + path);
 }
 
+namespace {
+
+nlohmann::json eventsJson(const std::vector<EventOutcome>& events) {
+  nlohmann::json out = nlohmann::json::array();
+  for (const EventOutcome& e : events) {
+    nlohmann::json j{{"index", e.index}, {"type", e.type}, {"at", e.at},
+                     {"status", e.applied ? "applied" : "skipped"},
+                     {"time", std::round(e.time * 1000) / 1000}};
+    if (e.applied) j["agent"] = e.agent;
+    else j["reason"] = e.reason;
+    out.push_back(j);
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json scenarioResult(const std::string& name, int seed, const ScenarioRun& run) {
-  if (run.status != "ok") return errorResult(name, seed, run.error);
   const ScenarioMetrics m = computeMetrics(run.record);
+  const bool ok = run.status == "ok";
   nlohmann::json j;
   j["name"] = name;
   j["seed"] = seed;
-  j["status"] = "ok";
-  j["metrics"] = toJson(m);
+  j["status"] = ok ? "ok" : "error";
+  if (!ok) {
+    j["error_kind"] = run.error_kind.empty() ? "simulator" : run.error_kind;
+    j["error"] = run.error;
+  }
+  j["ended_by"] = ok ? run.record.ended_by : "error";
+  j["metrics"] = ok ? toJson(m) : failedRunMetrics(run.record.ticks.empty() ? nullptr : toJson(m));
   j["route_length_m"] = std::round(run.record.route_length * 1000) / 1000;
   j["route_completed"] = run.record.route_completed;
   j["ticks"] = run.record.ticks.size();
+  j["events"] = eventsJson(run.record.events);
   j["timing"] = toTimingJson(m);
   return j;
 }
 
-nlohmann::json errorResult(const std::string& name, int seed, const std::string& error) {
-  return {{"name", name}, {"seed", seed}, {"status", "error"}, {"error", error}};
+nlohmann::json errorResult(const std::string& name, int seed, const std::string& kind,
+                           const std::string& error) {
+  return {{"name", name},          {"seed", seed},       {"status", "error"},
+          {"error_kind", kind},    {"error", error},     {"ended_by", "error"},
+          {"metrics", failedRunMetrics()}};
+}
+
+std::vector<SuiteEntry> suiteEntries(const std::vector<nlohmann::json>& scenarios) {
+  std::vector<SuiteEntry> out;
+  for (const auto& s : scenarios) {
+    const bool failed = s.value("status", "error") != "ok";
+    nlohmann::json metrics = s.value("metrics", nlohmann::json());
+    if (failed && !metrics.is_object()) metrics = failedRunMetrics();
+    out.push_back({metrics, s.value("timing", nlohmann::json()), failed});
+  }
+  return out;
+}
+
+std::vector<RunEntry> compareEntries(const nlohmann::json& results) {
+  std::vector<RunEntry> out;
+  const auto entries = suiteEntries(results.at("scenarios").get<std::vector<nlohmann::json>>());
+  size_t i = 0;
+  for (const auto& s : results.at("scenarios")) {
+    RunEntry e{s.at("name").get<std::string>(), s.at("seed").get<long long>(),
+               entries[i++].metrics, ""};
+    if (s.value("status", "error") != "ok")
+      e.failure = s.value("error_kind", "error") + ": " + s.value("error", std::string());
+    out.push_back(std::move(e));
+  }
+  return out;
+}
+
+int suiteExitCode(const std::vector<nlohmann::json>& scenarios) {
+  for (const auto& s : scenarios)
+    if (s.value("status", "error") != "ok") return 1;
+  return 0;
 }
 
 namespace {
@@ -61,47 +118,54 @@ std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
   md << "| figure | value |\n|---|---|\n";
   for (const auto& [k, v] : aggregate.items()) md << "| " << k << " | " << fmt(v) << " |\n";
   const std::vector<std::string> cols{"driving_score", "route_completion", "collisions",
-                                      "at_fault_collisions", "off_road", "red_light",
-                                      "progress_ratio", "min_ttc", "comfort", "cls", "success"};
-  md << "\n## Scenarios\n\n| scenario | seed | status |";
+                                      "at_fault_collisions", "off_road", "wrong_way", "red_light",
+                                      "events_skipped", "progress_ratio", "min_ttc", "comfort",
+                                      "cls", "success"};
+  md << "\n## Scenarios\n\n| scenario | seed | status | ended_by |";
   for (const auto& c : cols) md << " " << c << " |";
-  md << "\n|---|---|---|";
+  md << "\n|---|---|---|---|";
   for (size_t i = 0; i < cols.size(); ++i) md << "---|";
   md << "\n";
   for (const auto& s : r.scenarios) {
     md << "| " << s["name"].get<std::string>() << " | " << s["seed"] << " | "
-       << s["status"].get<std::string>() << " |";
+       << s["status"].get<std::string>() << " | " << s.value("ended_by", "–") << " |";
     for (const auto& c : cols)
       md << " " << (s.contains("metrics") ? fmt(s["metrics"].value(c, nlohmann::json())) : "")
          << " |";
     md << "\n";
   }
+  bool header = false;
+  for (const auto& s : r.scenarios) {
+    if (s["status"] == "ok") continue;
+    if (!header) md << "\n## Failed runs (scored 0, kept in every mean)\n\n";
+    header = true;
+    md << "- " << s["name"].get<std::string>() << " (seed " << s["seed"]
+       << "), " << s.value("error_kind", "error") << ": " << s.value("error", "") << "\n";
+  }
+  header = false;
   for (const auto& s : r.scenarios)
-    if (s["status"] != "ok")
-      md << "\n- " << s["name"].get<std::string>() << " (seed " << s["seed"]
-         << "): " << s.value("error", "") << "\n";
+    for (const auto& e : s.value("events", nlohmann::json::array())) {
+      if (e.value("status", "") != "skipped") continue;
+      if (!header) md << "\n## Skipped events\n\n";
+      header = true;
+      md << "- " << s["name"].get<std::string>() << " (seed " << s["seed"] << "): "
+         << e.value("type", "") << " at " << fmt(e.value("at", nlohmann::json())) << " s: "
+         << e.value("reason", "") << "\n";
+    }
   return md.str();
 }
 
 }  // namespace
 
 void writeSuiteOutputs(const SuiteReport& r, const std::string& dir) {
-  std::vector<ScenarioMetrics> ok;
-  int errors = 0;
   std::string csv = csvHeader() + "\n";
-  for (const auto& s : r.scenarios) {
-    const bool is_ok = s["status"] == "ok";
-    ScenarioMetrics m;
-    if (is_ok) {
-      m = scenarioMetricsFromJson(s["metrics"], s.value("timing", nlohmann::json()));
-      ok.push_back(m);
-    } else {
-      ++errors;
-    }
-    csv += csvRow(s["name"], s["seed"].get<long long>(), s["status"], is_ok ? &m : nullptr) +
-           "\n";
+  const std::vector<SuiteEntry> entries = suiteEntries(r.scenarios);
+  for (size_t i = 0; i < r.scenarios.size(); ++i) {
+    const auto& s = r.scenarios[i];
+    const ScenarioMetrics m = scenarioMetricsFromJson(entries[i].metrics, entries[i].timing);
+    csv += csvRow(s["name"], s["seed"].get<long long>(), s["status"], &m) + "\n";
   }
-  const SuiteMetrics agg = aggregate(ok, errors);
+  const SuiteMetrics agg = aggregate(entries);
   nlohmann::json j;
   j["suite"] = r.suite;
   j["planner"] = r.planner;

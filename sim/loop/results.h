@@ -7,14 +7,28 @@
 #include <vector>
 
 #include "sim/loop/scenario_runner.h"
+#include "sim/metrics/compare.h"
+#include "sim/metrics/suite_metrics.h"
 
 namespace invd {
 
 // Writes to path.tmp, then renames: a reader never sees half a file.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
+// One scenario's result: status, ended_by, figures, events and timing. A failed run keeps its
+// error kind and message and the figures of what it reached (failedRunMetrics).
 nlohmann::json scenarioResult(const std::string& name, int seed, const ScenarioRun& run);
-nlohmann::json errorResult(const std::string& name, int seed, const std::string& error);
+// A run that left no result of its own (timeout, crash): every figure unknown but the scores.
+nlohmann::json errorResult(const std::string& name, int seed, const std::string& kind,
+                           const std::string& error);
+
+// The scenarios of a suite as the aggregate reads them; a failed run without figures gets
+// failedRunMetrics().
+std::vector<SuiteEntry> suiteEntries(const std::vector<nlohmann::json>& scenarios);
+// Every scenario of a results.json for compareRuns, failed runs included (scored 0).
+std::vector<RunEntry> compareEntries(const nlohmann::json& results);
+// invdrive run's exit code once the suite finished: 0 when every run is ok, else 1.
+int suiteExitCode(const std::vector<nlohmann::json>& scenarios);
 
 struct SuiteReport {
   std::string suite, planner;

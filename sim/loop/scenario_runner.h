@@ -3,6 +3,7 @@
 #pragma once
 
 #include <functional>
+#include <stdexcept>
 #include <string>
 
 #include "planner/planner.h"
@@ -23,9 +24,15 @@ struct TickView {
 using TickObserver = std::function<void(const TickView&)>;
 
 struct ScenarioRun {
-  RunRecord record;
+  RunRecord record;  // as far as it got, when the run failed
   std::string status = "ok";  // ok | error
   std::string error;
+  std::string error_kind;  // planner | simulator (the suite runner adds timeout and crash)
+};
+
+// A planner's plan() threw: the message says what it threw.
+struct PlannerError : std::runtime_error {
+  using std::runtime_error::runtime_error;
 };
 
 struct RunContext {
@@ -39,7 +46,11 @@ struct RunContext {
   std::function<std::vector<CameraImage>(const Scene&)> cameras = {};
 };
 
-// Runs the scenario with the planner. Throws std::runtime_error on SUMO or planner failure.
+// Runs the scenario with the planner until an ended_by rule ends it, filling `rec` as it goes
+// (so a run that fails keeps what it had reached). Throws PlannerError when the planner throws,
+// std::runtime_error on SUMO failure.
+void runClosedLoop(const RunContext& ctx, Planner& planner, RunRecord& rec,
+                   const TickObserver& observer = {});
 RunRecord runClosedLoop(const RunContext& ctx, Planner& planner, const TickObserver& observer = {});
 
 // The whole job of a child process: expert reference (unless the planner is the expert),

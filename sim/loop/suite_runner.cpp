@@ -68,9 +68,9 @@ nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int sta
                           bool timed_out) {
   const std::string path = jobResultPath(o.out_dir, job);
   const std::string log = logPath(o.out_dir, job);
-  if (timed_out) return errorResult(job.name, job.seed, "timeout; log: " + tail(log));
+  if (timed_out) return errorResult(job.name, job.seed, "timeout", "timeout; log: " + tail(log));
   if (WIFSIGNALED(status))
-    return errorResult(job.name, job.seed,
+    return errorResult(job.name, job.seed, "crash",
                        "crashed with signal " + std::to_string(WTERMSIG(status)) + "; log: " +
                            tail(log));
   if (fs::exists(path)) {
@@ -78,10 +78,11 @@ nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int sta
       std::ifstream in(path);
       return nlohmann::json::parse(in);
     } catch (const std::exception& e) {
-      return errorResult(job.name, job.seed, "unreadable result: " + std::string(e.what()));
+      return errorResult(job.name, job.seed, "crash",
+                         "unreadable result: " + std::string(e.what()));
     }
   }
-  return errorResult(job.name, job.seed,
+  return errorResult(job.name, job.seed, "crash",
                      "exit code " + std::to_string(WEXITSTATUS(status)) + "; log: " + tail(log));
 }
 

@@ -136,7 +136,14 @@ nlohmann::json compareRuns(const std::vector<RunEntry>& a, const std::vector<Run
                        {"losses", losses},
                        {"ties", ties}});
   }
+  auto failed = [](const std::vector<RunEntry>& runs) {
+    nlohmann::json j = nlohmann::json::array();
+    for (const RunEntry& r : runs)
+      if (!r.failure.empty()) j.push_back({{"name", r.name}, {"seed", r.seed}, {"failure", r.failure}});
+    return j;
+  };
   return {{"label_a", o.label_a},       {"label_b", o.label_b},       {"pairs", pairs.size()},
+          {"failed_a", failed(a)},      {"failed_b", failed(b)},
           {"unpaired_a", keys(only_a)}, {"unpaired_b", keys(only_b)}, {"duplicates_a", dup_a},
           {"duplicates_b", dup_b},      {"resamples", o.resamples},   {"seed", o.seed},
           {"confidence", o.confidence}, {"figures", figures}};
@@ -161,6 +168,14 @@ std::string compareMarkdown(const nlohmann::json& c) {
   if (ua + ub > 0)
     s += "\nUnpaired: " + std::to_string(ua) + " only in " + a + ", " + std::to_string(ub) +
          " only in " + b + ".\n";
+  for (const char* side : {"a", "b"}) {
+    const auto runs = c.value(std::string("failed_") + side, nlohmann::json::array());
+    if (runs.empty()) continue;
+    s += "\nFailed runs of " + (side[0] == 'a' ? a : b) + " (scored 0, paired like the rest):\n";
+    for (const auto& r : runs)
+      s += "- " + r.value("name", std::string()) + " (seed " + std::to_string(r.value("seed", 0)) +
+           "): " + r.value("failure", std::string()) + "\n";
+  }
   return s;
 }
 

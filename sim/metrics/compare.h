@@ -17,6 +17,7 @@ struct RunEntry {
   std::string name;
   long long seed = 0;
   nlohmann::json metrics;
+  std::string failure;  // a failed run: "kind: message" (its metrics score it 0); "" when ok
 };
 
 struct CompareOptions {
@@ -37,6 +38,7 @@ std::pair<double, double> bootstrapMeanInterval(const std::vector<double>& d, in
 
 // Figures in metricNames() order, those with at least one pair. Shape:
 // {label_a, label_b, pairs, unpaired_a: [{name, seed}], unpaired_b, duplicates_a, duplicates_b,
+//  failed_a: [{name, seed, failure}], failed_b,
 //  resamples, seed, confidence, figures: [{name, lower_is_better, n, mean_a, mean_b, mean_diff,
 //  ci_low, ci_high, wins, losses, ties}]}; wins/losses are B's (lower is better for collisions,
 // off-road, red lights, oscillation and planner time). Duplicate (name, seed): first one kept.

@@ -26,6 +26,8 @@ struct TickRecord {
   double route_progress = 0;  // m along the route path
   double speed_limit = 13.9;
   bool off_road = false;  // some corner more than 0.3 m outside the drivable area
+  bool in_corridor = true;  // box centre on a lane of the route's corridor, in its direction
+  bool wrong_way = false;   // box centre on lanes that all run against the ego heading (> 90 deg)
   bool red_light_crossed = false;
   double ttc = std::numeric_limits<double>::infinity();  // s, constant-velocity projection
   std::vector<CollisionEvent> new_collisions;           // events that began this tick
@@ -38,7 +40,10 @@ struct RunRecord {
   double route_length = 0;     // m
   double expert_progress = -1; // m reached by sumo-expert on this scenario and seed; < 0 unknown
   bool route_completed = false;
-  std::vector<double> planner_ms;  // wall time of each planning call
+  // route_end, duration, collision, route_deviation, blocked or error (METRICS.md ended_by).
+  std::string ended_by = "duration";
+  std::vector<EventOutcome> events;  // every scripted event: applied or skipped, and why
+  std::vector<double> planner_ms;    // wall time of each planning call
 };
 
 }  // namespace invd

@@ -26,20 +26,27 @@ void countEvents(const RunRecord& run, ScenarioMetrics& m) {
     if (t.red_light_crossed) ++m.red_light;
     if (t.ttc < m.min_ttc) m.min_ttc = std::max(0.0, t.ttc);
   }
+  for (const EventOutcome& e : run.events) m.events_skipped += !e.applied;
   m.off_road = off_ticks > 0 ? 1 : 0;
   m.off_road_fraction = run.ticks.empty() ? 0.0 : double(off_ticks) / run.ticks.size();
 }
 
+bool credited(const TickRecord& t) { return t.in_corridor && !t.off_road && !t.wrong_way; }
+
 void progress(const RunRecord& run, ScenarioMetrics& m) {
   if (!run.ticks.empty()) {
     const double s0 = run.ticks.front().route_progress;
-    double s_max = s0;
-    for (const TickRecord& t : run.ticks) s_max = std::max(s_max, t.route_progress);
-    m.progress_m = s_max - s0;
     const double to_go = run.route_length - s0;
+    double high = s0;
+    for (const TickRecord& t : run.ticks) {
+      if (t.route_progress <= high) continue;
+      if (credited(t)) m.progress_m += t.route_progress - high;
+      high = t.route_progress;
+    }
+    if (run.route_completed && credited(run.ticks.back()))
+      m.progress_m += std::max(0.0, to_go - (high - s0));
     m.route_completion = to_go > 0 ? std::clamp(m.progress_m / to_go, 0.0, 1.0) : 0.0;
   }
-  if (run.route_completed) m.route_completion = 1.0;
   if (run.expert_progress >= 0) {
     m.progress_ratio = std::min(1.0, std::max(m.progress_m, kProgressThreshold) /
                                          std::max(run.expert_progress, kProgressThreshold));
@@ -67,9 +74,25 @@ void motion(const RunRecord& run, double dt, ScenarioMetrics& m) {
       overspeed += std::max(0.0, t.speed - t.speed_limit) * dt;
   }
   m.speed_compliance = std::max(0.0, 1.0 - overspeed / (kMaxOverspeed * driven));
-  for (size_t i = 1; i < n; ++i)
-    m.distance_m +=
-        (run.ticks[i].ego_pose.position() - run.ticks[i - 1].ego_pose.position()).norm();
+  std::vector<double> wrong(n, 0.0);  // wrong-way distance driven into each tick
+  bool was_wrong = false;
+  for (size_t i = 0; i < n; ++i) {
+    const TickRecord& t = run.ticks[i];
+    if (t.wrong_way && !was_wrong) ++m.wrong_way;
+    was_wrong = t.wrong_way;
+    if (i == 0) continue;
+    const double step = (t.ego_pose.position() - run.ticks[i - 1].ego_pose.position()).norm();
+    m.distance_m += step;
+    if (t.wrong_way) wrong[i] = step;
+  }
+  const size_t window = std::max<size_t>(1, size_t(std::lround(1.0 / dt)));
+  double in_window = 0;
+  for (size_t i = 0; i < n; ++i) {
+    m.wrong_way_m += wrong[i];
+    in_window += wrong[i];
+    if (i >= window) in_window -= wrong[i - window];
+    m.wrong_way_1s_max_m = std::max(m.wrong_way_1s_max_m, in_window);
+  }
 }
 
 void timing(const std::vector<double>& ms, ScenarioMetrics& m) {
@@ -87,7 +110,7 @@ void timing(const std::vector<double>& ms, ScenarioMetrics& m) {
 
 double drivingScore(const ScenarioMetrics& m, bool route_completed) {
   double p = std::pow(0.50, m.collisions_pedestrian) * std::pow(0.60, m.collisions_vehicle) *
-             std::pow(0.65, m.off_road_events) * std::pow(0.70, m.red_light);
+             std::pow(0.70, m.red_light);
   if (!route_completed) p *= 0.70;
   return m.route_completion * p;
 }
@@ -95,12 +118,14 @@ double drivingScore(const ScenarioMetrics& m, bool route_completed) {
 double closedLoopScore(const ScenarioMetrics& m) {
   const double collision = m.at_fault_collisions > 0 ? 0.0 : (m.collisions > 0 ? 0.5 : 1.0);
   const double on_road = m.off_road ? 0.0 : 1.0;
+  const double direction =
+      m.wrong_way_1s_max_m < kWrongWayFull ? 1.0 : (m.wrong_way_1s_max_m < kWrongWayHalf ? 0.5 : 0);
   const double prog = std::isnan(m.progress_ratio) ? m.route_completion : m.progress_ratio;
   const double making_progress = prog >= kMakingProgressRatio ? 1.0 : 0.0;
   const double ttc = m.min_ttc >= kTtcBound ? 1.0 : 0.0;
   const double comfortable = m.comfort >= 1.0 ? 1.0 : 0.0;
   const double weighted = (5 * prog + 5 * ttc + 4 * m.speed_compliance + 2 * comfortable) / 16;
-  return collision * on_road * making_progress * weighted;
+  return collision * on_road * direction * making_progress * weighted;
 }
 
 ScenarioMetrics computeMetrics(const RunRecord& run) {
@@ -115,7 +140,8 @@ ScenarioMetrics computeMetrics(const RunRecord& run) {
   timing(run.planner_ms, m);
   m.driving_score = drivingScore(m, run.route_completed);
   m.cls = closedLoopScore(m);
-  m.success = run.route_completed && m.collisions == 0 && !m.off_road && m.red_light == 0;
+  m.success = run.route_completed && m.collisions == 0 && !m.off_road && m.red_light == 0 &&
+              m.wrong_way == 0;
   return m;
 }
 

@@ -67,6 +67,10 @@ const std::vector<MetricInfo>& metricTable() {
       INVD_METRIC(off_road_fraction, true, false, false),
       INVD_METRIC(off_road_events, true, false, true),
       INVD_METRIC(red_light, true, false, true),
+      INVD_METRIC(wrong_way, true, false, true),
+      INVD_METRIC(wrong_way_m, true, false, false),
+      INVD_METRIC(wrong_way_1s_max_m, true, false, false),
+      INVD_METRIC(events_skipped, true, false, true),
       INVD_METRIC(min_ttc, false, false, false),
       INVD_METRIC(comfort, false, false, false),
       INVD_METRIC(oscillation, true, false, false),
@@ -136,28 +140,56 @@ std::string csvRow(const std::string& name, long long seed, const std::string& s
   return s;
 }
 
-SuiteMetrics aggregate(const std::vector<ScenarioMetrics>& ok_runs, int scenarios_error) {
+nlohmann::json failedRunMetrics(const nlohmann::json& partial) {
+  nlohmann::json j = nlohmann::json::object();
+  for (const MetricInfo& info : metricTable())
+    if (!info.timing)
+      j[info.name] = partial.is_object() && partial.contains(info.name) ? partial.at(info.name)
+                                                                         : nlohmann::json();
+  for (const char* zero : {"driving_score", "cls", "success"}) j[zero] = 0;
+  if (!j["route_completion"].is_number()) j["route_completion"] = 0.0;
+  return j;
+}
+
+SuiteMetrics aggregate(const std::vector<SuiteEntry>& runs) {
   SuiteMetrics s;
-  s.scenarios_ok = static_cast<int>(ok_runs.size());
-  s.scenarios_error = scenarios_error;
+  for (const SuiteEntry& r : runs) ++(r.failed ? s.scenarios_error : s.scenarios_ok);
+  auto known = [](const SuiteEntry& r, const MetricInfo& info, double& v) {
+    const nlohmann::json& src = info.timing ? r.timing : r.metrics;
+    if (!src.is_object() || !src.contains(info.name)) return false;
+    const nlohmann::json& x = src.at(info.name);
+    if (x.is_boolean()) v = x.get<bool>() ? 1.0 : 0.0;
+    else if (x.is_number()) v = x.get<double>();
+    else return false;
+    return std::isfinite(v);
+  };
   for (const MetricInfo& info : metricTable()) {
-    double sum = 0;
+    double sum = 0, v = 0;
     int n = 0;
-    for (const ScenarioMetrics& m : ok_runs) {
-      const double v = info.get(m);
-      if (std::isfinite(v)) sum += v, ++n;
-    }
+    for (const SuiteEntry& r : runs)
+      if (known(r, info, v)) sum += v, ++n;
     s.mean[info.name] = n > 0 ? sum / n : kNaN;
   }
-  double collisions = 0, successes = 0;
-  for (const ScenarioMetrics& m : ok_runs) {
-    s.distance_km += m.distance_m / 1000.0;
-    collisions += m.collisions;
-    successes += m.success;
+  const MetricInfo& distance = *findMetric("distance_m");
+  const MetricInfo& collisions = *findMetric("collisions");
+  const MetricInfo& skipped = *findMetric("events_skipped");
+  double hits = 0;
+  for (const SuiteEntry& r : runs) {
+    double km = 0, c = 0, e = 0;
+    if (known(r, skipped, e)) s.events_skipped_total += int(e);
+    if (!known(r, distance, km) || !known(r, collisions, c)) continue;
+    s.distance_km += km / 1000.0;
+    hits += c;
   }
-  if (s.distance_km > 1e-9) s.collisions_per_km = collisions / s.distance_km;
-  if (!ok_runs.empty()) s.success_rate = successes / ok_runs.size();
+  if (s.distance_km > 1e-9) s.collisions_per_km = hits / s.distance_km;
+  s.success_rate = meanOf(s, "success");
   return s;
+}
+
+SuiteMetrics aggregate(const std::vector<ScenarioMetrics>& ok_runs) {
+  std::vector<SuiteEntry> runs;
+  for (const ScenarioMetrics& m : ok_runs) runs.push_back({toJson(m), toTimingJson(m), false});
+  return aggregate(runs);
 }
 
 nlohmann::json toJson(const SuiteMetrics& s) {
@@ -169,6 +201,7 @@ nlohmann::json toJson(const SuiteMetrics& s) {
   j["distance_km"] = number(s.distance_km);
   j["scenarios_ok"] = s.scenarios_ok;
   j["scenarios_error"] = s.scenarios_error;
+  j["events_skipped_total"] = s.events_skipped_total;
   return j;
 }
 

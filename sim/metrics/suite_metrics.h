@@ -40,16 +40,30 @@ std::string csvRow(const std::string& name, long long seed, const std::string& s
 
 struct SuiteMetrics {
   int scenarios_ok = 0;
-  int scenarios_error = 0;
-  double distance_km = 0;  // total over ok scenarios
+  int scenarios_error = 0;  // runs that did not finish: each still counts in every mean
+  double distance_km = 0;   // total over the runs whose distance is known
   // Total collisions / total km; NaN when nothing was driven.
   double collisions_per_km = std::numeric_limits<double>::quiet_NaN();
-  double success_rate = std::numeric_limits<double>::quiet_NaN();  // over ok scenarios
-  // metricNames() -> mean over the ok scenarios whose value is finite (NaN when none is).
+  double success_rate = std::numeric_limits<double>::quiet_NaN();  // over every run
+  int events_skipped_total = 0;
+  // metricNames() -> mean over the runs whose value is known (NaN when none is). A failed run
+  // always knows driving_score, cls, success (0) and route_completion (as reached, or 0).
   std::map<std::string, double> mean;
 };
 
-SuiteMetrics aggregate(const std::vector<ScenarioMetrics>& ok_runs, int scenarios_error = 0);
+// A run that did not finish, as the aggregate and compare see it: the figures of its partial
+// record (toJson; null when there is none) with driving_score, cls and success set to 0 and
+// route_completion kept (0 when unknown).
+nlohmann::json failedRunMetrics(const nlohmann::json& partial = nullptr);
+
+// One (scenario, seed) of a suite: toJson figures, toTimingJson figures, and whether it failed.
+struct SuiteEntry {
+  nlohmann::json metrics, timing;
+  bool failed = false;
+};
+
+SuiteMetrics aggregate(const std::vector<SuiteEntry>& runs);
+SuiteMetrics aggregate(const std::vector<ScenarioMetrics>& ok_runs);
 
 // The non-timing means plus collisions_per_km, success_rate, distance_km, scenarios_ok/_error.
 nlohmann::json toJson(const SuiteMetrics& s);

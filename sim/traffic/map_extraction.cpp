@@ -1,6 +1,7 @@
 #include "sim/traffic/map_extraction.h"
 
 #include <algorithm>
+#include <set>
 
 #include "sim/world/polyline.h"
 
@@ -47,7 +48,11 @@ ExtractedMap extractMap(const RoadNetwork& net) {
     }
     const auto lanes = carLanes(e);
     if (lanes.empty()) continue;
-    for (const NetLane* l : lanes) m.drivable.lanes.push_back(laneOutline(*l));
+    for (const NetLane* l : lanes) {
+      m.drivable.lanes.push_back(laneOutline(*l));
+      m.drivable.lane_centres.push_back(l->shape);
+      m.drivable.lane_ids.push_back(l->id);
+    }
     if (!e.isNormal()) continue;
     for (size_t i = 0; i + 1 < lanes.size(); ++i)
       addElement(MapClass::divider, midline(lanes[i]->shape, lanes[i + 1]->shape), false);
@@ -73,6 +78,30 @@ ExtractedMap extractMap(const RoadNetwork& net) {
     m.bounds.push_back({lo, hi});
   }
   return m;
+}
+
+std::vector<int> routeCorridor(const RoadNetwork& net, const DrivableArea& area,
+                               const std::vector<std::string>& route_edges) {
+  std::set<std::string> edges(route_edges.begin(), route_edges.end());
+  for (size_t i = 0; i + 1 < route_edges.size(); ++i)
+    for (const auto& c : net.connectionsFrom(route_edges[i])) {
+      if (c.to != route_edges[i + 1]) continue;
+      // Follow the chain of internal lanes through the junction.
+      for (std::string via = c.via; !via.empty();) {
+        const std::string via_edge = via.substr(0, via.rfind('_'));
+        if (!edges.insert(via_edge).second) break;
+        std::string next;
+        for (const auto& cc : net.connectionsFrom(via_edge))
+          if (cc.to == route_edges[i + 1]) next = cc.via;
+        via = next;
+      }
+    }
+  std::vector<int> out;
+  for (size_t i = 0; i < area.lane_ids.size(); ++i) {
+    const std::string& id = area.lane_ids[i];
+    if (edges.count(id.substr(0, id.rfind('_')))) out.push_back(int(i));
+  }
+  return out;
 }
 
 std::vector<MapElement> ExtractedMap::near(const Vec2& centre, double radius) const {

@@ -20,4 +20,10 @@ struct ExtractedMap {
 // Crossings: closed polygons from crossing lanes. Drivable: car lanes, internal lanes, junctions.
 ExtractedMap extractMap(const RoadNetwork& net);
 
+// The route's corridor: indices into area.lanes of every car lane of the route's edges and of
+// the junction connections (internal lanes) from each route edge to the next. Progress counts
+// only inside it (METRICS.md route_completion).
+std::vector<int> routeCorridor(const RoadNetwork& net, const DrivableArea& area,
+                               const std::vector<std::string>& route_edges);
+
 }  // namespace invd

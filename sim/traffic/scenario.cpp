@@ -66,7 +66,14 @@ void resolveAndCheck(ScenarioSpec& s, const RoadNetwork& net) {
       for (const auto& a : s.actors) known |= a.id == ev.target;
       if (!known) fail(s, key + ".target", "no actor '" + ev.target + "'");
     } else if (ev.type == "pedestrian_crossing") {
-      if (ev.crossing != "auto") {
+      if (ev.crossing == "auto") {
+        bool on_route = false;
+        for (const auto& e : net.edges())
+          for (const auto& crossed : e.crossing_edges)
+            for (const auto& r : s.ego.route.edges) on_route |= e.function == "crossing" && crossed == r;
+        if (!on_route)
+          fail(s, key + ".crossing", "auto: no pedestrian crossing crosses an edge of the ego route");
+      } else {
         const NetEdge* c = net.edge(ev.crossing);
         if (!c || c->function != "crossing")
           fail(s, key + ".crossing", "'" + ev.crossing + "' is not a crossing of " + net.path());

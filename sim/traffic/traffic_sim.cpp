@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <stdexcept>
 
@@ -67,6 +68,16 @@ LightState lightFromChar(char c) {
 
 std::string num(double v) { return std::to_string(v); }
 
+// Why an event could not apply.
+struct EventSkipped : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+bool vehicleExists(const std::string& id) {
+  const auto ids = libsumo::Vehicle::getIDList();
+  return std::find(ids.begin(), ids.end(), id) != ids.end();
+}
+
 }  // namespace
 
 TrafficSim::TrafficSim(const ScenarioSpec& spec, const RoadNetwork& net, const ExtractedMap& map,
@@ -79,9 +90,11 @@ TrafficSim::TrafficSim(const ScenarioSpec& spec, const RoadNetwork& net, const E
     trimPath(route_.path, route_.path.length() - last + spec.ego.arrival_pos);
   }
   scene_.route = &route_.path;
-  events_ = spec.events;
-  std::stable_sort(events_.begin(), events_.end(),
-                   [](const EventSpec& a, const EventSpec& b) { return a.at < b.at; });
+  for (size_t i = 0; i < spec.events.size(); ++i) event_index_.push_back(i);
+  std::stable_sort(event_index_.begin(), event_index_.end(), [&spec](size_t a, size_t b) {
+    return spec.events[a].at < spec.events[b].at;
+  });
+  for (size_t i : event_index_) events_.push_back(spec.events[i]);
   // Background traffic starts and ends on edges near the ego route.
   for (const auto& e : net.edges()) {
     if (!e.isNormal() || e.lanes.empty() || e.lanes[0].shape.empty()) continue;
@@ -227,8 +240,8 @@ bool TrafficSim::step(const EgoState* ego_next) {
       scene_.ego = *ego_next;
     }
     libsumo::Simulation::step();
-    const auto ids = libsumo::Vehicle::getIDList();
-    if (std::find(ids.begin(), ids.end(), kEgo) == ids.end()) return false;
+    if (!vehicleExists(kEgo)) return false;
+    if (ego_next) checkEgoAgreement(*ego_next);
     readScene();
   } catch (const libsumo::TraCIException& e) {
     throw std::runtime_error(std::string("SUMO: ") + e.what());
@@ -236,38 +249,70 @@ bool TrafficSim::step(const EgoState* ego_next) {
   return true;
 }
 
+void TrafficSim::checkEgoAgreement(const EgoState& ego) const {
+  const auto p = libsumo::Vehicle::getPosition(kEgo);
+  const Vec2 front = egoToWorld(ego.pose, Vec2(scene_.ego_geometry.frontOffset(), 0));
+  const double gap = (Vec2(p.x, p.y) - front).norm();
+  if (gap <= kEgoAgreement) return;
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "two egos: at t=%.1f s SUMO holds the ego front at (%.3f, %.3f, %.1f deg) but the "
+                "loop scores it at (%.3f, %.3f, %.1f deg), %.3f m apart",
+                scene_.time + options_.step, p.x, p.y, libsumo::Vehicle::getAngle(kEgo),
+                front.x(), front.y(), yawToSumoAngle(ego.pose.yaw), gap);
+  throw std::runtime_error(buf);
+}
+
 void TrafficSim::runEvents() {
   while (next_event_ < events_.size() && events_[next_event_].at <= scene_.time + 1e-9) {
-    const EventSpec& ev = events_[next_event_++];
-    if (ev.type == "brake") eventBrake(ev);
-    else if (ev.type == "cut_in") eventCutIn(ev);
-    else if (ev.type == "pedestrian_crossing") eventPedestrianCrossing(ev);
+    const EventSpec& ev = events_[next_event_];
+    EventOutcome o;
+    o.index = event_index_[next_event_++];
+    o.type = ev.type;
+    o.at = ev.at;
+    o.time = scene_.time;
+    try {
+      if (ev.type == "brake") o.agent = eventBrake(ev);
+      else if (ev.type == "cut_in") o.agent = eventCutIn(ev);
+      else if (ev.type == "pedestrian_crossing") o.agent = eventPedestrianCrossing(ev);
+      else throw EventSkipped("unknown event type");
+      o.applied = true;
+    } catch (const EventSkipped& e) {
+      o.reason = e.what();
+    }
+    outcomes_.push_back(std::move(o));
   }
 }
 
-void TrafficSim::eventBrake(const EventSpec& ev) {
+std::string TrafficSim::eventBrake(const EventSpec& ev) {
   std::string target = ev.target;
-  if (target == "lead") target = libsumo::Vehicle::getLeader(kEgo, 150).first;
-  const auto ids = libsumo::Vehicle::getIDList();
-  if (target.empty() || std::find(ids.begin(), ids.end(), target) == ids.end()) return;
+  if (target == "lead") {
+    target = libsumo::Vehicle::getLeader(kEgo, 150).first;
+    if (target.empty()) throw EventSkipped("no leader within 150 m of the ego");
+  }
+  if (!vehicleExists(target)) throw EventSkipped("actor '" + target + "' is not on the road");
   libsumo::Vehicle::setDecel(target, ev.decel);
   libsumo::Vehicle::setEmergencyDecel(target, std::max(ev.decel, 9.0));
   const double v = libsumo::Vehicle::getSpeed(target);
   libsumo::Vehicle::slowDown(target, 0.0, std::max(0.1, v / ev.decel));
   libsumo::Vehicle::setSpeed(target, 0.0);
   if (ev.hold >= 0) resumes_.push_back({scene_.time + v / ev.decel + ev.hold, target});
+  return target;
 }
 
-void TrafficSim::eventCutIn(const EventSpec& ev) {
-  const auto ids = libsumo::Vehicle::getIDList();
-  if (std::find(ids.begin(), ids.end(), ev.target) == ids.end()) return;
+std::string TrafficSim::eventCutIn(const EventSpec& ev) {
+  if (!vehicleExists(ev.target)) throw EventSkipped("actor '" + ev.target + "' is not on the road");
   const std::string ego_edge = libsumo::Vehicle::getRoadID(kEgo);
-  if (libsumo::Vehicle::getRoadID(ev.target) != ego_edge) return;
+  const std::string target_edge = libsumo::Vehicle::getRoadID(ev.target);
+  if (target_edge != ego_edge)
+    throw EventSkipped("actor '" + ev.target + "' is on edge '" + target_edge +
+                       "', the ego on '" + ego_edge + "'");
   libsumo::Vehicle::setLaneChangeMode(ev.target, 0);
   libsumo::Vehicle::changeLane(ev.target, libsumo::Vehicle::getLaneIndex(kEgo), 5.0);
+  return ev.target;
 }
 
-void TrafficSim::eventPedestrianCrossing(const EventSpec& ev) {
+std::string TrafficSim::eventPedestrianCrossing(const EventSpec& ev) {
   // The crossing: the given one, or the first crossing of a route edge ahead of the ego front.
   const NetEdge* crossing = ev.crossing == "auto" ? nullptr : net_.edge(ev.crossing);
   const double front_s = egoFrontProgress();
@@ -288,23 +333,26 @@ void TrafficSim::eventPedestrianCrossing(const EventSpec& ev) {
       }
     }
   }
-  if (!crossing || crossing->crossing_edges.empty()) return;
+  if (!crossing || crossing->crossing_edges.empty())
+    throw EventSkipped("no crossing of a route edge ahead of the ego");
   // Walk from the sidewalk of one crossed edge to the other's, next to the crossing's junction.
   const std::string junction = crossing->id.substr(1, crossing->id.rfind("_c") - 1);
   const auto& crossed = crossing->crossing_edges;
   const std::string from = crossed.front(), to = crossed.size() > 1 ? crossed.back() : from;
   const NetEdge* fe = net_.edge(from);
   const NetEdge* te = net_.edge(to);
-  if (!fe || !te) return;
+  if (!fe || !te) throw EventSkipped("crossing '" + crossing->id + "' has no sidewalk edges");
   const double from_pos = fe->to == junction ? std::max(0.0, fe->length() - 1.0) : 1.0;
   const double to_pos = te->from == junction ? 1.0 : std::max(0.0, te->length() - 1.0);
   const auto stages =
       libsumo::Simulation::findIntermodalRoute(from, to, "", -1, 0, ev.speed, -1, from_pos, to_pos);
-  if (stages.empty()) return;
+  if (stages.empty())
+    throw EventSkipped("no walk from '" + from + "' to '" + to + "' over '" + crossing->id + "'");
   const std::string id = "crossing_ped" + std::to_string(spawned_++);
   libsumo::Person::add(id, from, from_pos);
   for (const auto& s : stages) libsumo::Person::appendStage(id, s);
   libsumo::Person::setSpeed(id, ev.speed);
+  return id;
 }
 
 void TrafficSim::readScene() {

@@ -13,6 +13,9 @@
 
 namespace invd {
 
+// How far the ego that SUMO holds may lie from the pose the loop scores, m.
+constexpr double kEgoAgreement = 0.1;
+
 struct TrafficOptions {
   double step = 0.1;            // s
   bool sumo_drives_ego = false; // the sumo-expert planner
@@ -32,18 +35,24 @@ class TrafficSim {
 
   const Scene& scene() const { return scene_; }
   const LaidOutRoute& route() const { return route_; }
-  // Advances one step. With an ego pose (closed loop), SUMO's ego is moved there first;
-  // without (sumo-expert), SUMO drives it. Returns false once the ego has left the network.
+  // Advances one step. With an ego pose (closed loop), SUMO's ego is moved there first, and
+  // after the step the ego SUMO holds must lie within kEgoAgreement of it (std::runtime_error
+  // giving both poses otherwise); without (sumo-expert), SUMO drives it. Returns false once the
+  // ego has left the network.
   bool step(const EgoState* ego_next);
+  // Every scripted event whose time has come: applied (when, to whom) or skipped (why).
+  const std::vector<EventOutcome>& eventOutcomes() const { return outcomes_; }
   double egoFrontProgress() const;  // arc length of the ego front along the route path
 
  private:
   void spawnBackground(bool initial);
   void spawnPedestrian();
   void runEvents();
-  void eventBrake(const EventSpec& ev);
-  void eventCutIn(const EventSpec& ev);
-  void eventPedestrianCrossing(const EventSpec& ev);
+  // Each applies the event and returns the agent it acted on, or throws EventSkipped.
+  std::string eventBrake(const EventSpec& ev);
+  std::string eventCutIn(const EventSpec& ev);
+  std::string eventPedestrianCrossing(const EventSpec& ev);
+  void checkEgoAgreement(const EgoState& ego) const;
   void readScene();
   void readAgents();
   void readLights();
@@ -61,6 +70,8 @@ class TrafficSim {
   double next_vehicle_time_ = 0, next_pedestrian_time_ = 0;
   size_t next_event_ = 0;
   std::vector<EventSpec> events_;
+  std::vector<size_t> event_index_;  // events_[i] is spec.events[event_index_[i]]
+  std::vector<EventOutcome> outcomes_;
   std::vector<std::pair<double, std::string>> resumes_;  // (time, vehicle) braked with a hold
   int spawned_ = 0;
   size_t progress_segment_ = 0;

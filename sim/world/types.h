@@ -86,7 +86,23 @@ struct RoutePath {
 // Where the ego may drive: lane outlines and junction shapes, closed polygons (world frame).
 struct DrivableArea {
   std::vector<Polyline> lanes;
+  // Centre line of lanes[i] in its driving direction, and its SUMO lane id. Either may be left
+  // empty (hand-made areas): a lane without a centre line has no direction to drive against.
+  std::vector<Polyline> lane_centres;
+  std::vector<std::string> lane_ids;
   std::vector<Polyline> junctions;
+};
+
+// What became of one scripted event of a scenario: applied at `time` to `agent`, or skipped
+// with the reason.
+struct EventOutcome {
+  size_t index = 0;  // position in the scenario's events list
+  std::string type;
+  double at = 0;
+  bool applied = false;
+  double time = 0;
+  std::string agent;
+  std::string reason;  // why it was skipped
 };
 
 struct Scene {

@@ -163,5 +163,44 @@ TEST(CollisionMonitor, SeparatedAgentsGiveNothing) {
   EXPECT_TRUE(collidingAgents(s).empty());
 }
 
+TEST(CollisionMonitor, HeadOnPassAt40MetresPerSecondBetweenTicksIsCaught) {
+  // Ego and a motorcycle close at 80 m/s: 8 m per 0.1 s tick, more than the 6.3 m over which
+  // their boxes overlap, so the ticks themselves never see a contact.
+  Scene before = egoScene(0, 0, 0, 40.0);  // box centre at x = 1.3
+  before.agents = {car("moto", 4.6, 0.0, kPi, 40.0, 2.2, 0.9)};
+  Scene after = egoScene(4, 0, 0, 40.0);
+  after.time = 0.1;
+  after.agents = {car("moto", 0.6, 0.0, kPi, 40.0, 2.2, 0.9)};
+  ASSERT_FALSE(boxesOverlap(before.ego_box, before.agents[0].box));
+  ASSERT_FALSE(boxesOverlap(after.ego_box, after.agents[0].box));
+  CollisionMonitor sampled_only;  // what a per-tick test would see: nothing
+  EXPECT_TRUE(sampled_only.update(after, 0).empty());
+
+  CollisionMonitor m;
+  EXPECT_TRUE(m.update(before, 0).empty());
+  const auto ev = m.update(after, 0);
+  ASSERT_EQ(ev.size(), 1u);
+  EXPECT_EQ(ev[0].agent_id, "moto");
+  EXPECT_EQ(ev[0].kind, "active_front");
+  EXPECT_TRUE(ev[0].at_fault);
+  EXPECT_GT(ev[0].time, 0.0);
+  EXPECT_LT(ev[0].time, 0.1);
+  // Passing side by side in the next lane at the same speeds is no contact.
+  CollisionMonitor beside;
+  before.agents[0].box.y = after.agents[0].box.y = 3.5;
+  EXPECT_TRUE(beside.update(before, 0).empty());
+  EXPECT_TRUE(beside.update(after, 0).empty());
+}
+
+TEST(CollisionMonitor, SweptSubstepsGrowWithSpeed) {
+  const Box2 ego0{0, 0, 0, 4, 2}, ego1{4, 0, 0, 4, 2};
+  const Box2 ped{10, 0, 0, 0.5, 0.6};
+  EXPECT_EQ(sweepSubsteps(ego0, ego0, ped, ped), 1);
+  EXPECT_EQ(sweepSubsteps(ego0, ego1, ped, ped), 32);  // 4 m / (0.25 * 0.5 m)
+  const Box2 mid = interpolateBox(Box2{0, 0, 3.0, 4, 2}, Box2{2, 2, -3.0, 4, 2}, 0.5);
+  EXPECT_DOUBLE_EQ(mid.x, 1.0);
+  EXPECT_NEAR(std::abs(mid.yaw), kPi, 1e-9);  // the short way round through pi
+}
+
 }  // namespace
 }  // namespace invd

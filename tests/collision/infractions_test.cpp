@@ -21,6 +21,43 @@ DrivableArea twoLaneRoad() {
   return a;
 }
 
+// A two-way road: lane 0 eastbound (y in [0, 3.5]), lane 1 westbound (y in [3.5, 7]), and a
+// junction square east of x = 500.
+DrivableArea twoWayRoad() {
+  DrivableArea a = twoLaneRoad();
+  a.lane_centres = {{{-500, 1.75}, {500, 1.75}}, {{500, 5.25}, {-500, 5.25}}};
+  a.junctions = {{{500, 0}, {520, 0}, {520, 7}, {500, 7}}};
+  return a;
+}
+
+TEST(InfractionChecker, WrongWayIsAgainstEveryLaneUnderTheCentre) {
+  const InfractionChecker c(twoWayRoad());
+  EXPECT_FALSE(c.wrongWay({0, 1.75, 0}));       // own lane
+  EXPECT_TRUE(c.wrongWay({0, 5.25, 0}));        // the oncoming lane
+  EXPECT_TRUE(c.wrongWay({0, 5.25, 1.4}));      // 100 deg off its direction (west)
+  EXPECT_FALSE(c.wrongWay({0, 5.25, 1.7}));     // 83 deg off it
+  EXPECT_FALSE(c.wrongWay({0, 5.25, kPi}));     // driving it westbound is fine
+  EXPECT_FALSE(c.wrongWay({0, 3.5, 0}));        // on the line: one lane agrees
+  EXPECT_FALSE(c.wrongWay({510, 5.25, 0}));     // junctions have no direction
+  EXPECT_FALSE(c.wrongWay({0, 20, 0}));         // off every lane: off road, not wrong way
+  EXPECT_FALSE(InfractionChecker(twoLaneRoad()).wrongWay({0, 5.25, 0}));  // no centre lines
+  Scene s = egoScene(-1.3, 5.25, 0, 10.0);
+  TickRecord rec;
+  InfractionChecker(twoWayRoad()).check(s, 0, 1, rec);
+  EXPECT_TRUE(rec.wrong_way);
+  EXPECT_FALSE(rec.off_road);
+}
+
+TEST(InfractionChecker, CorridorIsItsLanesInTheirDirection) {
+  const InfractionChecker c(twoWayRoad(), {0}, 1.0);
+  EXPECT_TRUE(c.inCorridor({0, 1.75, 0}));
+  EXPECT_TRUE(c.inCorridor({0, 4.3, 0.2}));    // 0.8 m over the lane line: within tolerance
+  EXPECT_FALSE(c.inCorridor({0, 5.25, 0}));    // in the other lane
+  EXPECT_FALSE(c.inCorridor({0, 1.75, kPi}));  // in the lane, against it
+  EXPECT_FALSE(c.inCorridor({510, 3, 0}));     // a junction that is not on the route
+  EXPECT_TRUE(InfractionChecker(twoWayRoad()).inCorridor({0, 50, 0}));  // no corridor given
+}
+
 TEST(InfractionChecker, QuietTick) {
   InfractionChecker checker(twoLaneRoad());
   Scene s = egoScene(0, 1.75, 0, 10.0);
@@ -76,9 +113,10 @@ TEST(InfractionChecker, CostPerTick) {
   std::vector<Scene> scenes;
   for (int k = 0; k < 200; ++k) {
     Scene s = egoScene(1000 + 0.1 * k, 36.75, 0.01, 12.0);
-    for (int j = 0; j < 100; ++j) {
+    for (int j = 0; j < 100; ++j) {  // other agents every tick: no swept motion to check
       const double y = 3.5 * std::floor(lane(rng)) + 1.75;
-      s.agents.push_back(car("a" + std::to_string(j), 1000 + dx(rng), y, 0, v(rng)));
+      s.agents.push_back(
+          car("a" + std::to_string(k) + "_" + std::to_string(j), 1000 + dx(rng), y, 0, v(rng)));
     }
     scenes.push_back(std::move(s));
   }

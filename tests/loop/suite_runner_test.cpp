@@ -1,6 +1,9 @@
 // The invdrive binary end to end: suites in child processes, errors recorded, resume, exit codes.
 #include "sim/loop/suite_runner.h"
 
+#include "sim/loop/results.h"
+#include "sim/metrics/compare.h"
+
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -77,21 +80,71 @@ TEST(SuiteRunner, AFailingScenarioIsRecordedAndTheSuiteGoesOn) {
                                        << "ego: {route: [eb1], depart_pos: 20}\n";
   std::ofstream(dir / "suite.yaml") << "name: mixed\nscenarios: ['s/*.yaml']\nseeds: [0]\n";
   const fs::path out = dir / "out";
-  ASSERT_EQ(sh(kInvdrive + " run " + (dir / "suite.yaml").string() + " --out " + out.string()), 0);
+  // The suite finished, but a run failed: exit code 1, every output written.
+  ASSERT_EQ(sh(kInvdrive + " run " + (dir / "suite.yaml").string() + " --out " + out.string()), 1);
   const auto j = readJson(out / "results.json");
   ASSERT_EQ(j["scenarios"].size(), 2u);
   EXPECT_EQ(j["scenarios"][0]["name"], "broken");
   EXPECT_EQ(j["scenarios"][0]["status"], "error");
+  EXPECT_EQ(j["scenarios"][0]["error_kind"], "simulator");
+  EXPECT_EQ(j["scenarios"][0]["ended_by"], "error");
+  EXPECT_EQ(j["scenarios"][0]["metrics"]["driving_score"], 0);
   EXPECT_FALSE(j["scenarios"][0]["error"].get<std::string>().empty());
   EXPECT_EQ(j["scenarios"][1]["status"], "ok");
   EXPECT_EQ(j["aggregate"]["scenarios_error"], 1);
+  // The failure is in the mean: half of the fine run's score.
+  EXPECT_NEAR(j["aggregate"]["driving_score"].get<double>(),
+              0.5 * j["scenarios"][1]["metrics"]["driving_score"].get<double>(), 1e-12);
 
   // --resume keeps what was written: the ok result file is not rewritten.
   const fs::path done = out / "scenarios/fine__s0.json";
   const auto before = fs::last_write_time(done);
   ASSERT_EQ(sh(kInvdrive + " run " + (dir / "suite.yaml").string() + " --resume --out " +
-               out.string()), 0);
+               out.string()), 1);
   EXPECT_EQ(fs::last_write_time(done), before);
+}
+
+TEST(SuiteRunner, APlannerThatThrowsScoresZeroIsListedAndPaired) {
+  const fs::path dir = freshDir("invd_suite_throw");
+  for (const std::string name : {"a-fine", "b-throw"})
+    std::ofstream(dir / (name + ".yaml"))
+        << "name: " << name << "\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 4\n"
+        << "ego: {route: [eb1], depart_pos: 20, depart_speed: 8}\n";
+  const std::vector<SuiteJob> jobs{{(dir / "a-fine.yaml").string(), "a-fine", 0, 4},
+                                   {(dir / "b-throw.yaml").string(), "b-throw", 0, 4}};
+  SuiteRunOptions o;
+  o.program = std::string(INVD_BINARY_DIR) + "/tests/loop/throwing_planner_child";
+  o.out_dir = (dir / "out").string();
+  o.workers = 2;
+  o.quiet = true;
+  const auto results = runSuiteJobs(jobs, o);
+  ASSERT_EQ(results.size(), 2u);
+  EXPECT_EQ(results[0]["status"], "ok") << results[0].dump();
+  const auto& failed = results[1];
+  EXPECT_EQ(failed["status"], "error");
+  EXPECT_EQ(failed["error_kind"], "planner");
+  EXPECT_NE(failed["error"].get<std::string>().find("injected"), std::string::npos);
+  EXPECT_EQ(failed["metrics"]["driving_score"], 0);
+  EXPECT_EQ(failed["metrics"]["cls"], 0);
+  EXPECT_EQ(failed["metrics"]["success"], 0);
+  EXPECT_GT(failed["metrics"]["route_completion"].get<double>(), 0.0) << "kept what it reached";
+  EXPECT_EQ(suiteExitCode(results), 1);
+
+  writeSuiteOutputs({"throw", "constant-velocity", "", results}, o.out_dir);
+  const auto j = readJson(dir / "out/results.json");
+  EXPECT_EQ(j["aggregate"]["scenarios_error"], 1);
+  EXPECT_NEAR(j["aggregate"]["driving_score"].get<double>(),
+              0.5 * results[0]["metrics"]["driving_score"].get<double>(), 1e-12);
+  std::ifstream md_in(dir / "out/report.md");
+  const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(md.find("b-throw (seed 0), planner: "), std::string::npos) << md;
+
+  // compare pairs the failed run like any other (scored 0) and names it.
+  const nlohmann::json cmp = compareRuns(compareEntries(j), compareEntries(j));
+  EXPECT_EQ(cmp["pairs"], 2);
+  ASSERT_EQ(cmp["failed_a"].size(), 1u);
+  EXPECT_EQ(cmp["failed_a"][0]["name"], "b-throw");
+  EXPECT_NE(compareMarkdown(cmp).find("b-throw (seed 0): planner:"), std::string::npos);
 }
 
 TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {
@@ -108,6 +161,11 @@ TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {
   EXPECT_EQ(sh(kInvdrive + " run " + kSource + "/scenarios/suites/smoke.yaml --out " +
                out.string() + " --workers 0"), 2);
   EXPECT_EQ(sh(kInvdrive + " frobnicate"), 2);
+  std::ofstream(dir / "ghost.yaml") << "name: ghost\nmap: " << kSource
+                                    << "/maps/arterial.net.xml\nduration: 5\n"
+                                    << "ego: {route: [eb1]}\n"
+                                    << "events: [{at: 1.0, type: cut_in, target: nobody}]\n";
+  EXPECT_EQ(sh(kInvdrive + " run " + (dir / "ghost.yaml").string() + " --out " + out.string()), 2);
   EXPECT_EQ(sh(kInvdrive + " run --help"), 0);
 }
 

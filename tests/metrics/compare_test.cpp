@@ -15,7 +15,8 @@ RunEntry entry(const std::string& name, long long seed, double ds, int collision
           {{"driving_score", ds},
            {"collisions", collisions},
            {"progress_ratio", progress},
-           {"success", ds > 0.55}}};
+           {"success", ds > 0.55}},
+          ""};
 }
 
 const nlohmann::json& figure(const nlohmann::json& c, const std::string& name) {

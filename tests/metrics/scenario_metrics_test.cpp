@@ -130,7 +130,9 @@ TEST(ScenarioMetrics, OffRoadEventsAndFraction) {
   EXPECT_EQ(m.off_road, 1);
   EXPECT_EQ(m.off_road_events, 2);
   EXPECT_DOUBLE_EQ(m.off_road_fraction, 0.3);
-  EXPECT_NEAR(m.driving_score, 0.65 * 0.65, 1e-12);
+  // No multiplier: the 3 m driven off road (of 9) are left out of route completion.
+  EXPECT_NEAR(m.route_completion, 6.0 / 9.0, 1e-12);
+  EXPECT_NEAR(m.driving_score, 6.0 / 9.0, 1e-12);
   EXPECT_DOUBLE_EQ(m.cls, 0.0);  // drivable-area compliance multiplier
   EXPECT_EQ(m.success, 0);
 }
@@ -144,6 +146,60 @@ TEST(ScenarioMetrics, RouteCompletionFromTheStartPoint) {
   EXPECT_NEAR(computeMetrics(run).route_completion, 0.5, 1e-12);
   run.route_length = 40.0;  // overshoot clips to 1
   EXPECT_DOUBLE_EQ(computeMetrics(run).route_completion, 1.0);
+}
+
+TEST(ScenarioMetrics, ProgressOutsideTheCorridorIsNotCreditedNorEarnedTwice) {
+  RunRecord run = straightRun(100, 10.0);  // 1 m per tick, 99 m
+  run.route_completed = false;
+  run.route_length = 99.0;
+  for (int i = 30; i < 60; ++i) run.ticks[i].in_corridor = false;
+  EXPECT_NEAR(computeMetrics(run).route_completion, 69.0 / 99.0, 1e-12);
+  EXPECT_NEAR(computeMetrics(run).progress_m, 69.0, 1e-12);
+  // Back 10 m and forward again inside the corridor: the same metres are not paid twice.
+  RunRecord back = straightRun(60, 10.0);
+  back.route_completed = false;
+  back.route_length = 100.0;
+  for (int i = 40; i < 50; ++i) back.ticks[i].route_progress = 39.0 - (i - 39);
+  for (int i = 50; i < 60; ++i) back.ticks[i].route_progress = 29.0 + 2 * (i - 49);
+  EXPECT_NEAR(computeMetrics(back).progress_m, 49.0, 1e-12);  // up to 39, then 39 -> 49
+}
+
+TEST(ScenarioMetrics, CompletedRouteCreditsItsLastMetresOnlyWhenOnRoute) {
+  RunRecord run = straightRun(50, 10.0);  // 49 m of a 50 m route: the last step ends it
+  run.route_length = 50.0;
+  EXPECT_DOUBLE_EQ(computeMetrics(run).route_completion, 1.0);
+  run.ticks.back().in_corridor = false;
+  EXPECT_NEAR(computeMetrics(run).route_completion, 48.0 / 50.0, 1e-12);
+}
+
+TEST(ScenarioMetrics, WrongWayCountsDistanceAndTheDirectionMultiplier) {
+  RunRecord run = straightRun(100, 10.0);
+  for (int i = 20; i < 25; ++i) run.ticks[i].wrong_way = true;  // 5 m within 1 s
+  ScenarioMetrics m = computeMetrics(run);
+  EXPECT_EQ(m.wrong_way, 1);
+  EXPECT_NEAR(m.wrong_way_m, 5.0, 1e-9);
+  EXPECT_NEAR(m.wrong_way_1s_max_m, 5.0, 1e-9);
+  EXPECT_NEAR(m.route_completion, 94.0 / 99.0, 1e-12);
+  EXPECT_EQ(m.success, 0);
+  const double weighted = (5 * m.route_completion + 5 + 4 + 2) / 16.0;
+  EXPECT_NEAR(m.cls, 0.5 * weighted, 1e-12);  // 2 m <= 5 m < 6 m
+  for (int i = 60; i < 61; ++i) run.ticks[i].wrong_way = true;  // a second, short entry
+  m = computeMetrics(run);
+  EXPECT_EQ(m.wrong_way, 2);
+  for (int i = 20; i < 40; ++i) run.ticks[i].wrong_way = true;  // 10 m in a 1 s window
+  m = computeMetrics(run);
+  EXPECT_NEAR(m.wrong_way_1s_max_m, 10.0, 1e-9);
+  EXPECT_DOUBLE_EQ(m.cls, 0.0);
+  RunRecord brief = straightRun(100, 10.0);
+  brief.ticks[50].wrong_way = true;  // 1 m: under 2 m, no multiplier
+  EXPECT_NEAR(computeMetrics(brief).cls, (5 * (98.0 / 99.0) + 11) / 16.0, 1e-12);
+}
+
+TEST(ScenarioMetrics, SkippedEventsAreCounted) {
+  RunRecord run = straightRun(10);
+  run.events = {EventOutcome{0, "brake", 1.0, true, 1.0, "lead", ""},
+                EventOutcome{1, "cut_in", 2.0, false, 2.0, "", "no such car"}};
+  EXPECT_EQ(computeMetrics(run).events_skipped, 1);
 }
 
 TEST(ScenarioMetrics, ProgressRatioClipsAndThresholds) {

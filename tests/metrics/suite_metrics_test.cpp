@@ -90,9 +90,9 @@ TEST(SuiteMetrics, AggregateMeansRatesAndPerKm) {
   b.distance_m = 1500;
   b.driving_score = 0.5;
   b.progress_ratio = 0.8;  // a's is unknown (NaN): mean over known values
-  const SuiteMetrics s = aggregate({a, b}, 2);
+  const SuiteMetrics s = aggregate(std::vector<ScenarioMetrics>{a, b});
   EXPECT_EQ(s.scenarios_ok, 2);
-  EXPECT_EQ(s.scenarios_error, 2);
+  EXPECT_EQ(s.scenarios_error, 0);
   EXPECT_DOUBLE_EQ(s.distance_km, 2.0);
   EXPECT_DOUBLE_EQ(s.collisions_per_km, 2.0);  // 4 collisions / 2 km
   EXPECT_DOUBLE_EQ(s.success_rate, 0.5);
@@ -102,18 +102,49 @@ TEST(SuiteMetrics, AggregateMeansRatesAndPerKm) {
   EXPECT_TRUE(std::isnan(s.mean.at("planner_ms_mean")));
   const nlohmann::json j = toJson(s);
   EXPECT_DOUBLE_EQ(j["collisions_per_km"].get<double>(), 2.0);
-  EXPECT_EQ(j["scenarios_error"], 2);
+  EXPECT_EQ(j["scenarios_error"], 0);
   EXPECT_FALSE(j.contains("planner_ms_mean"));
   EXPECT_TRUE(toTimingJson(s)["planner_ms_mean"].is_null());
 }
 
+TEST(SuiteMetrics, FailedRunsCountInEveryScoreMean) {
+  ScenarioMetrics ok;
+  ok.driving_score = 0.9;
+  ok.cls = 0.8;
+  ok.success = 1;
+  ok.route_completion = 1.0;
+  ok.collisions = 0;
+  ok.distance_m = 400;
+  ScenarioMetrics partial = ok;  // a planner that threw half way: its record up to there
+  partial.route_completion = 0.5;
+  partial.collisions = 1;
+  partial.distance_m = 100;
+  const SuiteMetrics s = aggregate(std::vector<SuiteEntry>{
+      {toJson(ok), toTimingJson(ok), false},
+      {failedRunMetrics(toJson(partial)), nullptr, true},
+      {failedRunMetrics(), nullptr, true}});  // a crash: nothing known
+  EXPECT_EQ(s.scenarios_ok, 1);
+  EXPECT_EQ(s.scenarios_error, 2);
+  EXPECT_DOUBLE_EQ(s.mean.at("driving_score"), 0.3);  // (0.9 + 0 + 0) / 3
+  EXPECT_DOUBLE_EQ(s.mean.at("cls"), 0.8 / 3);
+  EXPECT_DOUBLE_EQ(s.success_rate, 1.0 / 3);
+  EXPECT_DOUBLE_EQ(s.mean.at("route_completion"), 0.5);  // (1 + 0.5 + 0) / 3
+  EXPECT_DOUBLE_EQ(s.mean.at("collisions"), 0.5);        // the crash's is unknown
+  EXPECT_DOUBLE_EQ(s.collisions_per_km, 2.0);            // 1 / 0.5 km
+  const nlohmann::json f = failedRunMetrics(toJson(partial));
+  EXPECT_EQ(f["driving_score"], 0);
+  EXPECT_EQ(f["success"], 0);
+  EXPECT_DOUBLE_EQ(f["route_completion"].get<double>(), 0.5);
+  EXPECT_TRUE(failedRunMetrics()["min_ttc"].is_null());
+}
+
 TEST(SuiteMetrics, EmptySuiteAndZeroDistance) {
-  const SuiteMetrics none = aggregate({}, 1);
+  const SuiteMetrics none = aggregate(std::vector<ScenarioMetrics>{});
   EXPECT_TRUE(std::isnan(none.success_rate));
   EXPECT_TRUE(toJson(none)["driving_score"].is_null());
   ScenarioMetrics parked;
   parked.collisions = 1;
-  EXPECT_TRUE(toJson(aggregate({parked}))["collisions_per_km"].is_null());
+  EXPECT_TRUE(toJson(aggregate(std::vector<ScenarioMetrics>{parked}))["collisions_per_km"].is_null());
   EXPECT_TRUE(toJson(SuiteMetrics{})["cls"].is_null());
 }
 

@@ -80,18 +80,18 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   const int threads = a.threads > 0 ? a.threads : std::max(1, cores / std::max(1, a.workers));
   o.child_args = {"--planner", a.planner, "--threads", std::to_string(threads)};
   if (!a.weights.empty()) o.child_args.insert(o.child_args.end(), {"--weights", a.weights});
-  if (!a.loop_config.empty()) o.child_args.insert(o.child_args.end(), {"--loop-config", a.loop_config});
+  if (!a.loop_config.empty())
+    o.child_args.insert(o.child_args.end(), {"--loop-config", a.loop_config});
   if (a.log) o.child_args.push_back("--log");
   if (a.video)
-    o.child_args.insert(o.child_args.end(), {"--video", "--video-every",
-                                             std::to_string(a.video_every), "--width",
-                                             std::to_string(a.width), "--height",
-                                             std::to_string(a.height)});
+    o.child_args.insert(o.child_args.end(),
+                        {"--video", "--video-every", std::to_string(a.video_every), "--width",
+                         std::to_string(a.width), "--height", std::to_string(a.height)});
   spdlog::info("{}: {} runs with {} on {} worker(s) -> {}", suite, jobs.size(), a.planner,
                a.workers, a.out);
   if (a.planner == "invdriver" && !a.video)
-    o.child_args.insert(o.child_args.end(), {"--width", std::to_string(a.width), "--height",
-                                             std::to_string(a.height)});
+    o.child_args.insert(o.child_args.end(),
+                        {"--width", std::to_string(a.width), "--height", std::to_string(a.height)});
   SuiteReport report{suite, a.planner, a.weights, runSuiteJobs(jobs, o)};
   writeSuiteOutputs(report, a.out);
   int errors = 0;
@@ -112,13 +112,14 @@ void writeLogLine(std::ofstream& log, const Scene& s, const Plan* plan, const Ti
   j["in_corridor"] = t.in_corridor;
   nlohmann::json agents = nlohmann::json::array();
   for (const auto& a : s.agents)
-    agents.push_back({a.id, toString(a.cls), a.box.x, a.box.y, a.box.yaw, a.box.length,
-                      a.box.width, a.speed});
+    agents.push_back(
+        {a.id, toString(a.cls), a.box.x, a.box.y, a.box.yaw, a.box.length, a.box.width, a.speed});
   j["agents"] = agents;
   j["command"] = toString(s.command);
   if (plan && !plan->modes.empty())
     for (const auto& p : plan->best().points) j["plan"].push_back({p.x(), p.y()});
-  for (const auto& c : t.new_collisions) j["collisions"].push_back({c.agent_id, c.at_fault, c.kind});
+  for (const auto& c : t.new_collisions)
+    j["collisions"].push_back({c.agent_id, c.at_fault, c.kind});
   log << j.dump() << "\n";
 }
 
@@ -144,7 +145,8 @@ int cmdRunOne(const RunArgs& a) {
   const ExtractedMap map = extractMap(*net);
   RunContext ctx{spec, *net, map, seed, loop, a.video};
   const std::string stem = spec.name + "__s" + std::to_string(seed);
-  const fs::path out_root = a.out.empty() ? fs::path("out") : fs::path(a.out).parent_path().parent_path();
+  const fs::path out_root =
+      a.out.empty() ? fs::path("out") : fs::path(a.out).parent_path().parent_path();
   std::ofstream log;
   if (a.log) {
     fs::create_directories(out_root / "logs");
@@ -187,10 +189,10 @@ int cmdRunOne(const RunArgs& a) {
 }
 
 int cmdTable(const std::vector<std::string>& results) {
-  const std::vector<std::string> cols{"driving_score", "route_completion", "success_rate",
-                                      "collisions",    "at_fault_collisions", "collisions_per_km",
-                                      "off_road",      "red_light",           "progress_ratio",
-                                      "min_ttc",       "comfort",             "cls"};
+  const std::vector<std::string> cols{
+      "driving_score",       "route_completion",  "success_rate", "collisions",
+      "at_fault_collisions", "collisions_per_km", "off_road",     "red_light",
+      "progress_ratio",      "min_ttc",           "comfort",      "cls"};
   std::string md = "| planner | suite | scenarios |";
   for (const auto& c : cols) md += " " + c + " |";
   md += " planner_ms_mean |\n|---|---|---|";
@@ -217,14 +219,18 @@ int cmdTable(const std::vector<std::string>& results) {
           std::to_string(agg.value("scenarios_error", 0)) + " err |";
     for (const auto& c : cols) {
       const auto v = agg.value(c, nlohmann::json());
-      if (v.is_number()) std::snprintf(buf, sizeof buf, " %.3f |", v.get<double>());
-      else std::snprintf(buf, sizeof buf, " – |");
+      if (v.is_number())
+        std::snprintf(buf, sizeof buf, " %.3f |", v.get<double>());
+      else
+        std::snprintf(buf, sizeof buf, " – |");
       md += buf;
     }
-    const auto ms = j.value("timing", nlohmann::json::object()).value("planner_ms_mean",
-                                                                       nlohmann::json());
-    if (ms.is_number()) std::snprintf(buf, sizeof buf, " %.3f |", ms.get<double>());
-    else std::snprintf(buf, sizeof buf, " – |");
+    const auto ms =
+        j.value("timing", nlohmann::json::object()).value("planner_ms_mean", nlohmann::json());
+    if (ms.is_number())
+      std::snprintf(buf, sizeof buf, " %.3f |", ms.get<double>());
+    else
+      std::snprintf(buf, sizeof buf, " – |");
     md += std::string(buf) + "\n";
   }
   std::printf("%s", md.c_str());

@@ -80,7 +80,8 @@ std::vector<CollisionEvent> CollisionMonitor::update(
     const Vec2 d0 = last->second.centre() - last_ego_box_.centre();
     const Vec2 d1 = a.box.centre() - scene.ego_box.centre();
     const Vec2 dd = d1 - d0;
-    const double u_min = dd.squaredNorm() > 1e-12 ? std::clamp(-d0.dot(dd) / dd.squaredNorm(), 0.0, 1.0) : 1.0;
+    const double u_min =
+        dd.squaredNorm() > 1e-12 ? std::clamp(-d0.dot(dd) / dd.squaredNorm(), 0.0, 1.0) : 1.0;
     if ((d0 + u_min * dd).norm() > halfDiagonal(scene.ego_box) + halfDiagonal(a.box)) continue;
     const int n = sweepSubsteps(last_ego_box_, scene.ego_box, last->second, a.box);
     for (int k = 1; k <= n; ++k) {

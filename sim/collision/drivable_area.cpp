@@ -1,12 +1,12 @@
 #include "sim/collision/drivable_area.h"
 
 #include <algorithm>
-#include <cmath>
 #include <boost/geometry.hpp>
 #include <boost/geometry/geometries/box.hpp>
 #include <boost/geometry/geometries/point_xy.hpp>
 #include <boost/geometry/geometries/polygon.hpp>
 #include <boost/geometry/index/rtree.hpp>
+#include <cmath>
 #include <limits>
 #include <utility>
 

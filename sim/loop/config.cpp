@@ -1,10 +1,10 @@
 #include "sim/loop/config.h"
 
+#include <glob.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
-#include <glob.h>
 #include <set>
 
 namespace invd {
@@ -50,8 +50,9 @@ class Reader {
                 bool required = false) {
     const double v = value<double>(k, fallback, required);
     if (v < lo || v > hi)
-      fail(node_[k], key(k), "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) +
-                                 "], got " + std::to_string(v));
+      fail(node_[k], key(k),
+           "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
+               std::to_string(v));
     return v;
   }
   void finish() const {
@@ -259,8 +260,7 @@ LoopConfig loadLoopConfig(const std::string& path) {
   c.on_collision = r.value<std::string>("on_collision", c.on_collision);
   if (c.on_collision != "end" && c.on_collision != "continue")
     r.fail(r.get("on_collision"), "on_collision", "must be end or continue");
-  c.route_deviation_time =
-      r.number("route_deviation_time", c.route_deviation_time, 0.1, 3600);
+  c.route_deviation_time = r.number("route_deviation_time", c.route_deviation_time, 0.1, 3600);
   c.corridor_tolerance = r.number("corridor_tolerance", c.corridor_tolerance, 0, 10);
   c.blocked_time = r.number("blocked_time", c.blocked_time, 1, 1e5);
   c.blocked_speed = r.number("blocked_speed", c.blocked_speed, 0, 5);

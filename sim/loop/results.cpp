@@ -27,11 +27,15 @@ namespace {
 nlohmann::json eventsJson(const std::vector<EventOutcome>& events) {
   nlohmann::json out = nlohmann::json::array();
   for (const EventOutcome& e : events) {
-    nlohmann::json j{{"index", e.index}, {"type", e.type}, {"at", e.at},
+    nlohmann::json j{{"index", e.index},
+                     {"type", e.type},
+                     {"at", e.at},
                      {"status", e.applied ? "applied" : "skipped"},
                      {"time", std::round(e.time * 1000) / 1000}};
-    if (e.applied) j["agent"] = e.agent;
-    else j["reason"] = e.reason;
+    if (e.applied)
+      j["agent"] = e.agent;
+    else
+      j["reason"] = e.reason;
     out.push_back(j);
   }
   return out;
@@ -62,8 +66,12 @@ nlohmann::json scenarioResult(const std::string& name, int seed, const ScenarioR
 
 nlohmann::json errorResult(const std::string& name, int seed, const std::string& kind,
                            const std::string& error) {
-  return {{"name", name},          {"seed", seed},       {"status", "error"},
-          {"error_kind", kind},    {"error", error},     {"ended_by", "error"},
+  return {{"name", name},
+          {"seed", seed},
+          {"status", "error"},
+          {"error_kind", kind},
+          {"error", error},
+          {"ended_by", "error"},
           {"metrics", failedRunMetrics()}};
 }
 
@@ -83,8 +91,8 @@ std::vector<RunEntry> compareEntries(const nlohmann::json& results) {
   const auto entries = suiteEntries(results.at("scenarios").get<std::vector<nlohmann::json>>());
   size_t i = 0;
   for (const auto& s : results.at("scenarios")) {
-    RunEntry e{s.at("name").get<std::string>(), s.at("seed").get<long long>(),
-               entries[i++].metrics, ""};
+    RunEntry e{s.at("name").get<std::string>(), s.at("seed").get<long long>(), entries[i++].metrics,
+               ""};
     if (s.value("status", "error") != "ok")
       e.failure = s.value("error_kind", "error") + ": " + s.value("error", std::string());
     out.push_back(std::move(e));
@@ -117,10 +125,11 @@ std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
   md << "Weights: " << (r.weights.empty() ? "none" : r.weights) << "\n\n## Suite\n\n";
   md << "| figure | value |\n|---|---|\n";
   for (const auto& [k, v] : aggregate.items()) md << "| " << k << " | " << fmt(v) << " |\n";
-  const std::vector<std::string> cols{"driving_score", "route_completion", "collisions",
-                                      "at_fault_collisions", "off_road", "wrong_way", "red_light",
-                                      "events_skipped", "progress_ratio", "min_ttc", "comfort",
-                                      "cls", "success"};
+  const std::vector<std::string> cols{
+      "driving_score",  "route_completion", "collisions", "at_fault_collisions",
+      "off_road",       "wrong_way",        "red_light",  "events_skipped",
+      "progress_ratio", "min_ttc",          "comfort",    "cls",
+      "success"};
   md << "\n## Scenarios\n\n| scenario | seed | status | ended_by |";
   for (const auto& c : cols) md << " " << c << " |";
   md << "\n|---|---|---|---|";
@@ -139,8 +148,8 @@ std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
     if (s["status"] == "ok") continue;
     if (!header) md << "\n## Failed runs (scored 0, kept in every mean)\n\n";
     header = true;
-    md << "- " << s["name"].get<std::string>() << " (seed " << s["seed"]
-       << "), " << s.value("error_kind", "error") << ": " << s.value("error", "") << "\n";
+    md << "- " << s["name"].get<std::string>() << " (seed " << s["seed"] << "), "
+       << s.value("error_kind", "error") << ": " << s.value("error", "") << "\n";
   }
   header = false;
   for (const auto& s : r.scenarios)
@@ -148,9 +157,9 @@ std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
       if (e.value("status", "") != "skipped") continue;
       if (!header) md << "\n## Skipped events\n\n";
       header = true;
-      md << "- " << s["name"].get<std::string>() << " (seed " << s["seed"] << "): "
-         << e.value("type", "") << " at " << fmt(e.value("at", nlohmann::json())) << " s: "
-         << e.value("reason", "") << "\n";
+      md << "- " << s["name"].get<std::string>() << " (seed " << s["seed"]
+         << "): " << e.value("type", "") << " at " << fmt(e.value("at", nlohmann::json()))
+         << " s: " << e.value("reason", "") << "\n";
     }
   return md.str();
 }

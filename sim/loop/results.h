@@ -32,7 +32,7 @@ int suiteExitCode(const std::vector<nlohmann::json>& scenarios);
 
 struct SuiteReport {
   std::string suite, planner;
-  std::string weights;  // empty: none
+  std::string weights;                    // empty: none
   std::vector<nlohmann::json> scenarios;  // scenarioResult / errorResult objects in suite order
 };
 

@@ -115,8 +115,8 @@ void runClosedLoop(const RunContext& ctx, Planner& planner, RunRecord& rec,
           next_plan = now.time + ctx.loop.replan_period;
         }
         const Control c = tracker.control(now.ego, now.time, ctx.loop.step);
-        const EgoState next = stepBicycle(now.ego, c, ctx.loop.step,
-                                          now.ego_geometry.wheelbase, ctx.loop.limits);
+        const EgoState next =
+            stepBicycle(now.ego, c, ctx.loop.step, now.ego_geometry.wheelbase, ctx.loop.limits);
         alive = sim.step(&next);
       }
       const Scene& scene = sim.scene();
@@ -179,9 +179,8 @@ ScenarioRun runScenario(const RunContext& ctx, Planner& planner, const TickObser
       expert_progress = computeMetrics(ref).progress_m;
     }
     runClosedLoop(ctx, planner, run.record, observer);
-    run.record.expert_progress = planner.sumoDrivesEgo()
-                                     ? computeMetrics(run.record).progress_m
-                                     : expert_progress;
+    run.record.expert_progress =
+        planner.sumoDrivesEgo() ? computeMetrics(run.record).progress_m : expert_progress;
   } catch (const PlannerError& e) {
     run.status = "error";
     run.error_kind = "planner";

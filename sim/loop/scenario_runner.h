@@ -16,15 +16,15 @@ namespace invd {
 // What an observer sees after every tick (videos, logs, datasets).
 struct TickView {
   const Scene& scene;
-  const Plan* plan;         // the latest plan (null before the first, and for sumo-expert)
-  const Pose2* plan_pose;   // the ego pose that plan was made at
-  double plan_ms;           // wall time of the latest planning call
+  const Plan* plan;        // the latest plan (null before the first, and for sumo-expert)
+  const Pose2* plan_pose;  // the ego pose that plan was made at
+  double plan_ms;          // wall time of the latest planning call
   const TickRecord& record;
 };
 using TickObserver = std::function<void(const TickView&)>;
 
 struct ScenarioRun {
-  RunRecord record;  // as far as it got, when the run failed
+  RunRecord record;           // as far as it got, when the run failed
   std::string status = "ok";  // ok | error
   std::string error;
   std::string error_kind;  // planner | simulator (the suite runner adds timeout and crash)

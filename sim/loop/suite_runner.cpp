@@ -42,8 +42,13 @@ std::string tail(const std::string& path, size_t max_chars = 600) {
 }
 
 pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
-  std::vector<std::string> args{o.program, o.child_command, job.scenario_file, "--seed",
-                                std::to_string(job.seed), "--out", jobResultPath(o.out_dir, job)};
+  std::vector<std::string> args{o.program,
+                                o.child_command,
+                                job.scenario_file,
+                                "--seed",
+                                std::to_string(job.seed),
+                                "--out",
+                                jobResultPath(o.out_dir, job)};
   args.insert(args.end(), o.child_args.begin(), o.child_args.end());
   const std::string log = logPath(o.out_dir, job);
   const pid_t pid = fork();
@@ -70,9 +75,9 @@ nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int sta
   const std::string log = logPath(o.out_dir, job);
   if (timed_out) return errorResult(job.name, job.seed, "timeout", "timeout; log: " + tail(log));
   if (WIFSIGNALED(status))
-    return errorResult(job.name, job.seed, "crash",
-                       "crashed with signal " + std::to_string(WTERMSIG(status)) + "; log: " +
-                           tail(log));
+    return errorResult(
+        job.name, job.seed, "crash",
+        "crashed with signal " + std::to_string(WTERMSIG(status)) + "; log: " + tail(log));
   if (fs::exists(path)) {
     try {
       std::ifstream in(path);
@@ -144,12 +149,12 @@ std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();
         const double rate = done / std::max(wall, 1e-9);
         samples += results[r.job].value("samples", 0);
-        std::fprintf(stderr, "[%zu/%zu] %-40s seed %-4d %-5s %6.1fs | %.2f scen/s%s, ETA %.0fs\n",
-                     done, todo.size(), job.name.c_str(), job.seed,
-                     results[r.job].value("status", "?").c_str(), elapsed, rate,
-                     samples ? (", " + std::to_string(int(samples / wall)) + " samples/s").c_str()
-                             : "",
-                     (todo.size() - done) / std::max(rate, 1e-9));
+        std::fprintf(
+            stderr, "[%zu/%zu] %-40s seed %-4d %-5s %6.1fs | %.2f scen/s%s, ETA %.0fs\n", done,
+            todo.size(), job.name.c_str(), job.seed, results[r.job].value("status", "?").c_str(),
+            elapsed, rate,
+            samples ? (", " + std::to_string(int(samples / wall)) + " samples/s").c_str() : "",
+            (todo.size() - done) / std::max(rate, 1e-9));
       }
       running.erase(running.begin() + long(k));
     }

@@ -139,14 +139,15 @@ nlohmann::json compareRuns(const std::vector<RunEntry>& a, const std::vector<Run
   auto failed = [](const std::vector<RunEntry>& runs) {
     nlohmann::json j = nlohmann::json::array();
     for (const RunEntry& r : runs)
-      if (!r.failure.empty()) j.push_back({{"name", r.name}, {"seed", r.seed}, {"failure", r.failure}});
+      if (!r.failure.empty())
+        j.push_back({{"name", r.name}, {"seed", r.seed}, {"failure", r.failure}});
     return j;
   };
-  return {{"label_a", o.label_a},       {"label_b", o.label_b},       {"pairs", pairs.size()},
-          {"failed_a", failed(a)},      {"failed_b", failed(b)},
-          {"unpaired_a", keys(only_a)}, {"unpaired_b", keys(only_b)}, {"duplicates_a", dup_a},
-          {"duplicates_b", dup_b},      {"resamples", o.resamples},   {"seed", o.seed},
-          {"confidence", o.confidence}, {"figures", figures}};
+  return {{"label_a", o.label_a},       {"label_b", o.label_b},  {"pairs", pairs.size()},
+          {"failed_a", failed(a)},      {"failed_b", failed(b)}, {"unpaired_a", keys(only_a)},
+          {"unpaired_b", keys(only_b)}, {"duplicates_a", dup_a}, {"duplicates_b", dup_b},
+          {"resamples", o.resamples},   {"seed", o.seed},        {"confidence", o.confidence},
+          {"figures", figures}};
 }
 
 std::string compareMarkdown(const nlohmann::json& c) {

@@ -15,7 +15,8 @@ struct CollisionEvent {
   std::string agent_id;
   AgentClass agent_class = AgentClass::car;
   bool at_fault = true;
-  std::string kind;  // nuPlan's type: stopped_ego, stopped_track, active_front, active_rear, active_lateral
+  std::string
+      kind;  // nuPlan's type: stopped_ego, stopped_track, active_front, active_rear, active_lateral
 };
 
 // One tick of the closed loop, after the infraction checks.
@@ -25,20 +26,20 @@ struct TickRecord {
   double speed = 0;
   double route_progress = 0;  // m along the route path
   double speed_limit = 13.9;
-  bool off_road = false;  // some corner more than 0.3 m outside the drivable area
+  bool off_road = false;    // some corner more than 0.3 m outside the drivable area
   bool in_corridor = true;  // box centre on a lane of the route's corridor, in its direction
   bool wrong_way = false;   // box centre on lanes that all run against the ego heading (> 90 deg)
   bool red_light_crossed = false;
   double ttc = std::numeric_limits<double>::infinity();  // s, constant-velocity projection
-  std::vector<CollisionEvent> new_collisions;           // events that began this tick
+  std::vector<CollisionEvent> new_collisions;            // events that began this tick
 };
 
 struct RunRecord {
   std::vector<TickRecord> ticks;
   double dt = 0.1;
-  double duration = 0;         // scenario duration limit, s
-  double route_length = 0;     // m
-  double expert_progress = -1; // m reached by sumo-expert on this scenario and seed; < 0 unknown
+  double duration = 0;          // scenario duration limit, s
+  double route_length = 0;      // m
+  double expert_progress = -1;  // m reached by sumo-expert on this scenario and seed; < 0 unknown
   bool route_completed = false;
   // route_end, duration, collision, route_deviation, blocked or error (METRICS.md ended_by).
   std::string ended_by = "duration";

@@ -22,14 +22,14 @@ struct ScenarioMetrics {
   int collisions_vehicle = 0;     // car, truck, bus, motorcycle
   int collisions_pedestrian = 0;  // pedestrian and bicycle (isVulnerable)
   int at_fault_collisions = 0;
-  int off_road = 0;              // 1 if any tick is off road
-  double off_road_fraction = 0;  // off-road ticks / ticks
-  int off_road_events = 0;       // entries into off road (a run starting off road counts one)
-  int red_light = 0;             // ticks with red_light_crossed
-  int wrong_way = 0;             // entries into wrong-way driving
-  double wrong_way_m = 0;        // rear-axle distance driven the wrong way
-  double wrong_way_1s_max_m = 0; // the most of it within any 1 s window (nuPlan's direction rule)
-  int events_skipped = 0;        // scripted events that could not apply
+  int off_road = 0;               // 1 if any tick is off road
+  double off_road_fraction = 0;   // off-road ticks / ticks
+  int off_road_events = 0;        // entries into off road (a run starting off road counts one)
+  int red_light = 0;              // ticks with red_light_crossed
+  int wrong_way = 0;              // entries into wrong-way driving
+  double wrong_way_m = 0;         // rear-axle distance driven the wrong way
+  double wrong_way_1s_max_m = 0;  // the most of it within any 1 s window (nuPlan's direction rule)
+  int events_skipped = 0;         // scripted events that could not apply
   // Credited route progress, m: each tick adds how far it moved the high-water mark of
   // route_progress, but only while the ego is in the route corridor, on road and not driving
   // the wrong way (CARLA leaderboard 2.0); a completed route credits its last metres as well.
@@ -60,9 +60,10 @@ ScenarioMetrics computeMetrics(const RunRecord& run);
 double drivingScore(const ScenarioMetrics& m, bool route_completed);
 
 // nuPlan-style: [0 collisions: 1, only non-at-fault: 0.5, any at-fault: 0] x [on road] x
-// [driving direction: wrong_way_1s_max_m < 2 m: 1, < 6 m: 0.5, else 0] x [progress >= 0.2] x (5 progress + 5 [min_ttc >= 0.95] + 4 speed_compliance + 2 comfortable)/16,
-// progress = progress_ratio, or route_completion where it is unknown; comfortable is nuPlan's
-// binary ego_is_comfortable: 1 only if every tick is within bounds (comfort == 1).
+// [driving direction: wrong_way_1s_max_m < 2 m: 1, < 6 m: 0.5, else 0] x [progress >= 0.2] x (5
+// progress + 5 [min_ttc >= 0.95] + 4 speed_compliance + 2 comfortable)/16, progress =
+// progress_ratio, or route_completion where it is unknown; comfortable is nuPlan's binary
+// ego_is_comfortable: 1 only if every tick is within bounds (comfort == 1).
 double closedLoopScore(const ScenarioMetrics& m);
 
 }  // namespace invd

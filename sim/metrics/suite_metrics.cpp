@@ -145,7 +145,7 @@ nlohmann::json failedRunMetrics(const nlohmann::json& partial) {
   for (const MetricInfo& info : metricTable())
     if (!info.timing)
       j[info.name] = partial.is_object() && partial.contains(info.name) ? partial.at(info.name)
-                                                                         : nlohmann::json();
+                                                                        : nlohmann::json();
   for (const char* zero : {"driving_score", "cls", "success"}) j[zero] = 0;
   if (!j["route_completion"].is_number()) j["route_completion"] = 0.0;
   return j;
@@ -158,9 +158,12 @@ SuiteMetrics aggregate(const std::vector<SuiteEntry>& runs) {
     const nlohmann::json& src = info.timing ? r.timing : r.metrics;
     if (!src.is_object() || !src.contains(info.name)) return false;
     const nlohmann::json& x = src.at(info.name);
-    if (x.is_boolean()) v = x.get<bool>() ? 1.0 : 0.0;
-    else if (x.is_number()) v = x.get<double>();
-    else return false;
+    if (x.is_boolean())
+      v = x.get<bool>() ? 1.0 : 0.0;
+    else if (x.is_number())
+      v = x.get<double>();
+    else
+      return false;
     return std::isfinite(v);
   };
   for (const MetricInfo& info : metricTable()) {

@@ -28,12 +28,12 @@ void resolveRoute(const ScenarioSpec& s, const std::string& key, RouteSpec& r,
   }
 }
 
-void checkDeparture(const ScenarioSpec& s, const std::string& key, const RouteSpec& r,
-                    double pos, int lane, const RoadNetwork& net) {
+void checkDeparture(const ScenarioSpec& s, const std::string& key, const RouteSpec& r, double pos,
+                    int lane, const RoadNetwork& net) {
   const NetEdge* e = net.edge(r.edges.front());
   if (pos < 0 || pos > e->length())
-    fail(s, key + ".depart_pos", "must lie in [0, " + std::to_string(e->length()) + "] on '" +
-                                     e->id + "'");
+    fail(s, key + ".depart_pos",
+         "must lie in [0, " + std::to_string(e->length()) + "] on '" + e->id + "'");
   if (lane < 0 || lane >= int(e->lanes.size()) || !e->lanes[lane].allows_car)
     fail(s, key + ".depart_lane", "edge '" + e->id + "' has no car lane " + std::to_string(lane));
 }
@@ -45,8 +45,8 @@ void resolveAndCheck(ScenarioSpec& s, const RoadNetwork& net) {
   checkDeparture(s, "ego", s.ego.route, s.ego.depart_pos, s.ego.depart_lane, net);
   const double last_length = net.edge(s.ego.route.edges.back())->length();
   if (s.ego.arrival_pos > last_length)
-    fail(s, "ego.arrival_pos", "must not exceed the last edge's length " +
-                                   std::to_string(last_length));
+    fail(s, "ego.arrival_pos",
+         "must not exceed the last edge's length " + std::to_string(last_length));
   if (s.ego.route.edges.size() == 1 && s.ego.arrival_pos >= 0 &&
       s.ego.arrival_pos <= s.ego.depart_pos)
     fail(s, "ego.arrival_pos", "must lie beyond depart_pos on a one-edge route");
@@ -70,9 +70,11 @@ void resolveAndCheck(ScenarioSpec& s, const RoadNetwork& net) {
         bool on_route = false;
         for (const auto& e : net.edges())
           for (const auto& crossed : e.crossing_edges)
-            for (const auto& r : s.ego.route.edges) on_route |= e.function == "crossing" && crossed == r;
+            for (const auto& r : s.ego.route.edges)
+              on_route |= e.function == "crossing" && crossed == r;
         if (!on_route)
-          fail(s, key + ".crossing", "auto: no pedestrian crossing crosses an edge of the ego route");
+          fail(s, key + ".crossing",
+               "auto: no pedestrian crossing crosses an edge of the ego route");
       } else {
         const NetEdge* c = net.edge(ev.crossing);
         if (!c || c->function != "crossing")

@@ -59,10 +59,18 @@ void defineTypes() {
 
 LightState lightFromChar(char c) {
   switch (c) {
-    case 'r': case 'u': return LightState::red;
-    case 'y': case 'Y': return LightState::yellow;
-    case 'g': case 'G': case 's': return LightState::green;
-    default: return LightState::none;
+    case 'r':
+    case 'u':
+      return LightState::red;
+    case 'y':
+    case 'Y':
+      return LightState::yellow;
+    case 'g':
+    case 'G':
+    case 's':
+      return LightState::green;
+    default:
+      return LightState::none;
   }
 }
 
@@ -91,9 +99,8 @@ TrafficSim::TrafficSim(const ScenarioSpec& spec, const RoadNetwork& net, const E
   }
   scene_.route = &route_.path;
   for (size_t i = 0; i < spec.events.size(); ++i) event_index_.push_back(i);
-  std::stable_sort(event_index_.begin(), event_index_.end(), [&spec](size_t a, size_t b) {
-    return spec.events[a].at < spec.events[b].at;
-  });
+  std::stable_sort(event_index_.begin(), event_index_.end(),
+                   [&spec](size_t a, size_t b) { return spec.events[a].at < spec.events[b].at; });
   for (size_t i : event_index_) events_.push_back(spec.events[i]);
   // Background traffic starts and ends on edges near the ego route.
   for (const auto& e : net.edges()) {
@@ -110,11 +117,27 @@ TrafficSim::TrafficSim(const ScenarioSpec& spec, const RoadNetwork& net, const E
   }
   g_running = true;
   try {
-    libsumo::Simulation::start({"sumo", "-n", net.path(), "--step-length", num(options.step),
-                                "--seed", std::to_string(seed), "--no-step-log", "true",
-                                "--no-warnings", "true", "--collision.action", "none",
-                                "--time-to-teleport", "-1", "--lanechange.duration", "2",
-                                "--ignore-route-errors", "true", "--begin", "0"});
+    libsumo::Simulation::start({"sumo",
+                                "-n",
+                                net.path(),
+                                "--step-length",
+                                num(options.step),
+                                "--seed",
+                                std::to_string(seed),
+                                "--no-step-log",
+                                "true",
+                                "--no-warnings",
+                                "true",
+                                "--collision.action",
+                                "none",
+                                "--time-to-teleport",
+                                "-1",
+                                "--lanechange.duration",
+                                "2",
+                                "--ignore-route-errors",
+                                "true",
+                                "--begin",
+                                "0"});
     defineTypes();
     libsumo::Route::add("ego_route", route_.path.edges);
     libsumo::Vehicle::add(kEgo, "ego_route", kEgo, "now", std::to_string(spec.ego.depart_lane),
@@ -165,9 +188,11 @@ void TrafficSim::spawnBackground(bool initial) {
     const std::string& from = spawn_edges_[size_t(uniform() * spawn_edges_.size())];
     const std::string& to = spawn_edges_[size_t(uniform() * spawn_edges_.size())];
     const double pick = uniform();
-    std::string type = pick < 0.86 ? "car" : pick < 0.93 ? "truck" : pick < 0.96 ? "bus"
-                                                                    : pick < 0.98 ? "motorcycle"
-                                                                                  : "bicycle";
+    std::string type = pick < 0.86   ? "car"
+                       : pick < 0.93 ? "truck"
+                       : pick < 0.96 ? "bus"
+                       : pick < 0.98 ? "motorcycle"
+                                     : "bicycle";
     auto r = libsumo::Simulation::findRoute(from, to, type);
     if (r.edges.empty() && type != "car") {
       type = "car";
@@ -178,14 +203,13 @@ void TrafficSim::spawnBackground(bool initial) {
     double pos = 0;
     if (initial) {
       pos = uniform() * e->length();
-      const bool near_ego = from == spec_.ego.route.edges.front() &&
-                            std::abs(pos - spec_.ego.depart_pos) < 25.0;
+      const bool near_ego =
+          from == spec_.ego.route.edges.front() && std::abs(pos - spec_.ego.depart_pos) < 25.0;
       if (near_ego || e->length() < 10) continue;
     }
     const std::string id = "bg" + std::to_string(spawned_++);
     libsumo::Route::add("r_" + id, r.edges);
-    libsumo::Vehicle::add(id, "r_" + id, type, "now", initial ? "random" : "best", num(pos),
-                          "max");
+    libsumo::Vehicle::add(id, "r_" + id, type, "now", initial ? "random" : "best", num(pos), "max");
     return;
   }
 }
@@ -207,10 +231,10 @@ void TrafficSim::spawnPedestrian() {
 }
 
 bool TrafficSim::step(const EgoState* ego_next) {
-  const double mean_vehicle_gap = spec_.traffic.vehicles_per_hour > 0
-                                      ? 3600.0 / spec_.traffic.vehicles_per_hour : -1;
-  const double mean_ped_gap = spec_.traffic.pedestrians_per_hour > 0
-                                  ? 3600.0 / spec_.traffic.pedestrians_per_hour : -1;
+  const double mean_vehicle_gap =
+      spec_.traffic.vehicles_per_hour > 0 ? 3600.0 / spec_.traffic.vehicles_per_hour : -1;
+  const double mean_ped_gap =
+      spec_.traffic.pedestrians_per_hour > 0 ? 3600.0 / spec_.traffic.pedestrians_per_hour : -1;
   try {
     while (mean_vehicle_gap > 0 && next_vehicle_time_ <= scene_.time) {
       spawnBackground(false);
@@ -258,8 +282,8 @@ void TrafficSim::checkEgoAgreement(const EgoState& ego) const {
   std::snprintf(buf, sizeof buf,
                 "two egos: at t=%.1f s SUMO holds the ego front at (%.3f, %.3f, %.1f deg) but the "
                 "loop scores it at (%.3f, %.3f, %.1f deg), %.3f m apart",
-                scene_.time + options_.step, p.x, p.y, libsumo::Vehicle::getAngle(kEgo),
-                front.x(), front.y(), yawToSumoAngle(ego.pose.yaw), gap);
+                scene_.time + options_.step, p.x, p.y, libsumo::Vehicle::getAngle(kEgo), front.x(),
+                front.y(), yawToSumoAngle(ego.pose.yaw), gap);
   throw std::runtime_error(buf);
 }
 
@@ -272,10 +296,14 @@ void TrafficSim::runEvents() {
     o.at = ev.at;
     o.time = scene_.time;
     try {
-      if (ev.type == "brake") o.agent = eventBrake(ev);
-      else if (ev.type == "cut_in") o.agent = eventCutIn(ev);
-      else if (ev.type == "pedestrian_crossing") o.agent = eventPedestrianCrossing(ev);
-      else throw EventSkipped("unknown event type");
+      if (ev.type == "brake")
+        o.agent = eventBrake(ev);
+      else if (ev.type == "cut_in")
+        o.agent = eventCutIn(ev);
+      else if (ev.type == "pedestrian_crossing")
+        o.agent = eventPedestrianCrossing(ev);
+      else
+        throw EventSkipped("unknown event type");
       o.applied = true;
     } catch (const EventSkipped& e) {
       o.reason = e.what();
@@ -305,8 +333,8 @@ std::string TrafficSim::eventCutIn(const EventSpec& ev) {
   const std::string ego_edge = libsumo::Vehicle::getRoadID(kEgo);
   const std::string target_edge = libsumo::Vehicle::getRoadID(ev.target);
   if (target_edge != ego_edge)
-    throw EventSkipped("actor '" + ev.target + "' is on edge '" + target_edge +
-                       "', the ego on '" + ego_edge + "'");
+    throw EventSkipped("actor '" + ev.target + "' is on edge '" + target_edge + "', the ego on '" +
+                       ego_edge + "'");
   libsumo::Vehicle::setLaneChangeMode(ev.target, 0);
   libsumo::Vehicle::changeLane(ev.target, libsumo::Vehicle::getLaneIndex(kEgo), 5.0);
   return ev.target;
@@ -435,7 +463,8 @@ void TrafficSim::readLights() {
     sl.s = sig.s;
     sl.position = pointAt(route_.path.points, route_.path.s, sig.s);
     sl.state = sig.link_index >= 0 && sig.link_index < int(it->second.size())
-                   ? lightFromChar(it->second[sig.link_index]) : LightState::none;
+                   ? lightFromChar(it->second[sig.link_index])
+                   : LightState::none;
     scene_.stop_lines.push_back(sl);
   }
 }

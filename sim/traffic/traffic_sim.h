@@ -17,11 +17,11 @@ namespace invd {
 constexpr double kEgoAgreement = 0.1;
 
 struct TrafficOptions {
-  double step = 0.1;            // s
-  bool sumo_drives_ego = false; // the sumo-expert planner
-  bool scene_map = false;       // fill Scene::map (rendering, dataset)
-  double agent_radius = 120;    // m around the ego within which agents enter the Scene
-  double map_radius = 45;       // m around the ego for Scene::map
+  double step = 0.1;             // s
+  bool sumo_drives_ego = false;  // the sumo-expert planner
+  bool scene_map = false;        // fill Scene::map (rendering, dataset)
+  double agent_radius = 120;     // m around the ego within which agents enter the Scene
+  double map_radius = 45;        // m around the ego for Scene::map
 };
 
 class TrafficSim {

@@ -46,7 +46,7 @@ struct Agent {
   AgentClass cls = AgentClass::car;
   Box2 box;
   double height = 1.5;
-  double speed = 0;   // m/s along heading
+  double speed = 0;  // m/s along heading
   Vec2 velocity{0, 0};
   double accel = 0;
 };

@@ -32,14 +32,14 @@ DrivableArea twoWayRoad() {
 
 TEST(InfractionChecker, WrongWayIsAgainstEveryLaneUnderTheCentre) {
   const InfractionChecker c(twoWayRoad());
-  EXPECT_FALSE(c.wrongWay({0, 1.75, 0}));       // own lane
-  EXPECT_TRUE(c.wrongWay({0, 5.25, 0}));        // the oncoming lane
-  EXPECT_TRUE(c.wrongWay({0, 5.25, 1.4}));      // 100 deg off its direction (west)
-  EXPECT_FALSE(c.wrongWay({0, 5.25, 1.7}));     // 83 deg off it
-  EXPECT_FALSE(c.wrongWay({0, 5.25, kPi}));     // driving it westbound is fine
-  EXPECT_FALSE(c.wrongWay({0, 3.5, 0}));        // on the line: one lane agrees
-  EXPECT_FALSE(c.wrongWay({510, 5.25, 0}));     // junctions have no direction
-  EXPECT_FALSE(c.wrongWay({0, 20, 0}));         // off every lane: off road, not wrong way
+  EXPECT_FALSE(c.wrongWay({0, 1.75, 0}));    // own lane
+  EXPECT_TRUE(c.wrongWay({0, 5.25, 0}));     // the oncoming lane
+  EXPECT_TRUE(c.wrongWay({0, 5.25, 1.4}));   // 100 deg off its direction (west)
+  EXPECT_FALSE(c.wrongWay({0, 5.25, 1.7}));  // 83 deg off it
+  EXPECT_FALSE(c.wrongWay({0, 5.25, kPi}));  // driving it westbound is fine
+  EXPECT_FALSE(c.wrongWay({0, 3.5, 0}));     // on the line: one lane agrees
+  EXPECT_FALSE(c.wrongWay({510, 5.25, 0}));  // junctions have no direction
+  EXPECT_FALSE(c.wrongWay({0, 20, 0}));      // off every lane: off road, not wrong way
   EXPECT_FALSE(InfractionChecker(twoLaneRoad()).wrongWay({0, 5.25, 0}));  // no centre lines
   Scene s = egoScene(-1.3, 5.25, 0, 10.0);
   TickRecord rec;
@@ -91,7 +91,7 @@ TEST(InfractionChecker, FillsEveryField) {
 
 TEST(InfractionChecker, LateralHitInsideLaneIsNotAtFault) {
   InfractionChecker checker(twoLaneRoad());
-  Scene s = egoScene(0, 1.75, 0, 10.0);  // centred in lane 0
+  Scene s = egoScene(0, 1.75, 0, 10.0);                      // centred in lane 0
   s.agents = {car("merging", 1.3, 3.45, -0.02, 10.0, 3.8)};  // cutting in from lane 1
   TickRecord rec;
   checker.check(s, 0, 1, rec);
@@ -123,8 +123,9 @@ TEST(InfractionChecker, CostPerTick) {
   TickRecord rec;
   const auto t0 = std::chrono::steady_clock::now();
   for (const Scene& s : scenes) checker.check(s, 0, 0, rec);
-  const double us = std::chrono::duration<double, std::micro>(
-                        std::chrono::steady_clock::now() - t0).count() / scenes.size();
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+      scenes.size();
   std::printf("InfractionChecker::check: %.1f us per tick (100 agents, 2000 lanes)\n", us);
   EXPECT_LT(us, 1000.0);  // target 100 us; loose so a loaded machine does not fail it
 }

@@ -1,6 +1,4 @@
 // The closed loop end to end on the committed scenarios, with the real SUMO, FCL and metrics.
-#include "sim/loop/scenario_runner.h"
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,6 +6,7 @@
 
 #include "planner/baselines.h"
 #include "sim/loop/results.h"
+#include "sim/loop/scenario_runner.h"
 #include "sim/metrics/scenario_metrics.h"
 #include "sim/traffic/route_path.h"
 #include "sim/world/frames.h"
@@ -83,8 +82,8 @@ TEST(ClosedLoop, IdmDrivesTheSmokeSuiteSafely) {
 TEST(ClosedLoop, ConstantVelocityHitsTheBrakingLeadOnceAtFault) {
   LoopConfig drive_on;
   drive_on.on_collision = "continue";
-  const ScenarioRun r = run(path("scenarios/smoke/smoke-arterial-lead-brake.yaml"),
-                            "constant-velocity", 0, drive_on);
+  const ScenarioRun r =
+      run(path("scenarios/smoke/smoke-arterial-lead-brake.yaml"), "constant-velocity", 0, drive_on);
   ASSERT_EQ(r.status, "ok") << r.error;
   int events = 0;
   for (const auto& t : r.record.ticks)
@@ -182,10 +181,11 @@ TEST(ClosedLoop, DrivingInTheOncomingLaneIsWrongWayAndEarnsNothing) {
 }
 
 TEST(ClosedLoop, EveryEventIsAccountedFor) {
-  const std::string f = writeScenario(
-      "no-leader", "duration: 6\nego: {route: [eb1], depart_pos: 20, depart_speed: 8}\n"
-                   "events:\n  - {at: 1.0, type: brake, target: lead}\n"
-                   "  - {at: 5.9, type: brake, target: lead}\n");
+  const std::string f =
+      writeScenario("no-leader",
+                    "duration: 6\nego: {route: [eb1], depart_pos: 20, depart_speed: 8}\n"
+                    "events:\n  - {at: 1.0, type: brake, target: lead}\n"
+                    "  - {at: 5.9, type: brake, target: lead}\n");
   const ScenarioRun r = run(f, "idm");
   ASSERT_EQ(r.status, "ok") << r.error;
   ASSERT_EQ(r.record.events.size(), 2u);

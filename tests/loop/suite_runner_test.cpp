@@ -1,9 +1,6 @@
 // The invdrive binary end to end: suites in child processes, errors recorded, resume, exit codes.
 #include "sim/loop/suite_runner.h"
 
-#include "sim/loop/results.h"
-#include "sim/metrics/compare.h"
-
 #include <gtest/gtest.h>
 
 #include <cstdlib>
@@ -11,6 +8,9 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+
+#include "sim/loop/results.h"
+#include "sim/metrics/compare.h"
 
 namespace invd {
 namespace {
@@ -38,8 +38,11 @@ fs::path freshDir(const std::string& name) {
 
 TEST(SuiteRunner, SmokeSuiteWithTwoWorkersWritesEveryOutput) {
   const fs::path out = freshDir("invd_suite_smoke");
-  ASSERT_EQ(sh(kInvdrive + " run " + kSource + "/scenarios/suites/smoke.yaml --planner idm "
-                           "--workers 2 --out " + out.string()), 0);
+  ASSERT_EQ(sh(kInvdrive + " run " + kSource +
+               "/scenarios/suites/smoke.yaml --planner idm "
+               "--workers 2 --out " +
+               out.string()),
+            0);
   const auto j = readJson(out / "results.json");
   EXPECT_EQ(j["suite"], "smoke");
   EXPECT_EQ(j["planner"], "idm");
@@ -75,9 +78,9 @@ TEST(SuiteRunner, AFailingScenarioIsRecordedAndTheSuiteGoesOn) {
   broken.close();
   std::ofstream(dir / "s/a_broken.yaml")
       << "name: broken\nmap: ../broken.net.xml\nduration: 5\nego: {route: [eb1], depart_pos: 50}\n";
-  std::ofstream(dir / "s/b_fine.yaml") << "name: fine\nmap: " << kSource
-                                       << "/maps/arterial.net.xml\nduration: 3\n"
-                                       << "ego: {route: [eb1], depart_pos: 20}\n";
+  std::ofstream(dir / "s/b_fine.yaml")
+      << "name: fine\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 3\n"
+      << "ego: {route: [eb1], depart_pos: 20}\n";
   std::ofstream(dir / "suite.yaml") << "name: mixed\nscenarios: ['s/*.yaml']\nseeds: [0]\n";
   const fs::path out = dir / "out";
   // The suite finished, but a run failed: exit code 1, every output written.
@@ -99,8 +102,9 @@ TEST(SuiteRunner, AFailingScenarioIsRecordedAndTheSuiteGoesOn) {
   // --resume keeps what was written: the ok result file is not rewritten.
   const fs::path done = out / "scenarios/fine__s0.json";
   const auto before = fs::last_write_time(done);
-  ASSERT_EQ(sh(kInvdrive + " run " + (dir / "suite.yaml").string() + " --resume --out " +
-               out.string()), 1);
+  ASSERT_EQ(
+      sh(kInvdrive + " run " + (dir / "suite.yaml").string() + " --resume --out " + out.string()),
+      1);
   EXPECT_EQ(fs::last_write_time(done), before);
 }
 
@@ -157,14 +161,16 @@ TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {
   EXPECT_FALSE(fs::exists(out / "results.json"));
   EXPECT_EQ(sh(kInvdrive + " run " + (dir / "bad.yaml").string()), 2);  // --out missing
   EXPECT_EQ(sh(kInvdrive + " run " + kSource + "/scenarios/suites/smoke.yaml --out " +
-               out.string() + " --planner nope"), 2);
+               out.string() + " --planner nope"),
+            2);
   EXPECT_EQ(sh(kInvdrive + " run " + kSource + "/scenarios/suites/smoke.yaml --out " +
-               out.string() + " --workers 0"), 2);
+               out.string() + " --workers 0"),
+            2);
   EXPECT_EQ(sh(kInvdrive + " frobnicate"), 2);
-  std::ofstream(dir / "ghost.yaml") << "name: ghost\nmap: " << kSource
-                                    << "/maps/arterial.net.xml\nduration: 5\n"
-                                    << "ego: {route: [eb1]}\n"
-                                    << "events: [{at: 1.0, type: cut_in, target: nobody}]\n";
+  std::ofstream(dir / "ghost.yaml")
+      << "name: ghost\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 5\n"
+      << "ego: {route: [eb1]}\n"
+      << "events: [{at: 1.0, type: cut_in, target: nobody}]\n";
   EXPECT_EQ(sh(kInvdrive + " run " + (dir / "ghost.yaml").string() + " --out " + out.string()), 2);
   EXPECT_EQ(sh(kInvdrive + " run --help"), 0);
 }
@@ -179,7 +185,8 @@ TEST(DatasetCommand, BuildsInspectsResumesAndReportsADamagedShard) {
   const fs::path out = freshDir("invd_dataset_cli");
   const std::string suite = kSource + "/scenarios/suites/smoke.yaml";
   ASSERT_EQ(sh(kInvdrive + " dataset " + suite + " --workers 2 --width 48 --height 32 --out " +
-               out.string()), 0);
+               out.string()),
+            0);
   const auto index = readJson(out / "index.json");
   EXPECT_EQ(index["rollouts"].size(), 3u);
   EXPECT_GT(index["samples"].get<int>(), 20);
@@ -188,11 +195,12 @@ TEST(DatasetCommand, BuildsInspectsResumesAndReportsADamagedShard) {
   ASSERT_TRUE(fs::exists(shard));
   const auto written = fs::last_write_time(shard);
   ASSERT_EQ(sh(kInvdrive + " dataset " + suite + " --resume --width 48 --height 32 --out " +
-               out.string()), 0);
+               out.string()),
+            0);
   EXPECT_EQ(fs::last_write_time(shard), written);  // resumed, not re-recorded
   const fs::path png = out / "preview";
-  EXPECT_EQ(sh(kInvdrive + " dataset --preview " + out.string() + " --count 2 --out " +
-               png.string()), 0);
+  EXPECT_EQ(
+      sh(kInvdrive + " dataset --preview " + out.string() + " --count 2 --out " + png.string()), 0);
   EXPECT_FALSE(fs::is_empty(png));
   {
     std::fstream f(shard, std::ios::in | std::ios::out | std::ios::binary);

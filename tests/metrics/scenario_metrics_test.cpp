@@ -182,7 +182,7 @@ TEST(ScenarioMetrics, WrongWayCountsDistanceAndTheDirectionMultiplier) {
   EXPECT_NEAR(m.route_completion, 94.0 / 99.0, 1e-12);
   EXPECT_EQ(m.success, 0);
   const double weighted = (5 * m.route_completion + 5 + 4 + 2) / 16.0;
-  EXPECT_NEAR(m.cls, 0.5 * weighted, 1e-12);  // 2 m <= 5 m < 6 m
+  EXPECT_NEAR(m.cls, 0.5 * weighted, 1e-12);                    // 2 m <= 5 m < 6 m
   for (int i = 60; i < 61; ++i) run.ticks[i].wrong_way = true;  // a second, short entry
   m = computeMetrics(run);
   EXPECT_EQ(m.wrong_way, 2);

@@ -119,10 +119,10 @@ TEST(SuiteMetrics, FailedRunsCountInEveryScoreMean) {
   partial.route_completion = 0.5;
   partial.collisions = 1;
   partial.distance_m = 100;
-  const SuiteMetrics s = aggregate(std::vector<SuiteEntry>{
-      {toJson(ok), toTimingJson(ok), false},
-      {failedRunMetrics(toJson(partial)), nullptr, true},
-      {failedRunMetrics(), nullptr, true}});  // a crash: nothing known
+  const SuiteMetrics s = aggregate(
+      std::vector<SuiteEntry>{{toJson(ok), toTimingJson(ok), false},
+                              {failedRunMetrics(toJson(partial)), nullptr, true},
+                              {failedRunMetrics(), nullptr, true}});  // a crash: nothing known
   EXPECT_EQ(s.scenarios_ok, 1);
   EXPECT_EQ(s.scenarios_error, 2);
   EXPECT_DOUBLE_EQ(s.mean.at("driving_score"), 0.3);  // (0.9 + 0 + 0) / 3
@@ -144,7 +144,8 @@ TEST(SuiteMetrics, EmptySuiteAndZeroDistance) {
   EXPECT_TRUE(toJson(none)["driving_score"].is_null());
   ScenarioMetrics parked;
   parked.collisions = 1;
-  EXPECT_TRUE(toJson(aggregate(std::vector<ScenarioMetrics>{parked}))["collisions_per_km"].is_null());
+  EXPECT_TRUE(
+      toJson(aggregate(std::vector<ScenarioMetrics>{parked}))["collisions_per_km"].is_null());
   EXPECT_TRUE(toJson(SuiteMetrics{})["cls"].is_null());
 }
 

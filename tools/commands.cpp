@@ -58,8 +58,8 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   std::vector<SuiteJob> jobs;
   LoopConfig loop;
   try {
-    if (a.planner == "invdriver" && a.weights.empty())
-      throw ConfigError("--planner invdriver needs --weights CHECKPOINT");
+    if ((a.planner == "invdriver" || a.planner == "ego-mlp") && a.weights.empty())
+      throw ConfigError("--planner " + a.planner + " needs --weights CHECKPOINT");
     if (!a.weights.empty() && !fs::exists(a.weights))
       throw ConfigError(a.weights + ": no such checkpoint");
     loop = loopConfigFrom(a.loop_config);
@@ -190,9 +190,9 @@ int cmdRunOne(const RunArgs& a) {
 
 int cmdTable(const std::vector<std::string>& results) {
   const std::vector<std::string> cols{
-      "driving_score",       "route_completion",  "success_rate", "collisions",
-      "at_fault_collisions", "collisions_per_km", "off_road",     "red_light",
-      "progress_ratio",      "min_ttc",           "comfort",      "cls"};
+      "driving_score",     "route_completion", "success_rate", "collisions", "at_fault_collisions",
+      "collisions_per_km", "off_road",         "wrong_way",    "red_light",  "progress_ratio",
+      "min_ttc",           "comfort",          "cls"};
   std::string md = "| planner | suite | scenarios |";
   for (const auto& c : cols) md += " " + c + " |";
   md += " planner_ms_mean |\n|---|---|---|";
@@ -216,7 +216,7 @@ int cmdTable(const std::vector<std::string>& results) {
       name += " (" + std::filesystem::path(weights.get<std::string>()).stem().string() + ")";
     md += "| " + name + " | " + j.value("suite", "?") + " | " +
           std::to_string(agg.value("scenarios_ok", 0)) + " ok / " +
-          std::to_string(agg.value("scenarios_error", 0)) + " err |";
+          std::to_string(agg.value("scenarios_error", 0)) + " failed |";
     for (const auto& c : cols) {
       const auto v = agg.value(c, nlohmann::json());
       if (v.is_number())

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "planner/invdriver/config.h"
+#include "planner/mixture.h"
 #include "planner/planner.h"
 #include "sim/loop/config.h"
 #include "render/scene_renderer.h"
@@ -30,6 +31,7 @@ struct RunArgs {
 
 struct TrainArgs {
   std::string config = "planner/configs/cpu.yaml", data, eval, out;
+  std::string init;  // start from these weights (fine-tuning)
   bool resume = false, ego_mlp = false;
   int threads = 2, seed = 0, batch = 2, steps = 3000, warmup = 200, stage1_steps = 0;
   int eval_every = 500;
@@ -55,6 +57,13 @@ struct DatasetArgs {
   int workers = 1, seed = -1;
   int width = 176, height = 99;
   bool resume = false;
+  // On-policy data (DAgger): the learner drives in a mixture with the teacher, who labels.
+  std::string drive;  // empty: sumo-expert rollouts, the expert's future as the label
+  std::string weights;
+  std::string teacher = "idm";
+  double beta = 0.5;
+  double perturb = 0;  // perturbations (ChauffeurNet), with any driver
+  int threads = 1;
 };
 
 // The renderer settings of a scenario's render block at a resolution.
@@ -74,6 +83,10 @@ int cmdRunOne(const RunArgs& args);
 int cmdTable(const std::vector<std::string>& results);
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out);
 int cmdDataset(const DatasetArgs& args, const std::string& program);
+// The on-policy planner of a dataset command: --drive (or the teacher alone, for perturbed
+// expert data) mixed with --teacher at --beta. Throws ConfigError on bad names or weights.
+std::unique_ptr<MixturePlanner> makeMixture(const DatasetArgs& args, const CameraRig& rig,
+                                            uint64_t seed);
 int cmdDatasetOne(const DatasetArgs& args);
 int cmdDatasetInspect(const std::string& dir);
 int cmdDatasetPreview(const std::string& dir, const std::string& out, int count);

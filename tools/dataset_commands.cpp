@@ -33,6 +33,10 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
   std::vector<SuiteJob> jobs;
   try {
     validateResolution(a.width, a.height);
+    if (!a.drive.empty() || a.perturb > 0) {  // the planners load now, or the input is bad
+      const CameraRig rig = CameraRig::nuscenes(a.width, a.height);
+      makeMixture(a, rig, 0);
+    }
     jobs = planJobs(a.target, -1, &suite);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
@@ -43,6 +47,14 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
   o.program = program;
   o.child_command = "dataset-one";
   o.child_args = {"--width", std::to_string(a.width), "--height", std::to_string(a.height)};
+  if (!a.drive.empty() || a.perturb > 0) {
+    const std::string drive = a.drive.empty() ? a.teacher : a.drive;
+    o.child_args.insert(o.child_args.end(),
+                        {"--drive", drive, "--teacher", a.teacher, "--beta",
+                         std::to_string(a.beta), "--perturb", std::to_string(a.perturb),
+                         "--threads", std::to_string(a.threads)});
+    if (!a.weights.empty()) o.child_args.insert(o.child_args.end(), {"--weights", a.weights});
+  }
   o.out_dir = a.out;
   o.workers = a.workers;
   o.resume = a.resume;
@@ -56,19 +68,52 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
   }
   nlohmann::json index{{"suite", suite}, {"rollouts", results}, {"samples", samples},
                        {"shard_version", kShardVersion}, {"width", a.width}, {"height", a.height}};
+  if (!a.drive.empty() || a.perturb > 0)
+    index["on_policy"] = {{"drive", a.drive.empty() ? a.teacher : a.drive}, {"weights", a.weights},
+                          {"teacher", a.teacher}, {"beta", a.beta}, {"perturb", a.perturb}};
   writeFileAtomically(a.out + "/index.json", index.dump(2) + "\n");
   spdlog::info("dataset {}: {} samples in {} shards ({} failed)", suite, samples,
                results.size() - errors, errors);
   return 0;
 }
 
+std::unique_ptr<MixturePlanner> makeMixture(const DatasetArgs& a, const CameraRig& rig,
+                                            uint64_t seed) {
+  const std::string drive = a.drive.empty() ? a.teacher : a.drive;
+  if (drive == "sumo-expert") throw ConfigError("--drive sumo-expert: SUMO's ego cannot be mixed");
+  MixtureOptions mo;
+  mo.beta = a.drive.empty() ? 1.0 : a.beta;
+  mo.perturb_probability = a.perturb;
+  mo.seed = seed;
+  std::unique_ptr<Planner> teacher;
+  try {
+    teacher = makePlanner(a.teacher, "", rig, 1);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(std::string("--teacher: ") + e.what());
+  }
+  auto learner = makePlanner(drive, a.weights, rig, a.threads);
+  try {
+    return std::make_unique<MixturePlanner>(std::move(learner), std::move(teacher), mo);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(e.what());
+  }
+}
+
 int cmdDatasetOne(const DatasetArgs& a) {
   ScenarioSpec spec;
   std::unique_ptr<RoadNetwork> net;
+  std::unique_ptr<MixturePlanner> mixture;
+  const bool on_policy = !a.drive.empty() || a.perturb > 0;
   try {
     spec = loadScenario(a.target);
     net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
     resolveAndCheck(spec, *net);
+    if (on_policy) {  // seeded per rollout: its own mixture and perturbation draws
+      const int s = a.seed >= 0 ? a.seed : spec.seed;
+      const auto* name = reinterpret_cast<const uint8_t*>(spec.name.data());
+      mixture = makeMixture(a, CameraRig::nuscenes(a.width, a.height),
+                            (uint64_t(s) << 32) ^ crc32(name, spec.name.size()));
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -82,8 +127,18 @@ int cmdDatasetOne(const DatasetArgs& a) {
   nlohmann::json result{{"name", spec.name}, {"seed", seed}};
   try {
     SceneRenderer renderer(renderConfigFor(varied, a.width, a.height));
-    const Shard shard = recordExpertRollout({varied, *net, map, seed, loop, false}, renderer,
-                                            renderer.config().rig());
+    const CameraRig rig = renderer.config().rig();
+    RunContext ctx{varied, *net, map, seed, loop, false};
+    Shard shard;
+    if (mixture) {
+      ctx.cameras = [&renderer, rig](const Scene& s) { return renderer.render(s, rig); };
+      shard = recordMixtureRollout(ctx, *mixture, renderer, rig);
+      result["teacher_calls"] = mixture->teacherCalls();
+      result["perturbed_calls"] = mixture->perturbedCalls();
+      result["calls"] = mixture->calls();
+    } else {
+      shard = recordExpertRollout(ctx, renderer, rig);
+    }
     fs::create_directories(shard_path.parent_path());
     writeShard(shard, shard_path.string());
     result["status"] = "ok";

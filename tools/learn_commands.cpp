@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include "planner/baselines.h"
+#include "planner/invdriver/ego_mlp_planner.h"
 #include "planner/invdriver/inference.h"
 #include "planner/invdriver/open_loop.h"
 #include "planner/invdriver/train.h"
@@ -25,11 +26,16 @@ InvDriverConfig loadInvDriverConfig(const std::string& path) {
 std::vector<std::string> plannerNames() {
   auto names = baselinePlannerNames();
   names.push_back("invdriver");
+  names.push_back("ego-mlp");
   return names;
 }
 
 std::unique_ptr<Planner> makePlanner(const std::string& name, const std::string& weights,
                                      const CameraRig& rig, int threads) {
+  if (name == "ego-mlp") {
+    if (weights.empty()) throw ConfigError("--planner ego-mlp needs --weights CHECKPOINT");
+    return std::make_unique<EgoMlpPlanner>(weights);
+  }
   if (name != "invdriver") return makeBaselinePlanner(name);
   if (weights.empty()) throw ConfigError("--planner invdriver needs --weights CHECKPOINT");
   InvDriverPlannerOptions o;
@@ -57,6 +63,7 @@ int cmdTrain(const TrainArgs& a) {
   o.threads = a.threads;
   o.seed = uint64_t(a.seed);
   o.resume = a.resume;
+  o.init_from = a.init;
   o.batch_size = a.batch;
   o.steps = a.steps;
   o.lr = a.lr;

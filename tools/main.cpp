@@ -84,8 +84,23 @@ int main(int argc, char** argv) {
   ds_cmd->add_option("--preview", preview_dir, "draw labels over images of a dataset folder")
       ->check(CLI::ExistingDirectory);
   ds_cmd->add_option("--count", preview_count, "samples to preview")->check(CLI::Range(1, 1000));
+  auto on_policy = [](CLI::App* cmd, invd::DatasetArgs& d) {
+    cmd->add_option("--drive", d.drive, "on-policy data: the learner that drives (invdriver or "
+                                        "a baseline); default: sumo-expert rollouts");
+    cmd->add_option("--weights", d.weights, "the learner's checkpoint (invdriver)");
+    cmd->add_option("--teacher", d.teacher, "the privileged planner whose plan labels each state");
+    cmd->add_option("--beta", d.beta, "probability that the teacher's plan is executed")
+        ->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--perturb", d.perturb, "probability per planning call that a perturbation "
+                                            "(lateral offset, heading error) starts")
+        ->check(CLI::Range(0.0, 1.0));
+    cmd->add_option("--threads", d.threads, "torch threads of the learner")
+        ->check(CLI::Range(1, 64));
+  };
+  on_policy(ds_cmd, ds);
   invd::DatasetArgs ds_one;
-  auto* ds_one_cmd = app.add_subcommand("dataset-one", "record one expert rollout (a child)");
+  on_policy(app.add_subcommand("dataset-one", "record one rollout (a child)"), ds_one);
+  auto* ds_one_cmd = app.get_subcommand("dataset-one");
   ds_one_cmd->add_option("scenario", ds_one.target, "scenario YAML")->required()
       ->check(CLI::ExistingFile);
   ds_one_cmd->add_option("--out", ds_one.out, "result JSON in DIR/scenarios/")->required();
@@ -115,6 +130,8 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--eval", tr.eval, "validation split folder")->check(CLI::ExistingDirectory);
   train_cmd->add_option("--out", tr.out, "checkpoint path")->required();
   train_cmd->add_flag("--resume", tr.resume, "continue where the last run stopped");
+  train_cmd->add_option("--init", tr.init, "start from this checkpoint's weights (fine-tune)")
+      ->check(CLI::ExistingFile);
   train_cmd->add_flag("--ego-mlp", tr.ego_mlp, "train the ego-status-only MLP baseline");
   train_cmd->add_option("--threads", tr.threads, "torch threads")->check(CLI::Range(1, 64));
   train_cmd->add_option("--seed", tr.seed, "seed")->check(CLI::NonNegativeNumber);

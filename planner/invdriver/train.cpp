@@ -54,6 +54,8 @@ class Trainee {
   virtual bool needsImages() const = 0;
   virtual LossTerms losses(const Batch& b, bool plan_losses) = 0;
   virtual void save(const std::string& path) = 0;
+  // Starts from the weights of a checkpoint of the same architecture (fine-tuning).
+  virtual void load(const std::string& path) = 0;
   virtual json config() const = 0;
   // Empty if a sidecar with this config can be resumed; otherwise why not.
   virtual std::string incompatibility(const json& config) const = 0;
@@ -84,6 +86,7 @@ class InvDriverTrainee : public Trainee {
     return t;
   }
   void save(const std::string& path) override { saveCheckpoint(path, model_); }
+  void load(const std::string& path) override { loadCheckpoint(path, model_); }
   json config() const override { return toJson(model_->config()); }
   std::string incompatibility(const json& config) const override {
     std::string why;
@@ -107,6 +110,12 @@ class EgoMlpTrainee : public Trainee {
     return egoMlpLoss(model_->forward(b.input.ego_status, b.input.command), b.targets);
   }
   void save(const std::string& path) override { saveEgoMlp(path, model_); }
+  void load(const std::string& path) override {
+    EgoMlp loaded = loadEgoMlp(path);
+    torch::NoGradGuard no_grad;
+    auto dst = model_->named_parameters();
+    for (const auto& kv : loaded->named_parameters()) dst[kv.key()].copy_(kv.value());
+  }
   json config() const override { return toJson(model_->config()); }
   std::string incompatibility(const json& config) const override {
     return config == toJson(model_->config()) ? "" : "\n  ego-MLP config differs";
@@ -284,6 +293,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
                 {"stage1_steps", o.stage1_steps},
                 {"train_seconds", train_seconds},
                 {"config_path", o.config_path},
+                {"init_from", o.init_from},
                 {"config", trainee->config()}};
   };
 
@@ -323,6 +333,14 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     }
   } else if (o.resume) {
     std::cerr << "train: no resume state at " << sidecar << "; starting from step 0\n";
+  }
+  if (step == 0 && !o.init_from.empty()) {
+    try {
+      trainee->load(o.init_from);
+    } catch (const std::exception& e) {
+      return fail("cannot start from " + o.init_from + ": " + e.what());
+    }
+    if (!o.quiet) std::cerr << "train: starting from the weights of " << o.init_from << "\n";
   }
   sum.start_step = step;
   sum.step = step;

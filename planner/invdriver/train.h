@@ -25,6 +25,9 @@ struct TrainOptions {
   int threads = 2;
   uint64_t seed = 0;
   bool resume = false;  // continue from <out>.train.pt if it exists (else start afresh)
+  // A fresh run starts from this checkpoint's weights (same architecture), not from the seed's
+  // initialisation: DAgger's fine-tuning. The optimizer and schedule start afresh.
+  std::string init_from;
 
   int batch_size = 2;
   int steps = 20000;

@@ -39,7 +39,33 @@ struct LoopConfig {
   VehicleLimits limits;
 };
 
+// The recipe of `invdrive dagger`: per round, collect on-policy data on `collect_suite` with the
+// last weights driving (the teacher's plan executed with probability beta, which decays per
+// round), aggregate it with the expert data and every earlier round, fine-tune from the last
+// weights, and score the new weights in closed loop on `eval_suite`. Paths are relative to the
+// YAML file.
+struct DaggerConfig {
+  std::string file;
+  std::string model_config;     // InVDriver config YAML (planner/configs/cpu.yaml)
+  std::string initial_weights;  // round 0 drives with these
+  std::string expert_data;      // expert shards aggregated into every round (may be empty)
+  std::string validation_data;  // validation split for fine-tuning (may be empty)
+  std::string collect_suite;
+  std::string eval_suite;
+  std::string teacher = "idm";
+  double beta = 0.5;        // round 0
+  double beta_decay = 0.5;  // beta of round r = beta * beta_decay^r
+  double perturb = 0.05;    // perturbation probability per planning call while collecting
+  int steps = 2000;         // fine-tuning steps per round
+  int batch = 2;
+  double lr = 1e-4;
+  int warmup = 50;
+  int workers = 2;
+  int threads = 1;          // torch threads per worker
+};
+
 ScenarioSpec loadScenario(const std::string& path);
+DaggerConfig loadDaggerConfig(const std::string& path);
 SuiteSpec loadSuite(const std::string& path);
 // A scenario file or a suite file (a suite has a `scenarios:` key).
 bool isSuiteFile(const std::string& path);

@@ -21,13 +21,16 @@ struct Snapshot {
   std::map<std::string, Vec2> agents;
 };
 
+// Agent futures (and, with `ego`, the ego's) from the rollout's history after `tick`.
 void fillFutures(DatasetSample& s, const std::vector<Snapshot>& history, size_t tick, int step,
-                 const Pose2& at) {
+                 const Pose2& at, bool ego = true) {
   for (int k = 1; k <= kFutureSteps; ++k) {
     const size_t t = tick + size_t(k * step);
     const bool have = t < history.size();
-    s.ego_future.push_back(have ? worldToEgo(at, history[t].ego.position()) : Vec2(0, 0));
-    s.ego_future_valid.push_back(have);
+    if (ego) {
+      s.ego_future.push_back(have ? worldToEgo(at, history[t].ego.position()) : Vec2(0, 0));
+      s.ego_future_valid.push_back(have);
+    }
     for (auto& a : s.agents) {
       const auto it = have ? history[t].agents.find(a.id) : history[0].agents.end();
       const bool valid = have && it != history[t].agents.end();
@@ -35,6 +38,34 @@ void fillFutures(DatasetSample& s, const std::vector<Snapshot>& history, size_t 
       a.future_valid.push_back(valid);
     }
   }
+}
+
+Shard emptyShard(const RunContext& ctx, const CameraRig& rig) {
+  Shard shard;
+  shard.scenario = ctx.spec.name;
+  shard.seed = ctx.seed;
+  shard.map = ctx.spec.map_path;
+  for (const Camera& c : rig.cameras) {
+    ShardCamera sc;
+    sc.name = c.name;
+    sc.width = c.width;
+    sc.height = c.height;
+    const Eigen::Matrix3d K = c.K();
+    const Eigen::Matrix4d T = c.cameraToEgo();
+    for (int r = 0; r < 3; ++r)
+      for (int k = 0; k < 3; ++k) sc.K[size_t(r * 3 + k)] = K(r, k);
+    for (int r = 0; r < 4; ++r)
+      for (int k = 0; k < 4; ++k) sc.camera_to_ego[size_t(r * 4 + k)] = T(r, k);
+    shard.rig.push_back(sc);
+  }
+  return shard;
+}
+
+Snapshot snapshot(const Scene& scene) {
+  Snapshot snap;
+  snap.ego = scene.ego.pose;
+  for (const auto& a : scene.agents) snap.agents[a.id] = a.box.centre();
+  return snap;
 }
 
 }  // namespace
@@ -75,33 +106,14 @@ DatasetSample labelScene(const Scene& scene, const ExtractedMap& map) {
 
 Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const CameraRig& rig,
                           const DatasetOptions& options) {
-  Shard shard;
-  shard.scenario = ctx.spec.name;
-  shard.seed = ctx.seed;
-  shard.map = ctx.spec.map_path;
-  for (const Camera& c : rig.cameras) {
-    ShardCamera sc;
-    sc.name = c.name;
-    sc.width = c.width;
-    sc.height = c.height;
-    const Eigen::Matrix3d K = c.K();
-    const Eigen::Matrix4d T = c.cameraToEgo();
-    for (int r = 0; r < 3; ++r)
-      for (int k = 0; k < 3; ++k) sc.K[size_t(r * 3 + k)] = K(r, k);
-    for (int r = 0; r < 4; ++r)
-      for (int k = 0; k < 4; ++k) sc.camera_to_ego[size_t(r * 4 + k)] = T(r, k);
-    shard.rig.push_back(sc);
-  }
+  Shard shard = emptyShard(ctx, rig);
   renderer.setStaticMap(ctx.map.elements, ctx.map.drivable);
   std::vector<Snapshot> history;
   std::vector<std::pair<size_t, Pose2>> keyframes;  // history index and ego pose
   std::vector<CameraImage> images;
   auto observe = [&](const TickView& view) {
     const Scene& scene = view.scene;
-    Snapshot snap;
-    snap.ego = scene.ego.pose;
-    for (const auto& a : scene.agents) snap.agents[a.id] = a.box.centre();
-    history.push_back(std::move(snap));
+    history.push_back(snapshot(scene));
     const size_t tick = history.size() - 1;
     if (tick % size_t(options.keyframe_ticks) != 0) return;
     DatasetSample s = labelScene(scene, ctx.map);
@@ -115,6 +127,42 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
   for (size_t i = 0; i < shard.samples.size(); ++i)
     fillFutures(shard.samples[i], history, keyframes[i].first, options.keyframe_ticks,
                 keyframes[i].second);
+  return shard;
+}
+
+Shard recordMixtureRollout(const RunContext& ctx, MixturePlanner& planner, SceneRenderer& renderer,
+                           const CameraRig& rig, const DatasetOptions& options) {
+  Shard shard = emptyShard(ctx, rig);
+  renderer.setStaticMap(ctx.map.elements, ctx.map.drivable);
+  std::vector<Snapshot> history;  // history[i] is the state at time i * step
+  std::vector<std::pair<size_t, Pose2>> keyframes;
+  std::vector<CameraImage> images;
+  const double step = ctx.loop.step;
+  const int per_plan = std::max(1, int(std::lround(ctx.loop.replan_period / step)));
+  planner.on_plan = [&](const MixtureCall& call) {
+    if (history.empty()) history.push_back(snapshot(call.scene));  // the state before step 1
+    DatasetSample s = labelScene(call.scene, ctx.map);
+    const std::vector<CameraImage>* views = &call.obs.images;
+    if (views->empty()) {
+      renderer.render(call.scene, rig, &images);
+      views = &images;
+    }
+    for (const auto& im : *views) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
+    const Trajectory& label = call.teacher.best();
+    for (int k = 0; k < kFutureSteps; ++k) {
+      const bool have = size_t(k) < label.points.size();
+      s.ego_future.push_back(have ? label.points[size_t(k)] : Vec2(0, 0));
+      s.ego_future_valid.push_back(have);
+    }
+    keyframes.push_back({size_t(std::lround(call.scene.time / step)), call.scene.ego.pose});
+    shard.samples.push_back(std::move(s));
+  };
+  const auto observe = [&](const TickView& view) { history.push_back(snapshot(view.scene)); };
+  runClosedLoop(ctx, planner, observe);
+  planner.on_plan = nullptr;
+  for (size_t i = 0; i < shard.samples.size(); ++i)
+    fillFutures(shard.samples[i], history, keyframes[i].first, per_plan, keyframes[i].second,
+                /*ego=*/false);
   return shard;
 }
 

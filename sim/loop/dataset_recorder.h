@@ -3,6 +3,7 @@
 #pragma once
 
 #include "planner/dataset.h"
+#include "planner/mixture.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
 
@@ -16,6 +17,13 @@ struct DatasetOptions {
 // Runs the scenario with SUMO driving the ego and records one sample per keyframe.
 Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const CameraRig& rig,
                           const DatasetOptions& options = {});
+
+// On-policy data: runs the scenario with the mixture planner driving and records one sample per
+// planning call (ctx.loop.replan_period apart; keep it at the 0.5 s keyframe rate) from the
+// state it planned in, labelled with the teacher's plan; agent futures come from the rollout.
+// ctx.cameras must be set when the learner needs images (they are reused for the sample).
+Shard recordMixtureRollout(const RunContext& ctx, MixturePlanner& planner, SceneRenderer& renderer,
+                           const CameraRig& rig, const DatasetOptions& options = {});
 
 // The labels of one keyframe (no images, no futures): what a sample holds about the scene now.
 DatasetSample labelScene(const Scene& scene, const ExtractedMap& map);

@@ -84,7 +84,11 @@ TEST(DrivableArea, ManyLanesMatchBruteForceAndAreFast) {
   ASSERT_EQ(idx.polygonCount(), 3600u);
 
   std::vector<DrivableAreaIndex> singles;
-  for (const Polyline& lane : area.lanes) singles.emplace_back(DrivableArea{{lane}, {}});
+  for (const Polyline& lane : area.lanes) {
+    DrivableArea one;
+    one.lanes = {lane};
+    singles.emplace_back(one);
+  }
   auto brute = [&](const Vec2& p) {
     double best = std::numeric_limits<double>::infinity();
     for (const DrivableAreaIndex& one : singles) best = std::min(best, one.distanceOutside(p));

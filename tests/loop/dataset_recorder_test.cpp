@@ -3,7 +3,14 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
+#include "planner/baselines.h"
+#include "sim/metrics/scenario_metrics.h"
+#include "sim/metrics/suite_metrics.h"
+#include "sim/traffic/route_path.h"
 #include "sim/world/frames.h"
+#include "sim/world/polyline.h"
 
 namespace invd {
 namespace {
@@ -72,6 +79,144 @@ TEST(DatasetRecorder, VariationIsSeededAndBounded) {
   EXPECT_GE(a.traffic.vehicles_per_hour, 700);
   EXPECT_LE(a.traffic.vehicles_per_hour, 1300);
   EXPECT_GE(a.render.sun_elevation, 5);
+}
+
+}  // namespace
+}  // namespace invd
+
+namespace invd {
+namespace {
+
+struct Arterial {
+  ScenarioSpec spec;
+  RoadNetwork net;
+  ExtractedMap map;
+  explicit Arterial(const std::string& file)
+      : spec(loadScenario(file)), net(RoadNetwork::load(spec.map_path)), map(extractMap(net)) {
+    resolveAndCheck(spec, net);
+  }
+};
+
+const std::string kLeadBrake =
+    std::string(INVD_SOURCE_DIR) + "/scenarios/smoke/smoke-arterial-lead-brake.yaml";
+
+// The teacher, keeping every plan it made.
+class RecordingIdm : public IdmPlanner {
+ public:
+  explicit RecordingIdm(std::vector<Plan>* plans) : plans_(plans) {}
+  Plan plan(const Observation& obs, const Scene& scene) override {
+    plans_->push_back(IdmPlanner::plan(obs, scene));
+    return plans_->back();
+  }
+
+ private:
+  std::vector<Plan>* plans_;
+};
+
+MixturePlanner mixture(std::unique_ptr<Planner> teacher, double beta) {
+  MixtureOptions o;
+  o.beta = beta;
+  return MixturePlanner(std::make_unique<ConstantVelocityPlanner>(), std::move(teacher), o);
+}
+
+TEST(OnPolicy, MixtureWithBetaOneReproducesTheTeachersRun) {
+  const Arterial a(kLeadBrake);
+  const LoopConfig loop;
+  IdmPlanner idm;
+  MixturePlanner m = mixture(std::make_unique<IdmPlanner>(), 1.0);
+  const RunRecord ref = runClosedLoop({a.spec, a.net, a.map, 0, loop, false}, idm);
+  const RunRecord mix = runClosedLoop({a.spec, a.net, a.map, 0, loop, false}, m);
+  ASSERT_EQ(ref.ticks.size(), mix.ticks.size());
+  for (size_t i = 0; i < ref.ticks.size(); ++i) {
+    EXPECT_EQ(ref.ticks[i].ego_pose.x, mix.ticks[i].ego_pose.x) << i;
+    EXPECT_EQ(ref.ticks[i].ego_pose.y, mix.ticks[i].ego_pose.y) << i;
+  }
+  EXPECT_EQ(toJson(computeMetrics(ref)).dump(), toJson(computeMetrics(mix)).dump());
+}
+
+TEST(OnPolicy, EveryLabelIsTheTeachersPlanFromThatState) {
+  const Arterial a(kLeadBrake);
+  std::vector<Plan> teacher_plans;
+  MixturePlanner m = mixture(std::make_unique<RecordingIdm>(&teacher_plans), 0.0);
+  RenderConfig rc;
+  rc.width = 48;
+  rc.height = 32;
+  SceneRenderer renderer(rc);
+  LoopConfig loop;
+  loop.on_collision = "continue";  // constant velocity runs into the braking lead
+  const Shard shard =
+      recordMixtureRollout({a.spec, a.net, a.map, 0, loop, false}, m, renderer, rc.rig());
+  ASSERT_EQ(shard.samples.size(), teacher_plans.size());
+  ASSERT_GE(shard.samples.size(), 12u);
+  bool teacher_brakes_where_the_learner_does_not = false;
+  for (size_t i = 0; i < shard.samples.size(); ++i) {
+    const DatasetSample& s = shard.samples[i];
+    EXPECT_NEAR(s.time, 0.5 * double(i), 1e-6);  // the state the plan was made in
+    ASSERT_EQ(s.jpeg.size(), 6u);
+    for (int k = 0; k < kFutureSteps; ++k) {
+      EXPECT_EQ(s.ego_future[size_t(k)], teacher_plans[i].best().points[size_t(k)]) << i;
+      EXPECT_EQ(s.ego_future_valid[size_t(k)], 1);
+    }
+    // Constant velocity would reach speed * 3 s; the teacher stops behind the lead.
+    if (s.ego_future.back().x() < 0.5 * s.speed * 3.0) teacher_brakes_where_the_learner_does_not = true;
+  }
+  EXPECT_TRUE(teacher_brakes_where_the_learner_does_not);
+  // Agent futures still come from the rollout: the lead is labelled with a future.
+  bool lead = false;
+  for (const auto& s : shard.samples)
+    for (const auto& g : s.agents) lead |= g.id == "lead" && g.future_valid[0];
+  EXPECT_TRUE(lead);
+}
+
+// Drives the teacher's plans pushed off the lane for the first 2 s, then the teacher alone.
+class PushedOff : public Planner {
+ public:
+  PushedOff(double lateral, double heading) : lateral_(lateral), heading_(heading) {}
+  std::string name() const override { return "pushed-off"; }
+  bool privileged() const override { return true; }
+  Plan plan(const Observation& obs, const Scene& scene) override {
+    const Plan p = idm_.plan(obs, scene);
+    return obs.time < 2.0 ? offsetPlan(p, lateral_, heading_) : p;
+  }
+
+ private:
+  IdmPlanner idm_;
+  double lateral_, heading_;
+};
+
+TEST(OnPolicy, TheTeacherRecoversFromOffLaneAndOffHeadingStates) {
+  const std::string file = testing::TempDir() + "/recovery.yaml";
+  std::ofstream(file) << "name: recovery\nmap: " << INVD_SOURCE_DIR
+                      << "/maps/arterial.net.xml\nduration: 12\n"
+                      << "ego: {route: [eb1, eb2], depart_pos: 20, depart_lane: 1, "
+                         "depart_speed: 8}\n";
+  const Arterial a(file);
+  const LaidOutRoute route = layOutRoute(a.net, a.spec.ego.route.edges, 1);
+  for (const double lateral : {2.0, -2.0})
+    for (const double heading : {0.35, -0.35}) {
+      PushedOff planner(lateral, heading);
+      const RunRecord r = runClosedLoop({a.spec, a.net, a.map, 0, LoopConfig{}, false}, planner);
+      double worst = 0, worst_heading = 0, end_lateral = 0, end_heading = 0;
+      for (const TickRecord& t : r.ticks) {
+        const auto pr = project(route.path.points, route.path.s, t.ego_pose.position());
+        const double dh =
+            wrapAngle(t.ego_pose.yaw - headingAt(route.path.points, route.path.s, pr.s));
+        if (t.time <= 3.0) {
+          worst = std::max(worst, std::abs(pr.lateral));
+          worst_heading = std::max(worst_heading, std::abs(dh));
+        }
+        if (t.time >= 9.0) {
+          end_lateral = std::max(end_lateral, std::abs(pr.lateral));
+          end_heading = std::max(end_heading, std::abs(dh));
+        }
+      }
+      SCOPED_TRACE("lateral " + std::to_string(lateral) + ", heading " + std::to_string(heading));
+      EXPECT_GT(worst, 1.0) << "pushed off its lane";
+      EXPECT_GT(worst_heading, 0.1);
+      EXPECT_LT(end_lateral, 0.3) << "back on the route";
+      EXPECT_LT(end_heading, 0.05);
+      EXPECT_EQ(computeMetrics(r).collisions, 0);
+    }
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ TEST(SuiteRunner, SmokeSuiteWithTwoWorkersWritesEveryOutput) {
             0);
   std::ifstream in(table);
   const std::string md((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(md.find("| idm | smoke | 3 ok / 0 err |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| idm | smoke | 3 ok / 0 failed |"), std::string::npos) << md;
   EXPECT_NE(md.find("| idm (invdriver-unmasked) | smoke |"), std::string::npos) << md;
 }
 

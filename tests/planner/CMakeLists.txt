@@ -1,5 +1,6 @@
 invd_test(test_baselines baselines_test.cpp invd_planner)
 invd_test(test_dataset dataset_test.cpp invd_planner)
+invd_test(test_mixture mixture_test.cpp invd_planner)
 invd_test(test_invdriver_intra_attention invdriver_intra_attention_test.cpp invd_invdriver)
 invd_test(test_invdriver_config invdriver_config_test.cpp invd_invdriver)
 invd_test(test_invdriver_model invdriver_model_test.cpp invd_invdriver)

@@ -1,3 +1,4 @@
-add_executable(invdrive main.cpp commands.cpp dataset_commands.cpp learn_commands.cpp bench.cpp)
+add_executable(invdrive main.cpp commands.cpp dataset_commands.cpp learn_commands.cpp
+  dagger_command.cpp bench.cpp)
 target_link_libraries(invdrive PRIVATE invd_loop invd_invdriver CLI11::CLI11 spdlog::spdlog benchmark::benchmark)
 target_include_directories(invdrive PRIVATE ${PROJECT_SOURCE_DIR})

@@ -90,6 +90,10 @@ std::unique_ptr<MixturePlanner> makeMixture(const DatasetArgs& args, const Camer
 int cmdDatasetOne(const DatasetArgs& args);
 int cmdDatasetInspect(const std::string& dir);
 int cmdDatasetPreview(const std::string& dir, const std::string& out, int count);
+// DAgger rounds (DaggerConfig in sim/loop/config.h) into out_dir: round-R/{data, train,
+// invdriver.pt, closed-eval}, dagger.md, dagger.json and dagger.png; resumes per round.
+int cmdDagger(const std::string& config, int rounds, const std::string& out_dir,
+              const std::string& program);
 int cmdBench(const std::string& area, bool json, const std::string& program,
              const std::vector<std::string>& benchmark_args);
 

@@ -109,6 +109,16 @@ int main(int argc, char** argv) {
   ds_one_cmd->add_option("--height", ds_one.height, "camera image height")
       ->check(CLI::Range(16, 4096));
 
+  std::string dagger_config, dagger_out;
+  int dagger_rounds = 1;
+  auto* dagger_cmd = app.add_subcommand("dagger", "on-policy rounds: collect with a teacher, "
+                                                  "aggregate, fine-tune, score");
+  dagger_cmd->add_option("--config", dagger_config, "DAgger recipe YAML (planner/configs/)")
+      ->required()->check(CLI::ExistingFile);
+  dagger_cmd->add_option("--rounds", dagger_rounds, "rounds to have done")
+      ->check(CLI::Range(1, 100));
+  dagger_cmd->add_option("--out", dagger_out, "output folder (resumed per round)")->required();
+
   std::string render_scenario, render_out;
   double render_at = 0;
   int render_seed = -1, render_w = 176, render_h = 99;
@@ -190,6 +200,7 @@ int main(int argc, char** argv) {
       return invd::cmdRender(render_scenario, render_at, render_seed, render_w, render_h,
                              render_out);
     if (*train_cmd) return invd::cmdTrain(tr);
+    if (*dagger_cmd) return invd::cmdDagger(dagger_config, dagger_rounds, dagger_out, selfPath());
     if (*eval_cmd) return invd::cmdEval(ev);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);

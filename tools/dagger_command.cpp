@@ -1,0 +1,206 @@
+// invdrive dagger: rounds of on-policy collection with a teacher, aggregation, fine-tuning and
+// closed-loop scoring (DAgger with the privileged planner as teacher), resumable per round.
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "planner/dataset.h"
+#include "planner/invdriver/train.h"
+#include "sim/loop/results.h"
+#include "tools/commands.h"
+
+namespace invd {
+namespace fs = std::filesystem;
+namespace {
+
+nlohmann::json readJsonFile(const fs::path& p) {
+  std::ifstream in(p);
+  return nlohmann::json::parse(in);
+}
+
+// DIR/shards of the round: links to the expert shards and to every round's so far.
+void aggregate(const DaggerConfig& c, const fs::path& out, int round, const fs::path& dir) {
+  fs::remove_all(dir);
+  fs::create_directories(dir / "shards");
+  auto link = [&](const std::string& from, const std::string& prefix) {
+    for (const auto& shard : listShards(from)) {
+      const fs::path target = fs::absolute(shard);
+      fs::create_symlink(target, dir / "shards" / (prefix + target.filename().string()));
+    }
+  };
+  if (!c.expert_data.empty()) link(c.expert_data, "expert-");
+  for (int k = 0; k <= round; ++k)
+    link((out / ("round-" + std::to_string(k)) / "data").string(), "r" + std::to_string(k) + "-");
+}
+
+int score(const DaggerConfig& c, const std::string& weights, const fs::path& dir,
+          const std::string& program) {
+  RunArgs r;
+  r.target = c.eval_suite;
+  r.planner = "invdriver";
+  r.weights = weights;
+  r.out = dir.string();
+  r.workers = c.workers;
+  r.threads = c.threads;
+  r.resume = true;
+  const int rc = cmdRun(r, program);
+  return rc == 2 ? 2 : 0;  // failed runs are scored (0), not a reason to stop
+}
+
+// beta < 0: the initial weights, before any round.
+nlohmann::json roundRow(const std::string& label, double beta, const fs::path& round_dir) {
+  nlohmann::json row{{"round", label}, {"beta", beta >= 0 ? nlohmann::json(beta) : nullptr}};
+  const fs::path results = round_dir / "closed-eval/results.json";
+  if (fs::exists(results)) {
+    const auto agg = readJsonFile(results).at("aggregate");
+    for (const char* k : {"driving_score", "success_rate", "route_completion", "collisions",
+                          "at_fault_collisions", "off_road", "scenarios_ok", "scenarios_error"})
+      row[k] = agg.value(k, nlohmann::json());
+  }
+  const fs::path index = round_dir / "data/index.json";
+  if (fs::exists(index)) row["samples"] = readJsonFile(index).value("samples", 0);
+  return row;
+}
+
+void plotRounds(const nlohmann::json& rows, const std::string& png) {
+  const int w = 720, h = 400, left = 60, right = 160, top = 30, bottom = 50;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  const int n = int(rows.size());
+  auto px = [&](int i) { return left + (n > 1 ? (w - left - right) * i / (n - 1) : 0); };
+  auto py = [&](double v) { return top + int((h - top - bottom) * (1.0 - v)); };
+  const auto font = cv::FONT_HERSHEY_SIMPLEX;
+  for (int t = 0; t <= 4; ++t) {
+    const double v = 0.25 * t;
+    cv::line(img, {left, py(v)}, {w - right, py(v)}, {225, 225, 225});
+    cv::putText(img, cv::format("%.2f", v), {10, py(v) + 4}, font, 0.4, {80, 80, 80});
+  }
+  const std::pair<const char*, cv::Scalar> series[] = {{"driving_score", {40, 40, 200}},
+                                                       {"success_rate", {20, 140, 20}}};
+  int legend = 0;
+  for (const auto& [key, colour] : series) {
+    cv::Point last(-1, -1);
+    for (int i = 0; i < n; ++i) {
+      const auto v = rows[size_t(i)].value(key, nlohmann::json());
+      if (!v.is_number()) continue;
+      const cv::Point p(px(i), py(v.get<double>()));
+      cv::circle(img, p, 4, colour, cv::FILLED);
+      if (last.x >= 0) cv::line(img, last, p, colour, 2, cv::LINE_AA);
+      last = p;
+    }
+    cv::putText(img, key, {w - right + 10, top + 20 + 20 * legend++}, font, 0.45, colour);
+  }
+  for (int i = 0; i < n; ++i)
+    cv::putText(img, rows[size_t(i)].value("round", std::string()), {px(i) - 12, h - 20}, font,
+                0.4, {60, 60, 60});
+  cv::putText(img, "closed-loop score by DAgger round", {left, 20}, font, 0.5, {0, 0, 0});
+  cv::imwrite(png, img);
+}
+
+std::string fmtCell(const nlohmann::json& v) {
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  if (v.is_number()) return cv::format("%.3f", v.get<double>());
+  return "–";
+}
+
+void writeTable(const nlohmann::json& rows, const fs::path& out) {
+  std::string md = "| round | beta | samples | driving_score | success_rate | route_completion | "
+                   "collisions | at_fault_collisions | off_road | failed |\n"
+                   "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : rows) {
+    md += "| " + r.value("round", std::string()) + " | " + fmtCell(r["beta"]) + " | " +
+          fmtCell(r.value("samples", nlohmann::json())) + " |";
+    for (const char* k : {"driving_score", "success_rate", "route_completion", "collisions",
+                          "at_fault_collisions", "off_road", "scenarios_error"})
+      md += " " + fmtCell(r.value(k, nlohmann::json())) + " |";
+    md += "\n";
+  }
+  writeFileAtomically((out / "dagger.md").string(), md);
+  writeFileAtomically((out / "dagger.json").string(), rows.dump(2) + "\n");
+  plotRounds(rows, (out / "dagger.png").string());
+}
+
+}  // namespace
+
+int cmdDagger(const std::string& config_path, int rounds, const std::string& out_dir,
+              const std::string& program) {
+  DaggerConfig c;
+  InvDriverConfig model;
+  try {
+    c = loadDaggerConfig(config_path);
+    model = loadInvDriverConfig(c.model_config);
+    if (!c.expert_data.empty() && listShards(c.expert_data).empty())
+      throw ConfigError(config_path + ": expert_data: no shards in " + c.expert_data);
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+  const fs::path out(out_dir);
+  fs::create_directories(out);
+  nlohmann::json rows = nlohmann::json::array();
+  spdlog::info("dagger: scoring the initial weights {}", c.initial_weights);
+  if (score(c, c.initial_weights, out / "initial/closed-eval", program) == 2) return 2;
+  rows.push_back(roundRow("initial", -1.0, out / "initial"));
+  writeTable(rows, out);
+  std::string weights = c.initial_weights;
+  for (int r = 0; r < rounds; ++r) {
+    const fs::path dir = out / ("round-" + std::to_string(r));
+    const double beta = c.beta * std::pow(c.beta_decay, r);
+    spdlog::info("dagger round {}/{}: collect (beta {:.3f}), aggregate, fine-tune, score", r + 1,
+                 rounds, beta);
+    if (!fs::exists(dir / "data/index.json")) {
+      DatasetArgs d;
+      d.target = c.collect_suite;
+      d.out = (dir / "data").string();
+      d.workers = c.workers;
+      d.resume = true;
+      d.drive = "invdriver";
+      d.weights = weights;
+      d.teacher = c.teacher;
+      d.beta = beta;
+      d.perturb = c.perturb;
+      d.threads = c.threads;
+      if (cmdDataset(d, program) != 0) return 2;
+    }
+    const fs::path next = dir / "invdriver.pt";
+    if (!fs::exists(dir / "trained.json")) {
+      aggregate(c, out, r, dir / "train");
+      TrainOptions o;
+      o.config_path = c.model_config;
+      o.model = model;
+      o.data_dir = (dir / "train").string();
+      o.eval_dir = c.validation_data;
+      o.out = next.string();
+      o.init_from = weights;
+      o.resume = true;
+      o.seed = uint64_t(r);
+      o.steps = c.steps;
+      o.batch_size = c.batch;
+      o.lr = c.lr;
+      o.warmup_steps = c.warmup;
+      o.eval_every = 0;
+      o.threads = std::max(1, c.workers * c.threads);
+      TrainSummary sum;
+      if (train(o, &sum) != 0 || !sum.finished) {
+        spdlog::error("dagger round {}: fine-tuning stopped at step {}", r, sum.step);
+        return 1;
+      }
+      writeFileAtomically((dir / "trained.json").string(),
+                          nlohmann::json{{"steps", sum.step}, {"val_total", sum.val_total},
+                                         {"samples_per_s", sum.samples_per_s},
+                                         {"init_from", weights}}.dump(2) + "\n");
+    }
+    if (score(c, next.string(), dir / "closed-eval", program) == 2) return 2;
+    rows.push_back(roundRow(std::to_string(r), beta, dir));
+    writeTable(rows, out);
+    weights = next.string();
+  }
+  spdlog::info("dagger: {} round(s); table {}/dagger.md, plot {}/dagger.png, weights {}", rounds,
+               out_dir, out_dir, weights);
+  return 0;
+}
+
+}  // namespace invd

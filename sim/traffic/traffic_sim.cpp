@@ -273,18 +273,26 @@ bool TrafficSim::step(const EgoState* ego_next) {
   return true;
 }
 
-void TrafficSim::checkEgoAgreement(const EgoState& ego) const {
-  const auto p = libsumo::Vehicle::getPosition(kEgo);
-  const Vec2 front = egoToWorld(ego.pose, Vec2(scene_.ego_geometry.frontOffset(), 0));
-  const double gap = (Vec2(p.x, p.y) - front).norm();
-  if (gap <= kEgoAgreement) return;
+std::string egoAgreementError(const Vec2& sumo_front, double sumo_angle, const Pose2& loop_pose,
+                              const EgoGeometry& geometry, double t) {
+  const Vec2 front = egoToWorld(loop_pose, Vec2(geometry.frontOffset(), 0));
+  const double gap = (sumo_front - front).norm();
+  if (gap <= kEgoAgreement) return "";
   char buf[320];
   std::snprintf(buf, sizeof buf,
                 "two egos: at t=%.1f s SUMO holds the ego front at (%.3f, %.3f, %.1f deg) but the "
                 "loop scores it at (%.3f, %.3f, %.1f deg), %.3f m apart",
-                scene_.time + options_.step, p.x, p.y, libsumo::Vehicle::getAngle(kEgo), front.x(),
-                front.y(), yawToSumoAngle(ego.pose.yaw), gap);
-  throw std::runtime_error(buf);
+                t, sumo_front.x(), sumo_front.y(), sumo_angle, front.x(), front.y(),
+                yawToSumoAngle(loop_pose.yaw), gap);
+  return buf;
+}
+
+void TrafficSim::checkEgoAgreement(const EgoState& ego) const {
+  const auto p = libsumo::Vehicle::getPosition(kEgo);
+  const std::string error =
+      egoAgreementError(Vec2(p.x, p.y), libsumo::Vehicle::getAngle(kEgo), ego.pose,
+                        scene_.ego_geometry, scene_.time + options_.step);
+  if (!error.empty()) throw std::runtime_error(error);
 }
 
 void TrafficSim::runEvents() {

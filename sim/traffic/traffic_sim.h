@@ -16,6 +16,11 @@ namespace invd {
 // How far the ego that SUMO holds may lie from the pose the loop scores, m.
 constexpr double kEgoAgreement = 0.1;
 
+// "" when the ego front SUMO holds (position, SUMO angle in degrees) lies within kEgoAgreement
+// of the front of the pose the loop scores; otherwise the error naming both, at sim time t.
+std::string egoAgreementError(const Vec2& sumo_front, double sumo_angle, const Pose2& loop_pose,
+                              const EgoGeometry& geometry, double t);
+
 struct TrafficOptions {
   double step = 0.1;             // s
   bool sumo_drives_ego = false;  // the sumo-expert planner

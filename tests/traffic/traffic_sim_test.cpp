@@ -114,3 +114,32 @@ TEST(TrafficSim, PedestrianEventPutsSomeoneOnTheCrossingAhead) {
 
 }  // namespace
 }  // namespace invd
+
+namespace invd {
+namespace {
+
+TEST(TrafficSim, TheEgoSumoHoldsIsTheEgoTheLoopScores) {
+  Fixture f;
+  resolveAndCheck(f.spec, f.net);
+  TrafficSim sim(f.spec, f.net, f.map, 0, TrafficOptions{});
+  EgoState next = sim.scene().ego;
+  for (int i = 0; i < 10; ++i) {  // steps check agreement themselves (they would throw)
+    next.pose.x += 0.8;
+    next.pose.yaw += 0.01;
+    ASSERT_TRUE(sim.step(&next));
+    EXPECT_NEAR(sim.scene().ego.pose.x, next.pose.x, 1e-9);
+  }
+  // The check itself: within 0.1 m it passes; beyond, the message names both poses.
+  const EgoGeometry g;
+  const Pose2 pose{100, 50, 0};
+  const Vec2 front(100 + g.frontOffset(), 50);
+  EXPECT_EQ(egoAgreementError(front + Vec2(0.05, 0.05), 90, pose, g, 1.0), "");
+  const std::string e = egoAgreementError(front + Vec2(0.2, 0), 90, pose, g, 1.0);
+  EXPECT_NE(e.find("two egos"), std::string::npos) << e;
+  EXPECT_NE(e.find("(103.542, 50.000"), std::string::npos) << e;  // SUMO's
+  EXPECT_NE(e.find("(103.342, 50.000"), std::string::npos) << e;  // the loop's
+  EXPECT_NE(e.find("0.200 m apart"), std::string::npos) << e;
+}
+
+}  // namespace
+}  // namespace invd

@@ -27,7 +27,7 @@ namespace {
   X(match_map_pts) X(match_det_cls) X(match_det_box) X(focal_alpha) X(focal_gamma)            \
   X(velocity_code_weight) X(score_threshold) X(collision_lateral) X(collision_longitudinal)    \
   X(collision_radius) X(boundary_distance) X(direction_distance) X(direction_min_motion)      \
-  X(aux_layers)
+  X(aux_layers) X(constraint_targets)
 // clang-format on
 
 template <typename T>
@@ -102,6 +102,8 @@ void validate(const InvDriverConfig& c) {
   auto positive = [&](const char* name, int v) {
     if (v <= 0) fail(std::string(name) + " must be positive, got " + std::to_string(v));
   };
+  if (c.loss.constraint_targets != "gt" && c.loss.constraint_targets != "pred")
+    fail("loss.constraint_targets must be gt or pred, got '" + c.loss.constraint_targets + "'");
   positive("embed_dim", c.embed_dim);
   positive("num_heads", c.num_heads);
   positive("ffn_dim", c.ffn_dim);

@@ -46,6 +46,10 @@ struct LossConfig {
   double boundary_distance = 1.0;       // m
   double direction_distance = 2.0;      // m, divider point farther than this: no loss
   double direction_min_motion = 1.0;    // m, ego moving less than this: no loss
+  // What the constraints read: the ground-truth agent boxes, futures, boundaries and dividers of
+  // the sample (gt; they act from the first step, whatever perception has learnt), or the
+  // model's own detections and map above score_threshold (pred, VAD's choice).
+  std::string constraint_targets = "gt";
   // Deep supervision as in VAD/MapTR (which do it): the map and detection losses also on every
   // earlier decoder layer's outputs (summed into "aux_map" and "aux_det"). Off by default so that
   // runs started before it existed resume unchanged.

@@ -5,6 +5,7 @@
 
 #include "planner/invdriver/hungarian.h"
 #include "planner/invdriver/layers.h"
+#include "sim/world/types.h"
 
 namespace invd {
 namespace {
@@ -243,9 +244,9 @@ torch::Tensor planCollisionCost(const torch::Tensor& ego, const torch::Tensor& a
   torch::Tensor keep;
   {
     torch::NoGradGuard no_grad;
-    keep = valid.to(torch::kBool)
-               .unsqueeze(-1)
-               .logical_and((e - agents).norm(2, -1) <= l.collision_radius);
+    auto ok = valid.to(torch::kBool);
+    if (ok.dim() == 2) ok = ok.unsqueeze(-1);  // per agent, else per agent and step
+    keep = ok.logical_and((e - agents).norm(2, -1) <= l.collision_radius);
   }
   auto dx = (e.select(-1, 0) - agents.select(-1, 0)).abs().masked_fill(keep.logical_not(), kFar);
   auto dy = (e.select(-1, 1) - agents.select(-1, 1)).abs().masked_fill(keep.logical_not(), kFar);
@@ -306,6 +307,74 @@ torch::Tensor planDirectionCost(const torch::Tensor& ego, const torch::Tensor& d
   return diff.abs().masked_fill(far.logical_or(short_seg).logical_or(still), 0);
 }
 
+namespace {
+
+constexpr double kRearAxleToCentre = 1.3;  // m, EgoGeometry::rear_axle_to_centre
+
+// What the planning constraints read: agent positions per future step (B, A, T, 2) with their
+// validity (B, A) or (B, A, T), and map elements (B, V, P, 2) with per-class validity (B, V).
+struct ConstraintInputs {
+  torch::Tensor agents, agent_valid, map, boundary_valid, divider_valid;
+};
+
+ConstraintInputs predictedConstraints(const ModelOutput& out, const InvDriverConfig& c,
+                                      int64_t steps) {
+  const LossConfig& l = c.loss;
+  const int64_t b = out.plan.size(0), a = out.motion.size(1);
+  ConstraintInputs in;
+  auto agent_score = std::get<0>(torch::sigmoid(out.agent_logits.detach()).max(-1));
+  in.agent_valid = agent_score >= l.score_threshold;
+  auto best = out.motion_logits.detach().argmax(-1);  // (B, A)
+  auto traj = out.motion.detach()
+                  .gather(2, best.view({b, a, 1, 1, 1}).expand({b, a, 1, out.motion.size(3), 2}))
+                  .squeeze(2)
+                  .narrow(2, 0, steps);
+  in.agents = out.agent_boxes.detach().narrow(2, 0, 2).unsqueeze(2) + traj;
+  const BevRange range = BevRange::of(c);
+  auto map_score = torch::sigmoid(out.map_logits.detach());
+  in.map = range.denormalize(out.map_points.detach());
+  in.boundary_valid = map_score.select(-1, 2) >= l.score_threshold;
+  in.divider_valid = map_score.select(-1, 0) >= l.score_threshold;
+  return in;
+}
+
+// The samples' own agents (centre + future offsets, valid where the future is) and map, padded
+// to the largest sample.
+ConstraintInputs groundTruthConstraints(const std::vector<SampleTargets>& targets, int64_t steps,
+                                        const torch::TensorOptions& opts) {
+  const int64_t b = int64_t(targets.size());
+  int64_t na = 0, nm = 0, p = 2;
+  for (const auto& t : targets) {
+    na = std::max(na, t.agent_boxes.size(0));
+    nm = std::max(nm, t.map_points.size(0));
+    if (t.map_points.size(0) > 0) p = t.map_points.size(1);
+  }
+  const auto flags = torch::TensorOptions().dtype(torch::kBool);
+  ConstraintInputs in{torch::zeros({b, na, steps, 2}, opts), torch::zeros({b, na, steps}, flags),
+                      torch::full({b, nm, p, 2}, kFar, opts), torch::zeros({b, nm}, flags),
+                      torch::zeros({b, nm}, flags)};
+  for (int64_t i = 0; i < b; ++i) {
+    const SampleTargets& t = targets[size_t(i)];
+    if (const int64_t k = t.agent_boxes.size(0); k > 0) {
+      const int64_t n = std::min<int64_t>(steps, t.agent_future.size(1));
+      auto centre = t.agent_boxes.narrow(1, 0, 2).to(opts).unsqueeze(1);  // (k, 1, 2)
+      in.agents[i].narrow(0, 0, k).narrow(1, 0, n).copy_(
+          centre + t.agent_future.to(opts).narrow(1, 0, n));
+      in.agent_valid[i].narrow(0, 0, k).narrow(1, 0, n).copy_(
+          t.agent_future_valid.to(torch::kBool).narrow(1, 0, n));
+    }
+    if (const int64_t k = t.map_points.size(0); k > 0) {
+      in.map[i].narrow(0, 0, k).copy_(t.map_points.to(opts));
+      auto labels = t.map_labels.to(torch::kLong);
+      in.boundary_valid[i].narrow(0, 0, k).copy_(labels == int64_t(MapClass::boundary));
+      in.divider_valid[i].narrow(0, 0, k).copy_(labels == int64_t(MapClass::divider));
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
 LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
                         const InvDriverConfig& c, bool plan_losses) {
   const LossConfig& l = c.loss;
@@ -346,28 +415,24 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
   terms["plan_l1"] =
       l.plan_l1 * ((ego - gt).abs() * valid.unsqueeze(-1)).sum() / (2 * valid.sum()).clamp_min(1);
   if (plan_losses) {
-    // Constraints read the predicted agents and map without moving them (ego plan gradients only).
-    auto agent_score = std::get<0>(torch::sigmoid(out.agent_logits.detach()).max(-1));
-    auto agent_ok = agent_score >= l.score_threshold;
-    const int64_t a = out.motion.size(1), steps = std::min<int64_t>(out.motion.size(3), kp);
-    auto best = out.motion_logits.detach().argmax(-1);  // (B, A)
-    auto traj = out.motion.detach()
-                    .gather(2, best.view({b, a, 1, 1, 1}).expand({b, a, 1, out.motion.size(3), 2}))
-                    .squeeze(2)
-                    .narrow(2, 0, steps);
-    auto agents = out.agent_boxes.detach().narrow(2, 0, 2).unsqueeze(2) + traj;
+    // Constraints move the ego plan only (agents and map are detached or ground truth).
+    const int64_t steps = std::min<int64_t>(out.motion.size(3), kp);
     auto ego_s = ego.narrow(1, 0, steps);
+    const ConstraintInputs in = l.constraint_targets == "gt"
+                                    ? groundTruthConstraints(targets, steps, out.plan.options())
+                                    : predictedConstraints(out, c, steps);
+    // The collision box sits at the ego's centre, ahead of the rear axle along the plan.
+    auto heading = ego_s - stepStarts(ego_s).detach();
+    auto unit = heading.detach() / heading.detach().norm(2, -1, true).clamp_min(1e-3);
+    auto still = heading.detach().norm(2, -1, true) < 1e-3;
+    unit = torch::where(still, torch::tensor({1.0, 0.0}, unit.options()).expand_as(unit), unit);
+    auto centre = ego_s + kRearAxleToCentre * unit;
     terms["plan_collision"] =
-        l.plan_collision * planCollisionCost(ego_s, agents, agent_ok, l).mean();
-    const BevRange range = BevRange::of(c);
-    auto map_score = torch::sigmoid(out.map_logits.detach());
-    auto map_pts = range.denormalize(out.map_points.detach());
+        l.plan_collision * planCollisionCost(centre, in.agents, in.agent_valid, l).mean();
     terms["plan_boundary"] =
-        l.plan_boundary *
-        planBoundaryCost(ego, map_pts, map_score.select(-1, 2) >= l.score_threshold, l).mean();
+        l.plan_boundary * planBoundaryCost(ego, in.map, in.boundary_valid, l).mean();
     terms["plan_direction"] =
-        l.plan_direction *
-        planDirectionCost(ego, map_pts, map_score.select(-1, 0) >= l.score_threshold, l).mean();
+        l.plan_direction * planDirectionCost(ego, in.map, in.divider_valid, l).mean();
   }
   auto total = scalar0(out.plan);
   for (const auto& kv : terms) total = total + kv.second;

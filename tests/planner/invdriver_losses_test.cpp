@@ -234,5 +234,44 @@ TEST(InvDriverLosses, EndToEndOnModelOutputs) {
   EXPECT_EQ(computeLosses(model(randomInput(c, 2)), targets, no_aux, true).count("aux_map"), 0u);
 }
 
+TEST(InvDriverLosses, ConstraintsActOnTheGroundTruthOfAHandMadeCollidingSample) {
+  torch::set_num_threads(1);
+  InvDriverConfig c = smallConfig();
+  c.loss.aux_layers = false;
+  torch::manual_seed(6);
+  InvDriverModel model(c);
+  ModelOutput out = model(randomInput(c, 1));
+  // Every mode drives straight on, through a car parked 8 m ahead and along a boundary 0.5 m to
+  // its left.
+  out.plan = straightPlan().view({1, 1, 6, 2}).expand_as(out.plan).clone().requires_grad_(true);
+  SampleTargets t;
+  t.map_labels = torch::tensor({2}, torch::kLong);
+  t.map_points = line(-10, 0.5, 30, 0.5).unsqueeze(0);
+  t.map_closed = torch::tensor({false});
+  t.agent_labels = torch::tensor({0}, torch::kLong);
+  t.agent_boxes = torch::tensor({{8.0, 0.0, 4.5, 1.9, 0.0}});
+  t.agent_velocity = torch::zeros({1, 2});
+  t.agent_future = torch::zeros({1, 6, 2});  // it stays where it is
+  t.agent_future_valid = torch::ones({1, 6}, torch::kBool);
+  t.ego_future = straightPlan();
+  t.ego_future_valid = torch::ones({6}, torch::kBool);
+  auto gt = computeLosses(out, {t}, c, true);
+  EXPECT_GT(gt["plan_collision"].item<double>(), 0.0);
+  EXPECT_GT(gt["plan_boundary"].item<double>(), 0.0);
+  gt["plan_collision"].backward();
+  EXPECT_GT(out.plan.grad().abs().sum().item<double>(), 0.0);  // it moves the plan
+  // The same sample read through an untrained model's detections (pred, VAD's choice): no agent
+  // or boundary reaches the score threshold, so the constraints do nothing.
+  c.loss.constraint_targets = "pred";
+  c.loss.score_threshold = 1.01;  // nothing passes, whatever the random init scores
+  auto pred = computeLosses(out, {t}, c, true);
+  EXPECT_EQ(pred["plan_collision"].item<double>(), 0.0);
+  EXPECT_EQ(pred["plan_boundary"].item<double>(), 0.0);
+  // A car beside the lane, 6 m to the right, costs nothing.
+  c.loss.constraint_targets = "gt";
+  t.agent_boxes = torch::tensor({{8.0, -6.0, 4.5, 1.9, 0.0}});
+  EXPECT_EQ(computeLosses(out, {t}, c, true)["plan_collision"].item<double>(), 0.0);
+}
+
 }  // namespace
 }  // namespace invd

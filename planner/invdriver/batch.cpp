@@ -113,6 +113,43 @@ SampleTargets makeTargets(const DatasetSample& s, const InvDriverConfig& cfg) {
   return t;
 }
 
+torch::Tensor imageTensor(const CameraImage& im, int64_t w, int64_t h) {
+  cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<uint8_t*>(im.rgb.data()));
+  cv::Mat sized = rgb;
+  if (im.width != w || im.height != h)
+    cv::resize(rgb, sized, cv::Size(int(w), int(h)), 0, 0,
+               (w < im.width && h < im.height) ? cv::INTER_AREA : cv::INTER_LINEAR);
+  cv::Mat f;
+  sized.convertTo(f, CV_32FC3, 1.0 / 255.0);
+  auto hwc = torch::from_blob(f.data, {h, w, 3}, torch::kFloat);
+  static const auto mean = torch::tensor({kImageMean[0], kImageMean[1], kImageMean[2]});
+  static const auto stdv = torch::tensor({kImageStd[0], kImageStd[1], kImageStd[2]});
+  return ((hwc - mean) / stdv).permute({2, 0, 1}).contiguous();  // (3, H, W), owns its data
+}
+
+std::pair<torch::Tensor, torch::Tensor> cameraMatrices(const double* K, const double* camera_to_ego,
+                                                       double image_w, double image_h,
+                                                       const InvDriverConfig& cfg) {
+  // The pixel grid's origin is the top-left corner, so cx, cy scale like fx, fy.
+  const double sx = double(cfg.image_width) / image_w, sy = double(cfg.image_height) / image_h;
+  auto k = torch::zeros({3, 3});
+  auto e = torch::zeros({4, 4});
+  auto ka = k.accessor<float, 2>();
+  auto ea = e.accessor<float, 2>();
+  for (int q = 0; q < 3; ++q) {
+    ka[0][q] = float(K[q] * sx);
+    ka[1][q] = float(K[3 + q] * sy);
+    ka[2][q] = float(K[6 + q]);
+  }
+  Eigen::Matrix4d c2e;
+  for (int r = 0; r < 4; ++r)
+    for (int q = 0; q < 4; ++q) c2e(r, q) = camera_to_ego[4 * r + q];
+  const Eigen::Matrix4d e2c = c2e.inverse();
+  for (int r = 0; r < 4; ++r)
+    for (int q = 0; q < 4; ++q) ea[r][q] = float(e2c(r, q));
+  return {k, e};
+}
+
 CameraTensors cameraTensors(const Shard& shard, const DatasetSample& sample,
                             const InvDriverConfig& cfg) {
   const int64_t c = cfg.num_cameras, h = cfg.image_height, w = cfg.image_width;
@@ -125,42 +162,55 @@ CameraTensors cameraTensors(const Shard& shard, const DatasetSample& sample,
   out.images = torch::empty({c, 3, h, w});
   out.intrinsics = torch::zeros({c, 3, 3});
   out.extrinsics = torch::zeros({c, 4, 4});
-  auto k_acc = out.intrinsics.accessor<float, 3>();
-  auto e_acc = out.extrinsics.accessor<float, 3>();
   for (int64_t i = 0; i < c; ++i) {
     const CameraImage& im = images[size_t(i)];
     const ShardCamera& cam = shard.rig[size_t(i)];
-    cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<uint8_t*>(im.rgb.data()));
-    cv::Mat sized = rgb;
-    if (im.width != w || im.height != h)
-      cv::resize(rgb, sized, cv::Size(int(w), int(h)), 0, 0,
-                 (w < im.width && h < im.height) ? cv::INTER_AREA : cv::INTER_LINEAR);
-    cv::Mat f;
-    sized.convertTo(f, CV_32FC3, 1.0 / 255.0);
-    // (H, W, 3) -> (3, H, W), normalised.
-    auto hwc = torch::from_blob(f.data, {h, w, 3}, torch::kFloat);
-    auto mean = torch::tensor({kImageMean[0], kImageMean[1], kImageMean[2]});
-    auto stdv = torch::tensor({kImageStd[0], kImageStd[1], kImageStd[2]});
-    out.images[i] = ((hwc - mean) / stdv).permute({2, 0, 1});
-
-    // Intrinsics are in pixels of the rig's image size; scale them to the model's (the pixel
-    // grid's origin is the top-left corner, so cx, cy scale like fx, fy).
-    const double cw = cam.width > 0 ? cam.width : im.width;
-    const double ch = cam.height > 0 ? cam.height : im.height;
-    const double sx = double(w) / cw, sy = double(h) / ch;
-    for (int q = 0; q < 3; ++q) {
-      k_acc[i][0][q] = float(cam.K[size_t(q)] * sx);
-      k_acc[i][1][q] = float(cam.K[size_t(3 + q)] * sy);
-      k_acc[i][2][q] = float(cam.K[size_t(6 + q)]);
-    }
-    Eigen::Matrix4d c2e;
-    for (int r = 0; r < 4; ++r)
-      for (int q = 0; q < 4; ++q) c2e(r, q) = cam.camera_to_ego[size_t(4 * r + q)];
-    const Eigen::Matrix4d e2c = c2e.inverse();
-    for (int r = 0; r < 4; ++r)
-      for (int q = 0; q < 4; ++q) e_acc[i][r][q] = float(e2c(r, q));
+    out.images[i] = imageTensor(im, w, h);
+    const auto [k, e] = cameraMatrices(cam.K.data(), cam.camera_to_ego.data(),
+                                       cam.width > 0 ? cam.width : im.width,
+                                       cam.height > 0 ? cam.height : im.height, cfg);
+    out.intrinsics[i] = k;
+    out.extrinsics[i] = e;
   }
   return out;
+}
+
+ModelInput observationInput(const Observation& obs, const CameraRig& rig,
+                            const InvDriverConfig& cfg) {
+  const int64_t c = int64_t(rig.cameras.size());
+  ModelInput in;
+  in.images = torch::empty({1, c, 3, cfg.image_height, cfg.image_width});
+  in.intrinsics = torch::zeros({1, c, 3, 3});
+  in.extrinsics = torch::zeros({1, c, 4, 4});
+  for (int64_t i = 0; i < c; ++i) {
+    const Camera& cam = rig.cameras[size_t(i)];
+    const CameraImage* img = nullptr;
+    for (const auto& im : obs.images)
+      if (im.camera == cam.name) img = &im;
+    if (!img && obs.images.size() == rig.cameras.size() && obs.images[size_t(i)].camera.empty())
+      img = &obs.images[size_t(i)];  // unnamed images: rig order
+    if (!img) throw std::invalid_argument("InvDriverPlanner: no image for camera " + cam.name);
+    if (img->width != cam.width || img->height != cam.height ||
+        img->rgb.size() != size_t(img->width) * size_t(img->height) * 3)
+      throw std::invalid_argument("InvDriverPlanner: image " + cam.name + " is " +
+                                  std::to_string(img->width) + "x" + std::to_string(img->height) +
+                                  ", the rig says " + std::to_string(cam.width) + "x" +
+                                  std::to_string(cam.height));
+    in.images[0][i] = imageTensor(*img, cfg.image_width, cfg.image_height);
+    const Eigen::Matrix3d K = cam.K();
+    const Eigen::Matrix4d T = cam.cameraToEgo();
+    double k[9], t[16];
+    for (int r = 0; r < 3; ++r)
+      for (int q = 0; q < 3; ++q) k[3 * r + q] = K(r, q);
+    for (int r = 0; r < 4; ++r)
+      for (int q = 0; q < 4; ++q) t[4 * r + q] = T(r, q);
+    const auto [km, em] = cameraMatrices(k, t, cam.width, cam.height, cfg);
+    in.intrinsics[0][i] = km;
+    in.extrinsics[0][i] = em;
+  }
+  in.ego_status = torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
+  in.command = torch::full({1}, int64_t(obs.command), torch::kLong);
+  return in;
 }
 
 Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,

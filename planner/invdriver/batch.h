@@ -11,6 +11,8 @@
 #include "planner/invdriver/config.h"
 #include "planner/invdriver/losses.h"
 #include "planner/invdriver/model.h"
+#include "planner/planner.h"
+#include "sim/world/camera_rig.h"
 
 namespace invd {
 
@@ -44,5 +46,22 @@ CameraTensors cameraTensors(const Shard& shard, const DatasetSample& sample,
 // ImageNet RGB statistics (0..1 scale).
 constexpr float kImageMean[3] = {0.485f, 0.456f, 0.406f};
 constexpr float kImageStd[3] = {0.229f, 0.224f, 0.225f};
+
+// The one image preprocessing of training and inference: an RGB image resized to width x height
+// (area averaging when shrinking, bilinear otherwise) and ImageNet-normalised, (3, H, W) float.
+torch::Tensor imageTensor(const CameraImage& image, int64_t width, int64_t height);
+
+// A camera's intrinsics K (row-major 3 x 3, pixels of an image_w x image_h image) scaled to the
+// config's input size, (3, 3), and its ego -> camera transform from camera -> ego (row-major
+// 4 x 4), (4, 4).
+std::pair<torch::Tensor, torch::Tensor> cameraMatrices(const double* K, const double* camera_to_ego,
+                                                       double image_w, double image_h,
+                                                       const InvDriverConfig& cfg);
+
+// The model input of one observation (batch 1): the images matched to the rig by camera name
+// (or in rig order when unnamed). Throws std::invalid_argument for a missing image or one whose
+// size differs from the rig's.
+ModelInput observationInput(const Observation& obs, const CameraRig& rig,
+                            const InvDriverConfig& cfg);
 
 }  // namespace invd

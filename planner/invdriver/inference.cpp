@@ -8,6 +8,7 @@
 #include <numeric>
 #include <stdexcept>
 
+#include "planner/invdriver/batch.h"
 #include "planner/invdriver/layers.h"
 #include "planner/invdriver/model.h"
 #include "planner/invdriver/runtime.h"
@@ -20,10 +21,6 @@ double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
 }
 
-// VAD's image normalisation (ImageNet mean / std on 0..255 RGB).
-const float kMean[3] = {123.675f, 116.28f, 103.53f};
-const float kStd[3] = {58.395f, 57.12f, 57.375f};
-
 }  // namespace
 
 struct InvDriverPlanner::Impl {
@@ -31,7 +28,6 @@ struct InvDriverPlanner::Impl {
   InvDriverPlannerOptions options;
   CameraRig rig;
   InvDriverModel model{nullptr};
-  torch::Tensor intrinsics, extrinsics, mean, std;
   Timing timing;
 
   Impl(const InvDriverConfig& c, const CameraRig& r, const InvDriverPlannerOptions& o)
@@ -47,60 +43,6 @@ struct InvDriverPlanner::Impl {
     model = InvDriverModel(config);
     if (!options.checkpoint.empty()) loadCheckpoint(options.checkpoint, model);
     model->eval();
-    // Intrinsics scaled from each camera's image size to the model input size.
-    const int n = config.num_cameras;
-    intrinsics = torch::zeros({1, n, 3, 3});
-    extrinsics = torch::zeros({1, n, 4, 4});
-    auto k = intrinsics.accessor<float, 4>();
-    auto t = extrinsics.accessor<float, 4>();
-    for (int i = 0; i < n; ++i) {
-      const Camera& cam = rig.cameras[size_t(i)];
-      const double sx = double(config.image_width) / cam.width;
-      const double sy = double(config.image_height) / cam.height;
-      const Eigen::Matrix3d kk = cam.K();
-      const Eigen::Matrix4d tt = cam.egoToCamera();
-      for (int r = 0; r < 3; ++r)
-        for (int q = 0; q < 3; ++q)
-          k[0][i][r][q] = float(kk(r, q) * (r == 0 ? sx : r == 1 ? sy : 1.0));
-      for (int r = 0; r < 4; ++r)
-        for (int q = 0; q < 4; ++q) t[0][i][r][q] = float(tt(r, q));
-    }
-    mean = torch::tensor({kMean[0], kMean[1], kMean[2]}).view({1, 3, 1, 1});
-    std = torch::tensor({kStd[0], kStd[1], kStd[2]}).view({1, 3, 1, 1});
-  }
-
-  torch::Tensor images(const Observation& obs) const {
-    std::vector<torch::Tensor> views;
-    for (size_t i = 0; i < rig.cameras.size(); ++i) {
-      const Camera& cam = rig.cameras[i];
-      const CameraImage* img = nullptr;
-      for (const auto& im : obs.images)
-        if (im.camera == cam.name) img = &im;
-      if (!img && obs.images.size() == rig.cameras.size() && obs.images[i].camera.empty())
-        img = &obs.images[i];  // unnamed images: rig order
-      if (!img) throw std::invalid_argument("InvDriverPlanner: no image for camera " + cam.name);
-      if (img->width != cam.width || img->height != cam.height ||
-          img->rgb.size() != size_t(img->width) * size_t(img->height) * 3)
-        throw std::invalid_argument("InvDriverPlanner: image " + cam.name + " is " +
-                                    std::to_string(img->width) + "x" + std::to_string(img->height) +
-                                    ", the rig says " + std::to_string(cam.width) + "x" +
-                                    std::to_string(cam.height));
-      auto t = torch::from_blob(const_cast<uint8_t*>(img->rgb.data()),
-                                {1, img->height, img->width, 3}, torch::kUInt8)
-                   .permute({0, 3, 1, 2})
-                   .to(torch::kFloat);
-      if (img->width != config.image_width || img->height != config.image_height) {
-        const bool down = img->width > config.image_width || img->height > config.image_height;
-        t = torch::nn::functional::interpolate(
-            t, torch::nn::functional::InterpolateFuncOptions()
-                   .size(std::vector<int64_t>{config.image_height, config.image_width})
-                   .mode(torch::kBilinear)
-                   .align_corners(false)
-                   .antialias(down));
-      }
-      views.push_back((t - mean) / std);
-    }
-    return torch::cat(views, 0).unsqueeze(0);  // (1, C, 3, H, W)
   }
 
   Plan postprocess(const ModelOutput& out, int command) const {
@@ -188,14 +130,8 @@ Plan InvDriverPlanner::plan(const Observation& obs, const Scene&) {
   Impl& m = *impl_;
   torch::InferenceMode guard;
   auto t0 = Clock::now();
-  ModelInput in;
-  in.images = m.images(obs);
-  in.intrinsics = m.intrinsics;
-  in.extrinsics = m.extrinsics;
-  in.ego_status =
-      torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
+  const ModelInput in = observationInput(obs, m.rig, m.config);  // the training preprocessing
   const int command = int(obs.command);
-  in.command = torch::full({1}, command, torch::kLong);
   m.timing.preprocess_ms = msSince(t0);
   auto t1 = Clock::now();
   ModelOutput out = m.model(in);

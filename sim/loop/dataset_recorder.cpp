@@ -158,7 +158,12 @@ Shard recordMixtureRollout(const RunContext& ctx, MixturePlanner& planner, Scene
     shard.samples.push_back(std::move(s));
   };
   const auto observe = [&](const TickView& view) { history.push_back(snapshot(view.scene)); };
-  runClosedLoop(ctx, planner, observe);
+  try {
+    runClosedLoop(ctx, planner, observe);
+  } catch (...) {
+    planner.on_plan = nullptr;  // it refers to this frame's locals
+    throw;
+  }
   planner.on_plan = nullptr;
   for (size_t i = 0; i < shard.samples.size(); ++i)
     fillFutures(shard.samples[i], history, keyframes[i].first, per_plan, keyframes[i].second,

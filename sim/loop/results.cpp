@@ -87,13 +87,14 @@ std::vector<SuiteEntry> suiteEntries(const std::vector<nlohmann::json>& scenario
 }
 
 std::vector<RunEntry> compareEntries(const nlohmann::json& results) {
+  const auto scenarios = results.at("scenarios").get<std::vector<nlohmann::json>>();
+  const auto entries = suiteEntries(scenarios);
   std::vector<RunEntry> out;
-  const auto entries = suiteEntries(results.at("scenarios").get<std::vector<nlohmann::json>>());
-  size_t i = 0;
-  for (const auto& s : results.at("scenarios")) {
-    RunEntry e{s.at("name").get<std::string>(), s.at("seed").get<long long>(), entries[i++].metrics,
-               ""};
-    if (s.value("status", "error") != "ok")
+  for (size_t i = 0; i < scenarios.size(); ++i) {
+    const auto& s = scenarios[i];
+    RunEntry e{s.at("name").get<std::string>(), s.at("seed").get<long long>(),
+               entries[i].metrics, ""};
+    if (entries[i].failed)
       e.failure = s.value("error_kind", "error") + ": " + s.value("error", std::string());
     out.push_back(std::move(e));
   }

@@ -22,18 +22,6 @@ std::map<Key, const nlohmann::json*> index(const std::vector<RunEntry>& runs, in
   return out;
 }
 
-bool numberOf(const nlohmann::json* m, const std::string& name, double& v) {
-  if (!m->is_object() || !m->contains(name)) return false;
-  const nlohmann::json& j = m->at(name);
-  if (j.is_boolean())
-    v = j.get<bool>() ? 1.0 : 0.0;
-  else if (j.is_number())
-    v = j.get<double>();
-  else
-    return false;
-  return std::isfinite(v);
-}
-
 double quantile(const std::vector<double>& sorted, double q) {
   const double pos = q * (sorted.size() - 1);
   const size_t lo = static_cast<size_t>(std::floor(pos));
@@ -105,7 +93,7 @@ nlohmann::json compareRuns(const std::vector<RunEntry>& a, const std::vector<Run
     std::vector<double> va, vb, d;
     for (const auto& [ma, mb] : pairs) {
       double x, y;
-      if (!numberOf(ma, info.name, x) || !numberOf(mb, info.name, y)) continue;
+      if (!figureValue(*ma, info.name, x) || !figureValue(*mb, info.name, y)) continue;
       va.push_back(x), vb.push_back(y), d.push_back(y - x);
     }
     if (d.empty()) continue;

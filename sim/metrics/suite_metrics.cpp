@@ -151,20 +151,23 @@ nlohmann::json failedRunMetrics(const nlohmann::json& partial) {
   return j;
 }
 
+bool figureValue(const nlohmann::json& figures, const std::string& name, double& v) {
+  if (!figures.is_object() || !figures.contains(name)) return false;
+  const nlohmann::json& x = figures.at(name);
+  if (x.is_boolean())
+    v = x.get<bool>() ? 1.0 : 0.0;
+  else if (x.is_number())
+    v = x.get<double>();
+  else
+    return false;
+  return std::isfinite(v);
+}
+
 SuiteMetrics aggregate(const std::vector<SuiteEntry>& runs) {
   SuiteMetrics s;
   for (const SuiteEntry& r : runs) ++(r.failed ? s.scenarios_error : s.scenarios_ok);
   auto known = [](const SuiteEntry& r, const MetricInfo& info, double& v) {
-    const nlohmann::json& src = info.timing ? r.timing : r.metrics;
-    if (!src.is_object() || !src.contains(info.name)) return false;
-    const nlohmann::json& x = src.at(info.name);
-    if (x.is_boolean())
-      v = x.get<bool>() ? 1.0 : 0.0;
-    else if (x.is_number())
-      v = x.get<double>();
-    else
-      return false;
-    return std::isfinite(v);
+    return figureValue(info.timing ? r.timing : r.metrics, info.name, v);
   };
   for (const MetricInfo& info : metricTable()) {
     double sum = 0, v = 0;

@@ -33,6 +33,10 @@ nlohmann::json toTimingJson(const ScenarioMetrics& m);  // planner_ms_mean, plan
 ScenarioMetrics scenarioMetricsFromJson(const nlohmann::json& metrics,
                                         const nlohmann::json& timing = nullptr);
 
+// A figure of a toJson-style object as a finite number (booleans count as 0/1); false when it
+// is missing, null, not a number or not finite.
+bool figureValue(const nlohmann::json& figures, const std::string& name, double& v);
+
 // "name,seed,status,<metricNames()>"; rows without metrics (errors) leave the figures empty.
 std::string csvHeader();
 std::string csvRow(const std::string& name, long long seed, const std::string& status,

@@ -13,6 +13,21 @@ if(CCACHE)
 endif()
 add_compile_options(-Wall -Wextra)
 
+# `tools/test --sanitize`: the simulator libraries and their tests (not planner/invdriver, which
+# keeps the build short) with AddressSanitizer and UndefinedBehaviorSanitizer, errors fatal.
+option(INVD_SIM_ONLY "build the simulator libraries and their tests only" OFF)
+option(INVD_SANITIZE "build with -fsanitize=address,undefined" OFF)
+option(INVD_FUZZ "clang only: libFuzzer coverage on every library, and the fuzz targets" OFF)
+if(INVD_FUZZ)
+  add_compile_options(-fsanitize=fuzzer-no-link,address)
+  add_link_options(-fsanitize=address)
+endif()
+if(INVD_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json REQUIRED)
@@ -41,7 +56,9 @@ add_subdirectory(sim/metrics)
 add_subdirectory(render)
 add_subdirectory(planner)
 add_subdirectory(sim/loop)
-add_subdirectory(tools)
+if(NOT INVD_SIM_ONLY)
+  add_subdirectory(tools)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

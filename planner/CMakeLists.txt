@@ -1,4 +1,6 @@
 invd_library(invd_planner SOURCES baselines.cpp mixture.cpp dataset.cpp
   DEPS invd_world nlohmann_json::nlohmann_json opencv_core opencv_imgproc opencv_imgcodecs)
 target_include_directories(invd_planner SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})
-add_subdirectory(invdriver)
+if(NOT INVD_SIM_ONLY)
+  add_subdirectory(invdriver)
+endif()

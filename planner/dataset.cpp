@@ -9,6 +9,8 @@
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "sim/world/atomic_file.h"
+
 namespace invd {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -36,10 +38,10 @@ E parseEnum(const std::string& s, const std::array<E, N>& values) {
   throw ShardError("unknown label '" + s + "'");
 }
 const std::array<MapClass, 3> kMapClasses{MapClass::divider, MapClass::ped_crossing,
-                                           MapClass::boundary};
+                                          MapClass::boundary};
 const std::array<AgentClass, 6> kAgentClasses{AgentClass::car,        AgentClass::truck,
-                                               AgentClass::bus,        AgentClass::bicycle,
-                                               AgentClass::motorcycle, AgentClass::pedestrian};
+                                              AgentClass::bus,        AgentClass::bicycle,
+                                              AgentClass::motorcycle, AgentClass::pedestrian};
 const std::array<Command, 3> kCommands{Command::right, Command::left, Command::straight};
 
 json sampleJson(const DatasetSample& s, uint64_t& offset) {
@@ -47,6 +49,7 @@ json sampleJson(const DatasetSample& s, uint64_t& offset) {
   j["time"] = s.time;
   j["ego"] = {{"speed", s.speed}, {"accel", s.accel}, {"yaw_rate", s.yaw_rate}};
   j["command"] = toString(s.command);
+  j["target"] = vec(s.target);
   j["ego_future"] = points(s.ego_future);
   j["ego_future_valid"] = s.ego_future_valid;
   json map = json::array();
@@ -79,6 +82,7 @@ DatasetSample sampleFromJson(const json& j, const std::vector<uint8_t>& blobs) {
   s.accel = j.at("ego").at("accel");
   s.yaw_rate = j.at("ego").at("yaw_rate");
   s.command = parseEnum(j.at("command").get<std::string>(), kCommands);
+  s.target = vec(j.at("target"));
   s.ego_future = points(j.at("ego_future"));
   s.ego_future_valid = j.at("ego_future_valid").get<std::vector<uint8_t>>();
   for (const auto& m : j.at("map"))
@@ -154,7 +158,10 @@ void writeShard(const Shard& shard, const std::string& path) {
   header["map"] = shard.map;
   json rig = json::array();
   for (const auto& c : shard.rig)
-    rig.push_back({{"name", c.name}, {"width", c.width}, {"height", c.height}, {"K", c.K},
+    rig.push_back({{"name", c.name},
+                   {"width", c.width},
+                   {"height", c.height},
+                   {"K", c.K},
                    {"camera_to_ego", c.camera_to_ego}});
   header["rig"] = rig;
   uint64_t offset = 0;
@@ -177,13 +184,11 @@ void writeShard(const Shard& shard, const std::string& path) {
     for (const auto& blob : s.jpeg) put(blob.data(), blob.size());
   const uint32_t crc = crc32(bytes.data(), bytes.size());
   put(&crc, 4);
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    out.write(reinterpret_cast<const char*>(bytes.data()), long(bytes.size()));
-    if (!out.flush()) throw ShardError("cannot write " + tmp);
+  try {
+    writeFileAtomically(path, std::string(bytes.begin(), bytes.end()));
+  } catch (const std::runtime_error& e) {
+    throw ShardError(e.what());
   }
-  fs::rename(tmp, path);
 }
 
 Shard readShard(const std::string& path) {

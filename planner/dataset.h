@@ -14,9 +14,9 @@
 
 namespace invd {
 
-constexpr uint32_t kShardVersion = 1;
-constexpr int kFutureSteps = 6;       // 0.5 s apart
-constexpr int kMapPoints = 20;        // per map element
+constexpr uint32_t kShardVersion = 2;         // 2: samples carry the navigation target point
+constexpr int kFutureSteps = 6;               // 0.5 s apart
+constexpr int kMapPoints = 20;                // per map element
 constexpr double kRangeX = 30, kRangeY = 15;  // perception range, ego frame
 
 struct ShardError : std::runtime_error {
@@ -34,17 +34,18 @@ struct SampleAgent {
   AgentClass cls = AgentClass::car;
   Box2 box;  // ego frame
   double height = 1.5;
-  Vec2 velocity{0, 0};  // ego frame
-  std::vector<Vec2> future;            // kFutureSteps positions, ego frame at the keyframe
-  std::vector<uint8_t> future_valid;   // 1 where the agent still exists then
+  Vec2 velocity{0, 0};                // ego frame
+  std::vector<Vec2> future;           // kFutureSteps positions, ego frame at the keyframe
+  std::vector<uint8_t> future_valid;  // 1 where the agent still exists then
 };
 
 struct DatasetSample {
   double time = 0;
   double speed = 0, accel = 0, yaw_rate = 0;
   Command command = Command::straight;
-  std::vector<Vec2> ego_future;          // kFutureSteps rear-axle positions, ego frame
-  std::vector<uint8_t> ego_future_valid; // 0 where the rollout ended
+  Vec2 target{0, 0};                      // navigation target point, ego frame
+  std::vector<Vec2> ego_future;           // kFutureSteps rear-axle positions, ego frame
+  std::vector<uint8_t> ego_future_valid;  // 0 where the rollout ended
   std::vector<SampleMapElement> map;
   std::vector<SampleAgent> agents;
   std::vector<std::vector<uint8_t>> jpeg;  // one per camera, in rig order

@@ -22,6 +22,7 @@ struct Observation {
   std::vector<CameraImage> images;  // the six views (empty for planners that do not need them)
   double speed = 0, accel = 0, yaw_rate = 0;
   Command command = Command::straight;
+  Vec2 target{0, 0};  // navigation target point, ego frame (the route point 30 m ahead)
 };
 
 // One planned mode: future rear-axle positions at dt, 2 dt, ... in the ego frame at plan time.

@@ -1,5 +1,7 @@
 // invdrive bench: Google Benchmark cases, reported as Google Benchmark tables or one JSON object
 // of named figures. Area sim: closed-loop simulation speed without rendering or learned planner.
+#include "planner/invdriver/bench.h"
+
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
@@ -11,7 +13,6 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/baselines.h"
-#include "planner/invdriver/bench.h"
 #include "render/memory.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
@@ -50,25 +51,29 @@ void registerSim(const std::string& program) {
   const std::string suite = root + "/scenarios/suites/default.yaml";
   auto jobs = std::make_shared<std::vector<SuiteJob>>(planJobs(suite, 0, nullptr));
   // One worker, in process: simulated seconds per wall second over the default suite.
-  benchmark::RegisterBenchmark("sim/idm_default_suite", [jobs](benchmark::State& st) {
-    double sim_s = 0, wall_s = 0;
-    for (auto _ : st) {
-      for (const auto& job : *jobs) {
-        ScenarioSpec spec = loadScenario(job.scenario_file);
-        const RoadNetwork net = RoadNetwork::load(spec.map_path);
-        resolveAndCheck(spec, net);
-        const ExtractedMap map = extractMap(net);
-        const LoopConfig loop;
-        IdmPlanner planner;
-        const auto t0 = std::chrono::steady_clock::now();
-        const RunRecord rec = runClosedLoop({spec, net, map, job.seed, loop, false}, planner);
-        wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        sim_s += rec.ticks.size() * rec.dt;
-      }
-    }
-    st.counters["sim_realtime_factor"] = sim_s / std::max(wall_s, 1e-9);
-    st.counters["sim_seconds"] = sim_s;
-  })->Iterations(1)->Unit(benchmark::kSecond);
+  benchmark::RegisterBenchmark(
+      "sim/idm_default_suite",
+      [jobs](benchmark::State& st) {
+        double sim_s = 0, wall_s = 0;
+        for (auto _ : st) {
+          for (const auto& job : *jobs) {
+            ScenarioSpec spec = loadScenario(job.scenario_file);
+            const RoadNetwork net = RoadNetwork::load(spec.map_path);
+            resolveAndCheck(spec, net);
+            const ExtractedMap map = extractMap(net);
+            const LoopConfig loop;
+            IdmPlanner planner;
+            const auto t0 = std::chrono::steady_clock::now();
+            const RunRecord rec = runClosedLoop({spec, net, map, job.seed, loop, false}, planner);
+            wall_s += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+            sim_s += rec.ticks.size() * rec.dt;
+          }
+        }
+        st.counters["sim_realtime_factor"] = sim_s / std::max(wall_s, 1e-9);
+        st.counters["sim_seconds"] = sim_s;
+      })
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond);
   // The suite through child processes with one and with two workers.
   for (int workers : {1, 2}) {
     benchmark::RegisterBenchmark(
@@ -78,8 +83,9 @@ void registerSim(const std::string& program) {
             SuiteRunOptions o;
             o.program = program;
             o.child_args = {"--planner", "idm"};
-            o.out_dir = (fs::temp_directory_path() / ("invd_bench_" + std::to_string(getpid()) +
-                                                      "_" + std::to_string(workers))).string();
+            o.out_dir = (fs::temp_directory_path() /
+                         ("invd_bench_" + std::to_string(getpid()) + "_" + std::to_string(workers)))
+                            .string();
             o.workers = workers;
             o.quiet = true;
             const auto t0 = std::chrono::steady_clock::now();
@@ -90,7 +96,10 @@ void registerSim(const std::string& program) {
             st.counters["wall_s"] = wall;
             fs::remove_all(o.out_dir);
           }
-        })->Iterations(1)->UseManualTime()->Unit(benchmark::kSecond);
+        })
+        ->Iterations(1)
+        ->UseManualTime()
+        ->Unit(benchmark::kSecond);
   }
 }
 
@@ -143,36 +152,45 @@ void registerRender() {
               }
               const auto t0 = std::chrono::steady_clock::now();
               renderer.render(scene, rig, &images);
-              seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+              seconds +=
+                  std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
               ++frames;
             }
           }
           st.counters["render_fps"] = frames / std::max(seconds, 1e-9);
           st.counters["frame_ms"] = 1000.0 * seconds / std::max<size_t>(frames, 1);
           st.counters["rss_mb"] = double(renderMemory()) / (1024.0 * 1024.0);
-        })->Iterations(1)->Unit(benchmark::kMillisecond);
+        })
+        ->Iterations(1)
+        ->Unit(benchmark::kMillisecond);
   }
 }
 
 void registerPlanner(const InvDriverConfig& config) {
-  benchmark::RegisterBenchmark("planner/intra_attention_100x20", [](benchmark::State& st) {
-    AttentionBenchResult r;
-    for (auto _ : st) r = benchIntraAttention(100, 20, 64, 4, 2, 20);
-    st.counters["grouped_ms"] = r.grouped_ms;
-    st.counters["dense_masked_ms"] = r.dense_masked_ms;
-    st.counters["full_ms"] = r.full_ms;
-    st.counters["attention_speedup"] = r.speedup;
-    st.counters["max_abs_diff"] = r.max_abs_diff;
-  })->Iterations(1)->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("planner/inference_cpu_profile", [config](benchmark::State& st) {
-    InferenceBenchResult r;
-    for (auto _ : st) r = benchInference(config, 2, 30, 3);
-    st.counters["planner_ms_mean"] = r.planner_ms_mean;
-    st.counters["planner_ms_p95"] = r.planner_ms_p95;
-    st.counters["model_ms_mean"] = r.model_ms_mean;
-    st.counters["parameters"] = double(r.parameters);
-    st.counters["rss_mb"] = double(renderMemory()) / (1024.0 * 1024.0);
-  })->Iterations(1)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("planner/intra_attention_100x20",
+                               [](benchmark::State& st) {
+                                 AttentionBenchResult r;
+                                 for (auto _ : st) r = benchIntraAttention(100, 20, 64, 4, 2, 20);
+                                 st.counters["grouped_ms"] = r.grouped_ms;
+                                 st.counters["dense_masked_ms"] = r.dense_masked_ms;
+                                 st.counters["full_ms"] = r.full_ms;
+                                 st.counters["attention_speedup"] = r.speedup;
+                                 st.counters["max_abs_diff"] = r.max_abs_diff;
+                               })
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("planner/inference_cpu_profile",
+                               [config](benchmark::State& st) {
+                                 InferenceBenchResult r;
+                                 for (auto _ : st) r = benchInference(config, 2, 30, 3);
+                                 st.counters["planner_ms_mean"] = r.planner_ms_mean;
+                                 st.counters["planner_ms_p95"] = r.planner_ms_p95;
+                                 st.counters["model_ms_mean"] = r.model_ms_mean;
+                                 st.counters["parameters"] = double(r.parameters);
+                                 st.counters["rss_mb"] = double(renderMemory()) / (1024.0 * 1024.0);
+                               })
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
 }
 
 }  // namespace
@@ -187,7 +205,8 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
   benchmark::Initialize(&argc, argv.data());
   if (area == "sim") registerSim(program);
   if (area == "render") registerRender();
-  if (area == "planner") registerPlanner(loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml"));
+  if (area == "planner")
+    registerPlanner(loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml"));
   CollectingReporter reporter(json);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
@@ -205,11 +224,11 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
       return -1.0;
     };
     if (area == "planner") {
-      for (const char* k : {"grouped_ms", "dense_masked_ms", "full_ms", "attention_speedup",
-                            "max_abs_diff"})
+      for (const char* k :
+           {"grouped_ms", "dense_masked_ms", "full_ms", "attention_speedup", "max_abs_diff"})
         out[k] = get(std::string("planner/intra_attention_100x20/") + k);
-      for (const char* k : {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters",
-                            "rss_mb"})
+      for (const char* k :
+           {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters", "rss_mb"})
         out[k] = get(std::string("planner/inference_cpu_profile/") + k);
       std::printf("%s\n", out.dump(2).c_str());
       return 0;

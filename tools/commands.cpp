@@ -9,7 +9,9 @@
 #include <thread>
 
 #include "planner/baselines.h"
+#include "sim/loop/provenance.h"
 #include "sim/loop/results.h"
+#include "sim/loop/shards.h"
 #include "sim/loop/video_observer.h"
 #include "sim/metrics/compare.h"
 #include "sim/traffic/map_extraction.h"
@@ -49,8 +51,92 @@ std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std
   return jobs;
 }
 
+std::function<nlohmann::json(const SuiteJob&)> jobStamp(const std::string& planner,
+                                                        const std::string& weights,
+                                                        const std::string& loop_config) {
+  const nlohmann::json run = runProvenance(planner, weights, loop_config);
+  auto cache = std::make_shared<std::map<std::string, nlohmann::json>>();
+  return [run, cache](const SuiteJob& job) {
+    auto it = cache->find(job.scenario_file);
+    if (it == cache->end())
+      it = cache
+               ->emplace(job.scenario_file, jobProvenance(run, job.scenario_file,
+                                                          loadScenario(job.scenario_file).map_path))
+               .first;
+    return it->second;
+  };
+}
+
 LoopConfig loopConfigFrom(const std::string& path) {
   return path.empty() ? LoopConfig{} : loadLoopConfig(path);
+}
+
+std::vector<SuiteJob> selectShard(const std::vector<SuiteJob>& jobs, const std::string& spec,
+                                  const std::string& suite, const nlohmann::json& provenance,
+                                  const std::string& out) {
+  if (spec.empty()) return jobs;
+  const ShardSpec s = parseShard(spec);
+  std::vector<SuiteJob> mine;
+  double expected = 0, total = 0;
+  for (const auto& j : jobs) total += j.duration;
+  for (size_t i : shardJobs(jobs, s)) {
+    mine.push_back(jobs[i]);
+    expected += jobs[i].duration;
+  }
+  writeFileAtomically(out + "/shard.json",
+                      shardManifest(suite, s, jobs, provenance).dump(2) + "\n");
+  spdlog::info("shard {}: {} of {} runs, {:.0f} of {:.0f} simulated s", spec, mine.size(),
+               jobs.size(), expected, total);
+  return mine;
+}
+
+int cmdMerge(const std::vector<std::string>& dirs, const std::string& out) {
+  try {
+    const bool dataset = fs::exists(dirs.front() + "/index.json");
+    const MergedShards m = mergeShards(dirs, dataset ? "index.json" : "results.json",
+                                       dataset ? "rollouts" : "scenarios");
+    const std::string files = dataset ? "shards" : "scenarios";
+    fs::create_directories(out + "/" + files);
+    for (const auto& dir : dirs)  // the per-run files, so that --resume and training find them
+      for (const auto& f : fs::directory_iterator(dir + "/" + files))
+        fs::copy_file(f.path(), fs::path(out) / files / f.path().filename(),
+                      fs::copy_options::overwrite_existing);
+    if (dataset) {
+      nlohmann::json index = m.first;
+      long samples = 0;
+      for (const auto& r : m.runs) samples += r.value("samples", 0);
+      index["rollouts"] = m.runs;
+      index["samples"] = samples;
+      writeFileAtomically(out + "/index.json", index.dump(2) + "\n");
+    } else {
+      const auto w = m.first.value("weights", nlohmann::json());
+      writeSuiteOutputs(
+          {m.first.value("suite", std::string()), m.first.value("planner", std::string()),
+           w.is_string() ? w.get<std::string>() : std::string(), m.runs},
+          out);
+    }
+    spdlog::info("merge: {} runs from {} shard folders -> {}", m.runs.size(), dirs.size(), out);
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
+}
+
+int cmdCheck(const std::string& target, const std::string& loop_config,
+             const std::string& model_config) {
+  try {
+    if (!fs::is_regular_file(target)) throw ConfigError(target + ": no such file");
+    loopConfigFrom(loop_config);
+    if (!model_config.empty()) loadInvDriverConfig(model_config);
+    std::string suite;
+    const auto jobs = planJobs(target, -1, &suite);
+    std::printf("ok: %s, %zu runs\n", suite.c_str(), jobs.size());
+    return 0;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  }
 }
 
 int cmdRun(const RunArgs& a, const std::string& program) {
@@ -60,15 +146,21 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   try {
     if ((a.planner == "invdriver" || a.planner == "ego-mlp") && a.weights.empty())
       throw ConfigError("--planner " + a.planner + " needs --weights CHECKPOINT");
+    if (!a.weights.empty() && a.planner != "invdriver" && a.planner != "ego-mlp")
+      throw ConfigError("--planner " + a.planner + " takes no --weights");
     if (!a.weights.empty() && !fs::exists(a.weights))
       throw ConfigError(a.weights + ": no such checkpoint");
+    if (!a.weights.empty())
+      checkWeights(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height));
     loop = loopConfigFrom(a.loop_config);
     jobs = planJobs(a.target, a.seed, &suite);
+    fs::create_directories(a.out);
+    jobs = selectShard(jobs, a.shard, suite, runProvenance(a.planner, a.weights, a.loop_config),
+                       a.out);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
   }
-  fs::create_directories(a.out);
   SuiteRunOptions o;
   o.program = program;
   o.out_dir = a.out;
@@ -76,6 +168,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   o.resume = a.resume;
   o.timeout_factor = loop.timeout_factor;
   o.min_timeout = loop.min_timeout;
+  o.provenance = jobStamp(a.planner, a.weights, a.loop_config);
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = a.threads > 0 ? a.threads : std::max(1, cores / std::max(1, a.workers));
   o.child_args = {"--planner", a.planner, "--threads", std::to_string(threads)};
@@ -238,15 +331,16 @@ int cmdTable(const std::vector<std::string>& results) {
 }
 
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out) {
-  auto load = [](const std::string& path) {
+  auto parse = [](const std::string& path) {
     std::ifstream in(path);
     if (!in) throw ConfigError(path + ": no such file");
-    nlohmann::json j;
     try {
-      j = nlohmann::json::parse(in);
+      return nlohmann::json::parse(in);
     } catch (const std::exception& e) {
       throw ConfigError(path + ": not JSON: " + e.what());
     }
+  };
+  auto entries = [](const std::string& path, const nlohmann::json& j) {
     try {
       return compareEntries(j);
     } catch (const std::exception& e) {
@@ -255,11 +349,14 @@ int cmdCompare(const std::string& a, const std::string& b, const std::string& ou
   };
   nlohmann::json cmp;
   try {
-    cmp = compareRuns(load(a), load(b));
+    const nlohmann::json ja = parse(a), jb = parse(b);
+    cmp = compareRuns(entries(a, ja), entries(b, jb));
+    cmp["warnings"] = provenanceWarnings(ja, jb);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
   }
+  for (const auto& w : cmp["warnings"]) spdlog::warn("{}", w.get<std::string>());
   const std::string md = compareMarkdown(cmp);
   std::printf("%s", md.c_str());
   if (!out.empty()) {

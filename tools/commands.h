@@ -1,14 +1,15 @@
 // The invdrive subcommands; each returns the process exit code (2 = bad input).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
 #include "planner/invdriver/config.h"
 #include "planner/mixture.h"
 #include "planner/planner.h"
-#include "sim/loop/config.h"
 #include "render/scene_renderer.h"
+#include "sim/loop/config.h"
 #include "sim/loop/suite_runner.h"
 
 namespace invd {
@@ -27,6 +28,7 @@ struct RunArgs {
   int width = 176, height = 99;  // camera images (video, image planners)
   std::string weights;           // learned planners
   int threads = 0;               // torch threads of a learned planner; 0: cores / workers
+  std::string shard;             // "I/N": run the I-th of N slices of the suite (shards.h)
 };
 
 struct TrainArgs {
@@ -47,6 +49,9 @@ struct EvalArgs {
 std::vector<std::string> plannerNames();
 std::unique_ptr<Planner> makePlanner(const std::string& name, const std::string& weights,
                                      const CameraRig& rig, int threads);
+// Loads the planner's weights once, before a suite starts: throws ConfigError with one line
+// naming the file and why it is not a checkpoint of that planner (no LibTorch stack trace).
+void checkWeights(const std::string& planner, const std::string& weights, const CameraRig& rig);
 int cmdTrain(const TrainArgs& args);
 InvDriverConfig loadInvDriverConfig(const std::string& path);
 int cmdEval(const EvalArgs& args);
@@ -64,6 +69,7 @@ struct DatasetArgs {
   double beta = 0.5;
   double perturb = 0;  // perturbations (ChauffeurNet), with any driver
   int threads = 1;
+  std::string shard;  // "I/N": collect the I-th of N slices of the suite
 };
 
 // The renderer settings of a scenario's render block at a resolution.
@@ -71,9 +77,17 @@ RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height);
 
 // Loads and checks every scenario of a scenario or suite file against its network: the jobs.
 // Throws ConfigError / std::runtime_error on bad input.
+// The provenance stamp of a suite's jobs (sim/loop/provenance.h), each scenario hashed once.
+std::function<nlohmann::json(const SuiteJob&)> jobStamp(const std::string& planner,
+                                                        const std::string& weights,
+                                                        const std::string& loop_config);
 std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite);
 LoopConfig loopConfigFrom(const std::string& path);
 
+// Loads and checks a scenario or suite (networks, routes, lanes, events) and the configs
+// without running anything: 0 when valid, 2 with the reason otherwise.
+int cmdCheck(const std::string& target, const std::string& loop_config,
+             const std::string& model_config);
 int cmdRun(const RunArgs& args, const std::string& program);
 // Renders one moment of a scenario (sumo-expert up to `at`): six PNGs, the BEV PNG, rig.json.
 int cmdRender(const std::string& scenario, double at, int seed, int width, int height,
@@ -82,6 +96,13 @@ int cmdRunOne(const RunArgs& args);
 // A Markdown table of the suite aggregates of several results.json files, one row each.
 int cmdTable(const std::vector<std::string>& results);
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out);
+// Merges the outputs of `run --shard` (or `dataset --shard`) into one suite result (dataset) in
+// out: 0, or 2 naming what is missing, duplicated or of another run.
+int cmdMerge(const std::vector<std::string>& dirs, const std::string& out);
+// Cuts jobs to the shard `spec` names (all of them when empty) and writes out/shard.json.
+std::vector<SuiteJob> selectShard(const std::vector<SuiteJob>& jobs, const std::string& spec,
+                                  const std::string& suite, const nlohmann::json& provenance,
+                                  const std::string& out);
 int cmdDataset(const DatasetArgs& args, const std::string& program);
 // The on-policy planner of a dataset command: --drive (or the teacher alone, for perturbed
 // expert data) mixed with --teacher at --beta. Throws ConfigError on bad names or weights.

@@ -94,8 +94,8 @@ void plotRounds(const nlohmann::json& rows, const std::string& png) {
     cv::putText(img, key, {w - right + 10, top + 20 + 20 * legend++}, font, 0.45, colour);
   }
   for (int i = 0; i < n; ++i)
-    cv::putText(img, rows[size_t(i)].value("round", std::string()), {px(i) - 12, h - 20}, font,
-                0.4, {60, 60, 60});
+    cv::putText(img, rows[size_t(i)].value("round", std::string()), {px(i) - 12, h - 20}, font, 0.4,
+                {60, 60, 60});
   cv::putText(img, "closed-loop score by DAgger round", {left, 20}, font, 0.5, {0, 0, 0});
   cv::imwrite(png, img);
 }
@@ -107,9 +107,10 @@ std::string fmtCell(const nlohmann::json& v) {
 }
 
 void writeTable(const nlohmann::json& rows, const fs::path& out) {
-  std::string md = "| round | beta | samples | driving_score | success_rate | route_completion | "
-                   "collisions | at_fault_collisions | off_road | failed |\n"
-                   "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  std::string md =
+      "| round | beta | samples | driving_score | success_rate | route_completion | "
+      "collisions | at_fault_collisions | off_road | failed |\n"
+      "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : rows) {
     md += "| " + r.value("round", std::string()) + " | " + fmtCell(r["beta"]) + " | " +
           fmtCell(r.value("samples", nlohmann::json())) + " |";
@@ -189,9 +190,12 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
         return 1;
       }
       writeFileAtomically((dir / "trained.json").string(),
-                          nlohmann::json{{"steps", sum.step}, {"val_total", sum.val_total},
+                          nlohmann::json{{"steps", sum.step},
+                                         {"val_total", sum.val_total},
                                          {"samples_per_s", sum.samples_per_s},
-                                         {"init_from", weights}}.dump(2) + "\n");
+                                         {"init_from", weights}}
+                                  .dump(2) +
+                              "\n");
     }
     if (score(c, next.string(), dir / "closed-eval", program) == 2) return 2;
     rows.push_back(roundRow(std::to_string(r), beta, dir));

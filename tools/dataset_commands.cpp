@@ -11,6 +11,7 @@
 #include "render/bev_canvas.h"
 #include "render/video_writer.h"
 #include "sim/loop/dataset_recorder.h"
+#include "sim/loop/provenance.h"
 #include "sim/world/frames.h"
 #include "tools/commands.h"
 
@@ -28,6 +29,39 @@ RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height) {
   return rc;
 }
 
+namespace {
+
+// The dataset-one arguments of a collection.
+std::vector<std::string> childArgs(const DatasetArgs& a) {
+  std::vector<std::string> args{"--width", std::to_string(a.width), "--height",
+                                std::to_string(a.height)};
+  if (!a.drive.empty() || a.perturb > 0) {
+    const std::string drive = a.drive.empty() ? a.teacher : a.drive;
+    args.insert(args.end(),
+                {"--drive", drive, "--teacher", a.teacher, "--beta", std::to_string(a.beta),
+                 "--perturb", std::to_string(a.perturb), "--threads", std::to_string(a.threads)});
+    if (!a.weights.empty()) args.insert(args.end(), {"--weights", a.weights});
+  }
+  return args;
+}
+
+// What makes a rollout (the child arguments without --threads, which changes the speed, not the
+// data): resume and merge accept only rollouts of the same recipe.
+std::string recipeOf(const DatasetArgs& a) {
+  const auto args = childArgs(a);
+  std::string recipe = "dataset";
+  for (size_t i = 0; i < args.size(); ++i) {
+    if (args[i] == "--threads") {
+      ++i;
+      continue;
+    }
+    recipe += " " + args[i];
+  }
+  return recipe;
+}
+
+}  // namespace
+
 int cmdDataset(const DatasetArgs& a, const std::string& program) {
   std::string suite;
   std::vector<SuiteJob> jobs;
@@ -38,27 +72,22 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
       makeMixture(a, rig, 0);
     }
     jobs = planJobs(a.target, -1, &suite);
+    fs::create_directories(fs::path(a.out) / "shards");
+    jobs = selectShard(jobs, a.shard, suite, runProvenance(recipeOf(a), a.weights, ""), a.out);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
   }
-  fs::create_directories(fs::path(a.out) / "shards");
   SuiteRunOptions o;
   o.program = program;
   o.child_command = "dataset-one";
-  o.child_args = {"--width", std::to_string(a.width), "--height", std::to_string(a.height)};
-  if (!a.drive.empty() || a.perturb > 0) {
-    const std::string drive = a.drive.empty() ? a.teacher : a.drive;
-    o.child_args.insert(o.child_args.end(),
-                        {"--drive", drive, "--teacher", a.teacher, "--beta",
-                         std::to_string(a.beta), "--perturb", std::to_string(a.perturb),
-                         "--threads", std::to_string(a.threads)});
-    if (!a.weights.empty()) o.child_args.insert(o.child_args.end(), {"--weights", a.weights});
-  }
+  o.child_args = childArgs(a);
   o.out_dir = a.out;
   o.workers = a.workers;
   o.resume = a.resume;
-  spdlog::info("dataset {}: {} rollouts on {} worker(s) -> {}", suite, jobs.size(), a.workers, a.out);
+  o.provenance = jobStamp(recipeOf(a), a.weights, "");
+  spdlog::info("dataset {}: {} rollouts on {} worker(s) -> {}", suite, jobs.size(), a.workers,
+               a.out);
   const auto results = runSuiteJobs(jobs, o);
   long samples = 0;
   int errors = 0;
@@ -66,11 +95,15 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
     samples += r.value("samples", 0);
     errors += r.value("status", "") != "ok";
   }
-  nlohmann::json index{{"suite", suite}, {"rollouts", results}, {"samples", samples},
-                       {"shard_version", kShardVersion}, {"width", a.width}, {"height", a.height}};
+  nlohmann::json index{{"suite", suite},     {"rollouts", results},
+                       {"samples", samples}, {"shard_version", kShardVersion},
+                       {"width", a.width},   {"height", a.height}};
   if (!a.drive.empty() || a.perturb > 0)
-    index["on_policy"] = {{"drive", a.drive.empty() ? a.teacher : a.drive}, {"weights", a.weights},
-                          {"teacher", a.teacher}, {"beta", a.beta}, {"perturb", a.perturb}};
+    index["on_policy"] = {{"drive", a.drive.empty() ? a.teacher : a.drive},
+                          {"weights", a.weights},
+                          {"teacher", a.teacher},
+                          {"beta", a.beta},
+                          {"perturb", a.perturb}};
   writeFileAtomically(a.out + "/index.json", index.dump(2) + "\n");
   spdlog::info("dataset {}: {} samples in {} shards ({} failed)", suite, samples,
                results.size() - errors, errors);
@@ -123,7 +156,8 @@ int cmdDatasetOne(const DatasetArgs& a) {
   const ExtractedMap map = extractMap(*net);
   const LoopConfig loop;
   const std::string stem = spec.name + "__s" + std::to_string(seed);
-  const fs::path shard_path = fs::path(a.out).parent_path().parent_path() / "shards" / (stem + ".shard");
+  const fs::path shard_path =
+      fs::path(a.out).parent_path().parent_path() / "shards" / (stem + ".shard");
   nlohmann::json result{{"name", spec.name}, {"seed", seed}};
   try {
     SceneRenderer renderer(renderConfigFor(varied, a.width, a.height));
@@ -181,8 +215,9 @@ int cmdDatasetInspect(const std::string& dir) {
       for (const auto& g : smp.agents) agent_classes[toString(g.cls)]++;
     }
   }
-  std::printf("shards: %zu (%d failed their check)\nsamples: %ld (%ld with a full 3 s ego future)\n",
-              shards.size(), bad, samples, valid_future);
+  std::printf(
+      "shards: %zu (%d failed their check)\nsamples: %ld (%ld with a full 3 s ego future)\n",
+      shards.size(), bad, samples, valid_future);
   std::printf("agents per sample: %.2f\n", samples ? double(agents) / samples : 0.0);
   auto print = [](const char* title, const std::map<std::string, long>& m) {
     std::printf("%s:", title);
@@ -221,17 +256,18 @@ void drawOnCamera(cv::Mat& img, const ShardCamera& cam, const DatasetSample& s) 
   for (const auto& m : s.map) {
     const size_t n = m.points.size();
     for (size_t i = 0; i + (m.closed ? 0 : 1) < n; ++i)
-      line({m.points[i].x(), m.points[i].y(), 0}, {m.points[(i + 1) % n].x(), m.points[(i + 1) % n].y(), 0},
-           map_colour[int(m.cls)]);
+      line({m.points[i].x(), m.points[i].y(), 0},
+           {m.points[(i + 1) % n].x(), m.points[(i + 1) % n].y(), 0}, map_colour[int(m.cls)]);
   }
   for (const auto& a : s.agents) {
     const auto corners = a.box.corners();
     for (double z : {0.0, a.height})
       for (size_t i = 0; i < 4; ++i)
-        line({corners[i].x(), corners[i].y(), z}, {corners[(i + 1) % 4].x(), corners[(i + 1) % 4].y(), z},
-             {0, 255, 0});
+        line({corners[i].x(), corners[i].y(), z},
+             {corners[(i + 1) % 4].x(), corners[(i + 1) % 4].y(), z}, {0, 255, 0});
     for (size_t i = 0; i < 4; ++i)
-      line({corners[i].x(), corners[i].y(), 0}, {corners[i].x(), corners[i].y(), a.height}, {0, 255, 0});
+      line({corners[i].x(), corners[i].y(), 0}, {corners[i].x(), corners[i].y(), a.height},
+           {0, 255, 0});
   }
   for (size_t i = 0; i + 1 < s.ego_future.size(); ++i)
     if (s.ego_future_valid[i + 1])
@@ -284,12 +320,14 @@ int cmdDatasetPreview(const std::string& dir, const std::string& out, int count)
     Plan future;
     future.modes.push_back({s.ego_future, 1.0});
     const cv::Mat bev = drawBev(scene, &future);
-    const std::string hud = shard.scenario + " seed " + std::to_string(shard.seed) + " t=" +
-                            std::to_string(s.time).substr(0, 5) + " cmd " + toString(s.command);
+    const std::string hud = shard.scenario + " seed " + std::to_string(shard.seed) +
+                            " t=" + std::to_string(s.time).substr(0, 5) + " cmd " +
+                            toString(s.command);
     VideoOptions vo;
     vo.camera_scale = 1;
     const cv::Mat frame = composeFrame(images, bev, hud, vo);
-    const std::string path = out + "/" + shard.scenario + "__s" + std::to_string(shard.seed) + ".png";
+    const std::string path =
+        out + "/" + shard.scenario + "__s" + std::to_string(shard.seed) + ".png";
     cv::imwrite(path, frame);
     spdlog::info("preview: {}", path);
     ++written;

@@ -43,6 +43,21 @@ std::unique_ptr<Planner> makePlanner(const std::string& name, const std::string&
   return InvDriverPlanner::fromCheckpoint(weights, rig, o);
 }
 
+void checkWeights(const std::string& planner, const std::string& weights, const CameraRig& rig) {
+  auto firstLine = [](const std::string& s) { return s.substr(0, s.find('\n')); };
+  try {
+    makePlanner(planner, weights, rig, 1);
+  } catch (const ConfigError&) {
+    throw;
+  } catch (const c10::Error& e) {
+    throw ConfigError(weights + ": not a usable " + planner +
+                      " checkpoint: " + firstLine(e.what_without_backtrace()));
+  } catch (const std::exception& e) {
+    throw ConfigError(weights + ": not a usable " + planner +
+                      " checkpoint: " + firstLine(e.what()));
+  }
+}
+
 int cmdTrain(const TrainArgs& a) {
   TrainOptions o;
   try {

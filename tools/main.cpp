@@ -1,8 +1,8 @@
 // invdrive: the command line of InvDrive (run suites, run one scenario, compare, bench).
-#include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <climits>
 
 #include "planner/baselines.h"
@@ -44,19 +44,38 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   invd::RunArgs run;
   auto* run_cmd = app.add_subcommand("run", "run a scenario or a suite, one child process each");
-  run_cmd->add_option("target", run.target, "scenario or suite YAML")->required()
+  run_cmd->add_option("target", run.target, "scenario or suite YAML")
+      ->required()
       ->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out, "output folder")->required();
   run_cmd->add_option("--workers", run.workers, "parallel scenarios")->check(CLI::Range(1, 64));
   run_cmd->add_flag("--resume", run.resume, "skip scenarios whose result is already written");
+  run_cmd->add_option("--shard", run.shard, "I/N: run the I-th of N balanced slices (merge)");
   addRunOptions(run_cmd, run);
 
   invd::RunArgs one;
   auto* one_cmd = app.add_subcommand("run-one", "run one scenario in this process");
-  one_cmd->add_option("scenario", one.target, "scenario YAML")->required()
+  one_cmd->add_option("scenario", one.target, "scenario YAML")
+      ->required()
       ->check(CLI::ExistingFile);
   one_cmd->add_option("--out", one.out, "result JSON (default: print)");
   addRunOptions(one_cmd, one);
+
+  std::string check_target, check_loop, check_model;
+  auto* check_cmd = app.add_subcommand(
+      "check", "validate a scenario or suite (and configs) without running: exit 0 or 2");
+  check_cmd->add_option("target", check_target, "scenario or suite YAML")->required();
+  check_cmd->add_option("--loop-config", check_loop, "loop config YAML");
+  check_cmd->add_option("--model-config", check_model, "InVDriver model config YAML");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out;
+  auto* merge_cmd =
+      app.add_subcommand("merge", "merge the outputs of run/dataset --shard into one");
+  merge_cmd->add_option("dirs", merge_dirs, "shard output folders")
+      ->required()
+      ->check(CLI::ExistingDirectory);
+  merge_cmd->add_option("--out", merge_out, "merged output folder")->required();
 
   std::string cmp_a, cmp_b, cmp_out;
   auto* cmp_cmd = app.add_subcommand("compare", "paired comparison of two results.json files");
@@ -66,7 +85,8 @@ int main(int argc, char** argv) {
 
   std::vector<std::string> table_files;
   auto* table_cmd = app.add_subcommand("table", "Markdown table of suite aggregates");
-  table_cmd->add_option("results", table_files, "results.json files")->required()
+  table_cmd->add_option("results", table_files, "results.json files")
+      ->required()
       ->check(CLI::ExistingFile);
 
   invd::DatasetArgs ds;
@@ -77,6 +97,7 @@ int main(int argc, char** argv) {
   ds_cmd->add_option("--out", ds.out, "dataset folder (with --preview: PNG folder)");
   ds_cmd->add_option("--workers", ds.workers, "parallel rollouts")->check(CLI::Range(1, 64));
   ds_cmd->add_flag("--resume", ds.resume, "keep the shards already written");
+  ds_cmd->add_option("--shard", ds.shard, "I/N: collect the I-th of N balanced slices (merge)");
   ds_cmd->add_option("--width", ds.width, "camera image width")->check(CLI::Range(16, 4096));
   ds_cmd->add_option("--height", ds.height, "camera image height")->check(CLI::Range(16, 4096));
   ds_cmd->add_option("--inspect", inspect_dir, "print counts of a dataset folder")
@@ -85,14 +106,16 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   ds_cmd->add_option("--count", preview_count, "samples to preview")->check(CLI::Range(1, 1000));
   auto on_policy = [](CLI::App* cmd, invd::DatasetArgs& d) {
-    cmd->add_option("--drive", d.drive, "on-policy data: the learner that drives (invdriver or "
-                                        "a baseline); default: sumo-expert rollouts");
+    cmd->add_option("--drive", d.drive,
+                    "on-policy data: the learner that drives (invdriver or "
+                    "a baseline); default: sumo-expert rollouts");
     cmd->add_option("--weights", d.weights, "the learner's checkpoint (invdriver)");
     cmd->add_option("--teacher", d.teacher, "the privileged planner whose plan labels each state");
     cmd->add_option("--beta", d.beta, "probability that the teacher's plan is executed")
         ->check(CLI::Range(0.0, 1.0));
-    cmd->add_option("--perturb", d.perturb, "probability per planning call that a perturbation "
-                                            "(lateral offset, heading error) starts")
+    cmd->add_option("--perturb", d.perturb,
+                    "probability per planning call that a perturbation "
+                    "(lateral offset, heading error) starts")
         ->check(CLI::Range(0.0, 1.0));
     cmd->add_option("--threads", d.threads, "torch threads of the learner")
         ->check(CLI::Range(1, 64));
@@ -101,20 +124,24 @@ int main(int argc, char** argv) {
   invd::DatasetArgs ds_one;
   on_policy(app.add_subcommand("dataset-one", "record one rollout (a child)"), ds_one);
   auto* ds_one_cmd = app.get_subcommand("dataset-one");
-  ds_one_cmd->add_option("scenario", ds_one.target, "scenario YAML")->required()
+  ds_one_cmd->add_option("scenario", ds_one.target, "scenario YAML")
+      ->required()
       ->check(CLI::ExistingFile);
   ds_one_cmd->add_option("--out", ds_one.out, "result JSON in DIR/scenarios/")->required();
   ds_one_cmd->add_option("--seed", ds_one.seed, "seed")->check(CLI::NonNegativeNumber);
-  ds_one_cmd->add_option("--width", ds_one.width, "camera image width")->check(CLI::Range(16, 4096));
+  ds_one_cmd->add_option("--width", ds_one.width, "camera image width")
+      ->check(CLI::Range(16, 4096));
   ds_one_cmd->add_option("--height", ds_one.height, "camera image height")
       ->check(CLI::Range(16, 4096));
 
   std::string dagger_config, dagger_out;
   int dagger_rounds = 1;
-  auto* dagger_cmd = app.add_subcommand("dagger", "on-policy rounds: collect with a teacher, "
-                                                  "aggregate, fine-tune, score");
+  auto* dagger_cmd = app.add_subcommand("dagger",
+                                        "on-policy rounds: collect with a teacher, "
+                                        "aggregate, fine-tune, score");
   dagger_cmd->add_option("--config", dagger_config, "DAgger recipe YAML (planner/configs/)")
-      ->required()->check(CLI::ExistingFile);
+      ->required()
+      ->check(CLI::ExistingFile);
   dagger_cmd->add_option("--rounds", dagger_rounds, "rounds to have done")
       ->check(CLI::Range(1, 100));
   dagger_cmd->add_option("--out", dagger_out, "output folder (resumed per round)")->required();
@@ -123,7 +150,8 @@ int main(int argc, char** argv) {
   double render_at = 0;
   int render_seed = -1, render_w = 176, render_h = 99;
   auto* render_cmd = app.add_subcommand("render", "render one moment: six PNGs, BEV, rig.json");
-  render_cmd->add_option("scenario", render_scenario, "scenario YAML")->required()
+  render_cmd->add_option("scenario", render_scenario, "scenario YAML")
+      ->required()
       ->check(CLI::ExistingFile);
   render_cmd->add_option("--at", render_at, "scenario time, s")->required();
   render_cmd->add_option("--out", render_out, "output folder")->required();
@@ -135,9 +163,11 @@ int main(int argc, char** argv) {
   auto* train_cmd = app.add_subcommand("train", "train InVDriver (or the ego-MLP baseline)");
   train_cmd->add_option("--config", tr.config, "model config YAML (planner/configs/)")
       ->check(CLI::ExistingFile);
-  train_cmd->add_option("--data", tr.data, "training split folder")->required()
+  train_cmd->add_option("--data", tr.data, "training split folder")
+      ->required()
       ->check(CLI::ExistingDirectory);
-  train_cmd->add_option("--eval", tr.eval, "validation split folder")->check(CLI::ExistingDirectory);
+  train_cmd->add_option("--eval", tr.eval, "validation split folder")
+      ->check(CLI::ExistingDirectory);
   train_cmd->add_option("--out", tr.out, "checkpoint path")->required();
   train_cmd->add_flag("--resume", tr.resume, "continue where the last run stopped");
   train_cmd->add_option("--init", tr.init, "start from this checkpoint's weights (fine-tune)")
@@ -148,8 +178,9 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--batch", tr.batch, "batch size")->check(CLI::Range(1, 256));
   train_cmd->add_option("--steps", tr.steps, "optimizer steps")->check(CLI::Range(1, 10000000));
   train_cmd->add_option("--warmup", tr.warmup, "warm-up steps")->check(CLI::NonNegativeNumber);
-  train_cmd->add_option("--stage1-steps", tr.stage1_steps,
-                        "steps with planning losses off (VAD's first stage)")
+  train_cmd
+      ->add_option("--stage1-steps", tr.stage1_steps,
+                   "steps with planning losses off (VAD's first stage)")
       ->check(CLI::NonNegativeNumber);
   train_cmd->add_option("--lr", tr.lr, "peak learning rate")->check(CLI::PositiveNumber);
   train_cmd->add_option("--eval-every", tr.eval_every, "validation every N steps");
@@ -163,7 +194,9 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--weights", ev.weights, "InVDriver checkpoint")->check(CLI::ExistingFile);
   eval_cmd->add_option("--ego-mlp-weights", ev.ego_mlp_weights, "ego-MLP checkpoint")
       ->check(CLI::ExistingFile);
-  eval_cmd->add_option("--data", ev.data, "split folder")->required()->check(CLI::ExistingDirectory);
+  eval_cmd->add_option("--data", ev.data, "split folder")
+      ->required()
+      ->check(CLI::ExistingDirectory);
   eval_cmd->add_option("--out", ev.out, "output folder")->required();
   eval_cmd->add_option("--threads", ev.threads, "torch threads")->check(CLI::Range(1, 64));
   eval_cmd->add_option("--max-samples", ev.max_samples, "evaluate this many samples");
@@ -172,7 +205,9 @@ int main(int argc, char** argv) {
   bool bench_json = false;
   std::vector<std::string> bench_args;
   auto* bench_cmd = app.add_subcommand("bench", "benchmarks (Google Benchmark)");
-  bench_cmd->add_option("area", area, "sim")->required()->check(CLI::IsMember({"sim", "render", "planner"}));
+  bench_cmd->add_option("area", area, "sim")
+      ->required()
+      ->check(CLI::IsMember({"sim", "render", "planner"}));
   bench_cmd->add_flag("--json", bench_json, "print one JSON object of named figures");
   bench_cmd->add_option("--benchmark-args", bench_args, "passed to Google Benchmark");
 
@@ -185,6 +220,7 @@ int main(int argc, char** argv) {
   try {
     if (*run_cmd) return invd::cmdRun(run, selfPath());
     if (*one_cmd) return invd::cmdRunOne(one);
+    if (*check_cmd) return invd::cmdCheck(check_target, check_loop, check_model);
     if (*ds_cmd) {
       if (!inspect_dir.empty()) return invd::cmdDatasetInspect(inspect_dir);
       if (!preview_dir.empty()) {
@@ -204,6 +240,7 @@ int main(int argc, char** argv) {
     if (*eval_cmd) return invd::cmdEval(ev);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);
+    if (*merge_cmd) return invd::cmdMerge(merge_dirs, merge_out);
     if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);
   } catch (const CLI::Error& e) {
     spdlog::error("{}", e.what());

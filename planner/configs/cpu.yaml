@@ -35,6 +35,8 @@ plan_modes: 3                   # K_I: commands right, left, straight (VAD order
 plan_points: 6                  # K_P
 plan_layers: 1
 plan_dt: 0.5
+navigation: command             # command | target | both: route guidance of the planning head
+ego_status: true                # speed, acceleration, yaw rate enter the ego query
 attention_mode: grouped         # grouped | dense_masked | full (the paper's unmasked ablation)
 perception_intra: true          # the added intra-instance layers, per module (Table 2)
 prediction_intra: true

@@ -102,8 +102,7 @@ SampleTargets makeTargets(const DatasetSample& s, const InvDriverConfig& cfg) {
   t.ego_future_valid = torch::zeros({kp}, torch::kBool);
   const int64_t ne = std::min<int64_t>(kp, int64_t(s.ego_future.size()));
   for (int64_t j = 0; j < ne; ++j) {
-    const bool ok =
-        size_t(j) < s.ego_future_valid.size() && s.ego_future_valid[size_t(j)] != 0;
+    const bool ok = size_t(j) < s.ego_future_valid.size() && s.ego_future_valid[size_t(j)] != 0;
     t.ego_future_valid[j] = ok;
     if (!ok) continue;
     t.ego_future[j][0] = float(s.ego_future[size_t(j)].x());
@@ -166,9 +165,9 @@ CameraTensors cameraTensors(const Shard& shard, const DatasetSample& sample,
     const CameraImage& im = images[size_t(i)];
     const ShardCamera& cam = shard.rig[size_t(i)];
     out.images[i] = imageTensor(im, w, h);
-    const auto [k, e] = cameraMatrices(cam.K.data(), cam.camera_to_ego.data(),
-                                       cam.width > 0 ? cam.width : im.width,
-                                       cam.height > 0 ? cam.height : im.height, cfg);
+    const auto [k, e] =
+        cameraMatrices(cam.K.data(), cam.camera_to_ego.data(), cam.width > 0 ? cam.width : im.width,
+                       cam.height > 0 ? cam.height : im.height, cfg);
     out.intrinsics[i] = k;
     out.extrinsics[i] = e;
   }
@@ -208,8 +207,10 @@ ModelInput observationInput(const Observation& obs, const CameraRig& rig,
     in.intrinsics[0][i] = km;
     in.extrinsics[0][i] = em;
   }
-  in.ego_status = torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
+  in.ego_status =
+      torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
   in.command = torch::full({1}, int64_t(obs.command), torch::kLong);
+  in.target = torch::tensor({float(obs.target.x()), float(obs.target.y())}).view({1, 2});
   return in;
 }
 
@@ -220,6 +221,7 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
   std::vector<torch::Tensor> images, intr, extr;
   b.input.ego_status = torch::empty({n, 3});
   b.input.command = torch::empty({n}, torch::kLong);
+  b.input.target = torch::empty({n, 2});
   for (int64_t i = 0; i < n; ++i) {
     const Shard& shard = *samples[size_t(i)].first;
     const DatasetSample& s = *samples[size_t(i)].second;
@@ -233,6 +235,8 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
     b.input.ego_status[i][1] = s.accel;
     b.input.ego_status[i][2] = s.yaw_rate;
     b.input.command[i] = int64_t(s.command);
+    b.input.target[i][0] = s.target.x();
+    b.input.target[i][1] = s.target.y();
     b.targets.push_back(makeTargets(s, cfg));
   }
   if (with_images && n > 0) {

@@ -1,5 +1,6 @@
 #include "planner/invdriver/config.h"
 
+#include <cmath>
 #include <nlohmann/json.hpp>
 #include <set>
 #include <sstream>
@@ -16,7 +17,8 @@ namespace {
   X(pillar_heights) X(bev_layers) X(bev_conv_blocks) X(map_instances) X(map_points)           \
   X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)           \
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
-  X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)
+  X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
+  X(navigation) X(ego_status)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob)
@@ -102,6 +104,47 @@ void validate(const InvDriverConfig& c) {
   auto positive = [&](const char* name, int v) {
     if (v <= 0) fail(std::string(name) + " must be positive, got " + std::to_string(v));
   };
+  auto finite = [&](const char* name, double v) {
+    if (!std::isfinite(v)) fail(std::string(name) + " must be a finite number");
+  };
+  finite("dropout", c.dropout);
+  finite("plan_dt", c.plan_dt);
+  finite("intra_block_prob", c.intra_block_prob);
+  finite("range_x_min", c.range_x_min);
+  finite("range_x_max", c.range_x_max);
+  finite("range_y_min", c.range_y_min);
+  finite("range_y_max", c.range_y_max);
+  for (double h : c.pillar_heights) finite("pillar_heights[i]", h);
+  const LossConfig& l = c.loss;
+  for (const auto& [name, v] : std::vector<std::pair<const char*, double>>{
+           {"loss.map_cls", l.map_cls},
+           {"loss.map_pts", l.map_pts},
+           {"loss.map_dir", l.map_dir},
+           {"loss.det_cls", l.det_cls},
+           {"loss.det_box", l.det_box},
+           {"loss.motion_reg", l.motion_reg},
+           {"loss.motion_cls", l.motion_cls},
+           {"loss.plan_l1", l.plan_l1},
+           {"loss.plan_collision", l.plan_collision},
+           {"loss.plan_boundary", l.plan_boundary},
+           {"loss.plan_direction", l.plan_direction},
+           {"loss.match_map_cls", l.match_map_cls},
+           {"loss.match_map_pts", l.match_map_pts},
+           {"loss.match_det_cls", l.match_det_cls},
+           {"loss.match_det_box", l.match_det_box},
+           {"loss.focal_alpha", l.focal_alpha},
+           {"loss.focal_gamma", l.focal_gamma},
+           {"loss.velocity_code_weight", l.velocity_code_weight},
+           {"loss.score_threshold", l.score_threshold},
+           {"loss.collision_lateral", l.collision_lateral},
+           {"loss.collision_longitudinal", l.collision_longitudinal},
+           {"loss.collision_radius", l.collision_radius},
+           {"loss.boundary_distance", l.boundary_distance},
+           {"loss.direction_distance", l.direction_distance},
+           {"loss.direction_min_motion", l.direction_min_motion}}) {
+    finite(name, v);
+    if (v < 0) fail(std::string(name) + " must be >= 0, got " + std::to_string(v));
+  }
   if (c.loss.constraint_targets != "gt" && c.loss.constraint_targets != "pred")
     fail("loss.constraint_targets must be gt or pred, got '" + c.loss.constraint_targets + "'");
   positive("embed_dim", c.embed_dim);
@@ -140,7 +183,16 @@ void validate(const InvDriverConfig& c) {
   if (c.intra_block_prob < 0 || c.intra_block_prob >= 1) fail("intra_block_prob must be in [0, 1)");
   if (c.dropout < 0 || c.dropout >= 1) fail("dropout must be in [0, 1)");
   if (!(c.plan_dt > 0)) fail("plan_dt must be positive");
+  if (c.navigation != "command" && c.navigation != "target" && c.navigation != "both")
+    fail("navigation must be command, target or both, got '" + c.navigation + "'");
+  if (usesCommand(c) && c.plan_modes < 3)
+    fail("navigation " + c.navigation + " needs plan_modes >= 3 (one per command), got " +
+         std::to_string(c.plan_modes));
 }
+
+bool usesCommand(const InvDriverConfig& c) { return c.navigation != "target"; }
+bool usesTarget(const InvDriverConfig& c) { return c.navigation != "command"; }
+int64_t planMode(const InvDriverConfig& c, int64_t command) { return usesCommand(c) ? command : 0; }
 
 nlohmann::json toJson(const InvDriverConfig& c) {
   nlohmann::json j;

@@ -2,6 +2,7 @@
 // profile's defaults (MODEL.md "Sizes"), the `paper` profile, and JSON for checkpoints. No torch.
 #pragma once
 
+#include <cstdint>
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
@@ -101,6 +102,11 @@ struct InvDriverConfig {
   int plan_points = 6;
   int plan_layers = 1;
   double plan_dt = 0.5;
+  // Route guidance the planning head reads: "command" (the three-way command picks the mode),
+  // "target" (the route point kTargetDistance ahead, ego frame, enters the ego query; mode 0 is
+  // the plan), or "both" (the target point enters the query and the command picks the mode).
+  std::string navigation = "command";
+  bool ego_status = true;  // speed, acceleration and yaw rate enter the ego query
 
   // Intra-instance self-attention.
   AttentionMode attention_mode = AttentionMode::grouped;
@@ -119,6 +125,13 @@ InvDriverConfig profileByName(const std::string& name);
 
 // Throws std::invalid_argument naming the first inconsistent value.
 void validate(const InvDriverConfig& c);
+
+// Whether the command selects the plan mode / the target point enters the planning head.
+bool usesCommand(const InvDriverConfig& c);
+bool usesTarget(const InvDriverConfig& c);
+// The plan mode that is the plan for a command (Command's order): the command itself, or 0 when
+// the navigation input is the target point alone.
+int64_t planMode(const InvDriverConfig& c, int64_t command);
 
 // Nested keys mirror the field names ("loss": {...}); fromJson starts from the cpu profile (or the
 // profile named by "profile"), overrides the keys present and rejects unknown keys.

@@ -45,7 +45,8 @@ struct InvDriverPlanner::Impl {
     model->eval();
   }
 
-  Plan postprocess(const ModelOutput& out, int command) const {
+  // `mode` is the plan's mode (planMode of the command).
+  Plan postprocess(const ModelOutput& out, int mode) const {
     Plan plan;
     plan.dt = config.plan_dt;
     auto traj = out.plan[0].contiguous();  // (K, P, 2)
@@ -53,10 +54,10 @@ struct InvDriverPlanner::Impl {
     for (int64_t m = 0; m < traj.size(0); ++m) {
       Trajectory t;
       for (int64_t p = 0; p < traj.size(1); ++p) t.points.emplace_back(tr[m][p][0], tr[m][p][1]);
-      t.score = m == command ? 1.0 : 0.0;
+      t.score = m == mode ? 1.0 : 0.0;
       plan.modes.push_back(std::move(t));
     }
-    plan.chosen = command;
+    plan.chosen = mode;
 
     const BevRange range = BevRange::of(config);
     auto map_scores = torch::sigmoid(out.map_logits[0]);  // (M, C)
@@ -131,13 +132,13 @@ Plan InvDriverPlanner::plan(const Observation& obs, const Scene&) {
   torch::InferenceMode guard;
   auto t0 = Clock::now();
   const ModelInput in = observationInput(obs, m.rig, m.config);  // the training preprocessing
-  const int command = int(obs.command);
+  const int mode = int(planMode(m.config, int64_t(obs.command)));
   m.timing.preprocess_ms = msSince(t0);
   auto t1 = Clock::now();
   ModelOutput out = m.model(in);
   m.timing.model_ms = msSince(t1);
   auto t2 = Clock::now();
-  Plan plan = m.postprocess(out, command);
+  Plan plan = m.postprocess(out, mode);
   m.timing.postprocess_ms = msSince(t2);
   return plan;
 }

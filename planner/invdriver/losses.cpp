@@ -358,8 +358,8 @@ ConstraintInputs groundTruthConstraints(const std::vector<SampleTargets>& target
     if (const int64_t k = t.agent_boxes.size(0); k > 0) {
       const int64_t n = std::min<int64_t>(steps, t.agent_future.size(1));
       auto centre = t.agent_boxes.narrow(1, 0, 2).to(opts).unsqueeze(1);  // (k, 1, 2)
-      in.agents[i].narrow(0, 0, k).narrow(1, 0, n).copy_(
-          centre + t.agent_future.to(opts).narrow(1, 0, n));
+      in.agents[i].narrow(0, 0, k).narrow(1, 0, n).copy_(centre +
+                                                         t.agent_future.to(opts).narrow(1, 0, n));
       in.agent_valid[i].narrow(0, 0, k).narrow(1, 0, n).copy_(
           t.agent_future_valid.to(torch::kBool).narrow(1, 0, n));
     }
@@ -399,12 +399,12 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
     }
   }
 
-  // Planning: the command's mode against the ego future.
+  // Planning: the plan's mode (planMode of the command) against the ego future.
   const int64_t b = out.plan.size(0), kp = out.plan.size(2);
   std::vector<int64_t> cmds;
   std::vector<torch::Tensor> fut, fut_valid;
   for (const auto& t : targets) {
-    cmds.push_back(t.command);
+    cmds.push_back(planMode(c, t.command));
     fut.push_back(t.ego_future.to(out.plan.options()));
     fut_valid.push_back(t.ego_future_valid.to(out.plan.options()));
   }

@@ -25,6 +25,9 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   TORCH_CHECK(in.ego_status.sizes() == torch::IntArrayRef({b, 3}),
               "InvDriverModel: ego_status must be (B, 3)");
   TORCH_CHECK(in.command.numel() == b, "InvDriverModel: command must be (B)");
+  TORCH_CHECK(
+      !usesTarget(c) || (in.target.defined() && in.target.sizes() == torch::IntArrayRef({b, 2})),
+      "InvDriverModel: target must be (B, 2) for navigation ", c.navigation);
 
   ModelOutput out;
   auto feats = backbone(in.images);
@@ -46,10 +49,12 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
 
   // Agent features for planning: the detection feature plus its strongest mode feature.
   auto agent_feat = out.agents.features + std::get<0>(motion.mode_features.max(2));
-  out.plan = planning_head(in.ego_status.to(feats.scalar_type()), agent_feat, agent_centres,
+  const auto target = usesTarget(c) ? in.target.to(feats.scalar_type()) : torch::Tensor();
+  out.plan = planning_head(in.ego_status.to(feats.scalar_type()), target, agent_feat, agent_centres,
                            out.map.instance_features, map_centres);
-  auto cmd = in.command.to(torch::kLong).view({b, 1, 1, 1}).expand({b, 1, c.plan_points, 2});
-  out.plan_chosen = out.plan.gather(1, cmd).squeeze(1);
+  auto mode = usesCommand(c) ? in.command.to(torch::kLong) : torch::zeros({b}, torch::kLong);
+  mode = mode.to(out.plan.device()).view({b, 1, 1, 1}).expand({b, 1, c.plan_points, 2});
+  out.plan_chosen = out.plan.gather(1, mode).squeeze(1);
   return out;
 }
 
@@ -78,6 +83,7 @@ ModelInput randomInput(const InvDriverConfig& c, int64_t batch) {
   in.extrinsics = t.unsqueeze(0).expand({batch, -1, -1, -1}).contiguous();
   in.ego_status = torch::zeros({batch, 3});
   in.command = torch::full({batch}, 2, torch::kLong);
+  in.target = torch::zeros({batch, 2});
   return in;
 }
 
@@ -114,6 +120,55 @@ void loadCheckpoint(const std::string& path, InvDriverModel& model) {
   torch::serialize::InputArchive archive;
   archive.load_from(path);
   model->load(archive);
+}
+
+namespace {
+
+// Reads what `archive` holds of `module`'s own parameters and buffers, then its children's.
+void loadPresent(torch::nn::Module& module, torch::serialize::InputArchive& archive,
+                 const std::string& prefix, std::vector<std::string>& missing) {
+  torch::NoGradGuard no_grad;
+  auto copy = [&](const std::string& name, torch::Tensor& dst, bool buffer) {
+    torch::Tensor src;
+    if (!archive.try_read(name, src, buffer)) {
+      missing.push_back(prefix + name);
+      return;
+    }
+    if (src.sizes() != dst.sizes())
+      throw std::runtime_error("checkpoint tensor " + prefix + name + " has another shape");
+    dst.copy_(src);
+  };
+  for (auto& p : module.named_parameters(false)) copy(p.key(), p.value(), false);
+  for (auto& b : module.named_buffers(false)) copy(b.key(), b.value(), true);
+  for (auto& child : module.named_children()) {
+    torch::serialize::InputArchive sub;
+    if (archive.try_read(child.key(), sub)) {
+      loadPresent(*child.value(), sub, prefix + child.key() + ".", missing);
+    } else {
+      for (auto& p : child.value()->named_parameters(true))
+        missing.push_back(prefix + child.key() + "." + p.key());
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverModel& model) {
+  InvDriverConfig trained = readCheckpointConfig(path);
+  trained.navigation = model->config().navigation;
+  trained.ego_status = model->config().ego_status;
+  const auto diff = architectureMismatches(trained, model->config());
+  if (!diff.empty()) {
+    std::ostringstream msg;
+    msg << "checkpoint " << path << " differs from the model in more than its inputs:";
+    for (const auto& d : diff) msg << "\n  " << d;
+    throw std::runtime_error(msg.str());
+  }
+  torch::serialize::InputArchive archive;
+  archive.load_from(path);
+  std::vector<std::string> missing;
+  loadPresent(*model, archive, "", missing);
+  return missing;
 }
 
 }  // namespace invd

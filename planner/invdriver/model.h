@@ -5,6 +5,7 @@
 #include <torch/torch.h>
 
 #include <string>
+#include <vector>
 
 #include "planner/invdriver/agent_decoder.h"
 #include "planner/invdriver/backbone.h"
@@ -22,6 +23,7 @@ struct ModelInput {
   torch::Tensor extrinsics;  // (B, C, 4, 4) ego -> camera (x right, y down, z forward)
   torch::Tensor ego_status;  // (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s)
   torch::Tensor command;     // (B) int64: 0 right, 1 left, 2 straight (Command's order)
+  torch::Tensor target;      // (B, 2): navigation target point, ego frame, metres
 };
 
 struct ModelOutput {
@@ -33,7 +35,7 @@ struct ModelOutput {
   torch::Tensor motion;         // (B, N_O, N_I, N_P, 2) metres, relative to the agent centre
   torch::Tensor motion_logits;  // (B, N_O, N_I)
   torch::Tensor plan;           // (B, K_I, K_P, 2) ego-frame positions, metres
-  torch::Tensor plan_chosen;    // (B, K_P, 2): the command's mode
+  torch::Tensor plan_chosen;    // (B, K_P, 2): the mode planMode() names
   MapDecoderOutput map;         // with per-layer outputs
   AgentDecoderOutput agents;    // with per-layer outputs
 };
@@ -59,7 +61,7 @@ TORCH_MODULE(InvDriverModel);
 int64_t parameterCount(const torch::nn::Module& m);
 
 // Random inputs of the right shapes (tests, benchmarks): images ~ N(0, 1), the nuScenes-like rig
-// at the config's image size, zero ego status, command straight.
+// at the config's image size, zero ego status and target, command straight.
 ModelInput randomInput(const InvDriverConfig& config, int64_t batch);
 
 // A checkpoint is a torch archive of the parameters and buffers plus "invd_config" (JSON).
@@ -69,5 +71,10 @@ InvDriverConfig readCheckpointConfig(const std::string& path);
 // Loads into a model built from a config; throws std::runtime_error listing the differences if
 // the checkpoint's architecture differs.
 void loadCheckpoint(const std::string& path, InvDriverModel& model);
+// Starts a model from a checkpoint whose architecture differs only in its inputs (navigation,
+// ego_status): every parameter and buffer the checkpoint holds is loaded, the model's others keep
+// their initial values (a new target input starts at zero output). Returns the names left at
+// their initial values; throws std::runtime_error for any other difference or a shape mismatch.
+std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverModel& model);
 
 }  // namespace invd

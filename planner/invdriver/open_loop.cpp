@@ -262,8 +262,8 @@ void OpenLoopEvaluator::add(const DatasetSample& gt, const OpenLoopPrediction& p
       col_n_[t] += 1;
       col_hit_[t] += anyOverlap(plan_boxes[t], agents[t]) ? 1 : 0;
     }
-    const auto hp = headingChanges(withOrigin(std::vector<Vec2>(p.plan.begin(),
-                                                                p.plan.begin() + long(n))));
+    const auto hp =
+        headingChanges(withOrigin(std::vector<Vec2>(p.plan.begin(), p.plan.begin() + long(n))));
     smooth_plan_[0] += hp.first;
     smooth_plan_[1] += hp.second;
     const auto hg = headingChanges(withOrigin(expert));
@@ -357,7 +357,8 @@ void OpenLoopEvaluator::add(const DatasetSample& gt, const OpenLoopPrediction& p
   for (size_t j = 0; j < gt.agents.size(); ++j) {
     const auto& a = gt.agents[j];
     bool any = false;
-    for (size_t t = 0; t < a.future_valid.size() && t < a.future.size(); ++t) any |= a.future_valid[t] != 0;
+    for (size_t t = 0; t < a.future_valid.size() && t < a.future.size(); ++t)
+      any |= a.future_valid[t] != 0;
     if (!any) continue;
     for (size_t i = 0; i < p.agents.size(); ++i) {
       if (p.agent_scores[i] < opt_.score_threshold || i >= p.futures.size() || p.futures[i].empty())
@@ -366,7 +367,8 @@ void OpenLoopEvaluator::add(const DatasetSample& gt, const OpenLoopPrediction& p
       if (d < opt_.match_distance) pairs.push_back({d, j, i});
     }
   }
-  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) { return a.d < b.d; });
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& a, const Pair& b) { return a.d < b.d; });
   std::vector<uint8_t> g_used(gt.agents.size(), 0), p_used(p.agents.size(), 0);
   for (const auto& pr : pairs) {
     if (g_used[pr.g] || p_used[pr.p]) continue;
@@ -410,10 +412,10 @@ void OpenLoopEvaluator::add(const DatasetSample& gt, const OpenLoopPrediction& p
 
 const std::vector<std::string>& OpenLoopEvaluator::figureNames() {
   static const std::vector<std::string> names = {
-      "l2_1s",          "l2_2s",      "l2_3s",    "l2_avg",    "col_1s",
-      "col_2s",         "col_3s",     "col_avg",  "map_ap_divider", "map_ap_ped_crossing",
-      "map_ap_boundary", "map_map",   "det_ap",   "min_ade",   "min_fde",
-      "miss_rate",      "smooth_map", "smooth_plan"};
+      "l2_1s",           "l2_2s",      "l2_3s",      "l2_avg",         "col_1s",
+      "col_2s",          "col_3s",     "col_avg",    "map_ap_divider", "map_ap_ped_crossing",
+      "map_ap_boundary", "map_map",    "det_ap",     "min_ade",        "min_fde",
+      "miss_rate",       "smooth_map", "smooth_plan"};
   return names;
 }
 
@@ -506,7 +508,9 @@ std::string OpenLoopEvaluator::markdown(const std::vector<std::pair<std::string,
 std::vector<OpenLoopPrediction> decodePredictions(const ModelOutput& out,
                                                   const torch::Tensor& command,
                                                   const InvDriverConfig& cfg) {
-  auto f = [](const torch::Tensor& t) { return t.detach().to(torch::kCPU, torch::kFloat).contiguous(); };
+  auto f = [](const torch::Tensor& t) {
+    return t.detach().to(torch::kCPU, torch::kFloat).contiguous();
+  };
   const auto map_pts = f(out.map_points), map_prob = f(torch::sigmoid(out.map_logits));
   const auto agent_prob = f(torch::sigmoid(out.agent_logits)), boxes = f(out.agent_boxes);
   const auto motion = f(out.motion), plan = f(out.plan);
@@ -562,7 +566,7 @@ std::vector<OpenLoopPrediction> decodePredictions(const ModelOutput& out,
       for (int64_t t = 0; t < kp; ++t) mode.emplace_back(pl[i][k][t][0], pl[i][k][t][1]);
       p.plan_modes.push_back(std::move(mode));
     }
-    p.chosen = int(std::clamp<int64_t>(cmd[i].item<int64_t>(), 0, ki - 1));
+    p.chosen = int(std::clamp<int64_t>(planMode(cfg, cmd[i].item<int64_t>()), 0, ki - 1));
     p.plan = p.plan_modes[size_t(p.chosen)];
   }
   return preds;
@@ -640,8 +644,8 @@ void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p, const
     y += 15;
     from = to + 2;
   }
-  cv::putText(img, "GT grey/white, expert green, plan red", {4, head - 6},
-              cv::FONT_HERSHEY_SIMPLEX, 0.33, {180, 180, 180}, 1, cv::LINE_AA);
+  cv::putText(img, "GT grey/white, expert green, plan red", {4, head - 6}, cv::FONT_HERSHEY_SIMPLEX,
+              0.33, {180, 180, 180}, 1, cv::LINE_AA);
   cv::imwrite(path, img);
 }
 
@@ -775,7 +779,9 @@ int evaluate(const EvalOptions& o) {
                         size_t(std::find(draw_at.begin(), draw_at.end(), i + j) - draw_at.begin()));
           char title[160];
           std::snprintf(title, sizeof title, "%s  %s s%d  t=%.1f s, command %s",
-                        model ? "invdriver" : mlp ? "ego-mlp" : "constant-velocity",
+                        model ? "invdriver"
+                        : mlp ? "ego-mlp"
+                              : "constant-velocity",
                         refs[j].first->scenario.c_str(), refs[j].first->seed, s.time,
                         toString(s.command));
           drawOpenLoopBev(s, shown, title, (fs::path(o.out_dir) / name).string());

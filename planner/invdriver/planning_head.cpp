@@ -25,7 +25,13 @@ PlanningHeadImpl::PlanningHeadImpl(const InvDriverConfig& c) : config_(c) {
   ego_query = register_parameter("ego_query", torch::randn({1, d}));
   mode_embed = register_parameter("mode_embed", torch::randn({c.plan_modes, d}));
   point_embed = register_parameter("point_embed", torch::randn({c.plan_points, d}));
-  status_mlp = register_module("status_mlp", Mlp(3, d, d));
+  if (c.ego_status) status_mlp = register_module("status_mlp", Mlp(3, d, d));
+  if (usesTarget(c)) {
+    target_mlp = register_module("target_mlp", Mlp(2, d, d));
+    // Zero output at first: a model fine-tuned from one without the target starts as that model.
+    torch::NoGradGuard no_grad;
+    for (auto& p : target_mlp->fc2->parameters()) p.zero_();
+  }
   query_norm =
       register_module("query_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
   ego_pos = register_module("ego_pos", PositionEncoder(d));
@@ -36,12 +42,21 @@ PlanningHeadImpl::PlanningHeadImpl(const InvDriverConfig& c) : config_(c) {
   head = register_module("head", Mlp(d, d, 2));
 }
 
-torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status) {
+torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status,
+                                        const torch::Tensor& target) {
   const int64_t b = ego_status.size(0), d = config_.embed_dim;
   const int64_t k = config_.plan_modes, p = config_.plan_points;
-  // Scale the status to order one: speed / 10 m/s, accel / 3 m/s^2, yaw rate / 0.5 rad/s.
-  auto scale = torch::tensor({0.1, 1.0 / 3.0, 2.0}, ego_status.options());
-  auto ego = ego_query + status_mlp(ego_status * scale);  // (B, d)
+  auto ego = ego_query.expand({b, d});
+  if (!status_mlp.is_empty()) {
+    // Scale the status to order one: speed / 10 m/s, accel / 3 m/s^2, yaw rate / 0.5 rad/s.
+    auto scale = torch::tensor({0.1, 1.0 / 3.0, 2.0}, ego_status.options());
+    ego = ego + status_mlp(ego_status * scale);
+  }
+  if (!target_mlp.is_empty()) {
+    TORCH_CHECK(target.defined() && target.sizes() == torch::IntArrayRef({b, 2}),
+                "PlanningHead: target must be (B, 2)");
+    ego = ego + target_mlp(target / 30.0);  // metres / the target distance: order one
+  }
   auto q = ego.view({b, 1, 1, d}) + mode_embed.view({1, k, 1, d}) + point_embed.view({1, 1, p, d});
   return query_norm(q.reshape({b, k * p, d}));
 }
@@ -65,11 +80,13 @@ torch::Tensor PlanningHeadImpl::decode(const torch::Tensor& q, const torch::Tens
 }
 
 torch::Tensor PlanningHeadImpl::forward(const torch::Tensor& ego_status,
+                                        const torch::Tensor& target,
                                         const torch::Tensor& agent_features,
                                         const torch::Tensor& agent_centres01,
                                         const torch::Tensor& map_features,
                                         const torch::Tensor& map_centres01) {
-  return decode(queries(ego_status), agent_features, agent_centres01, map_features, map_centres01);
+  return decode(queries(ego_status, target), agent_features, agent_centres01, map_features,
+                map_centres01);
 }
 
 }  // namespace invd

@@ -1,5 +1,6 @@
 // InVDriver's planning module: K_I modes (commands right, left, straight) x K_P ego point queries
-// from a learned ego query, the ego status and mode/point embeddings; per layer: ego-agent
+// from a learned ego query, the ego status, the navigation target point and mode/point
+// embeddings (status and target each switchable); per layer: ego-agent
 // cross-attention, ego-map cross-attention, intra-instance self-attention per mode
 // (switchable), FFN. Head: per-step displacements summed to positions.
 #pragma once
@@ -29,21 +30,24 @@ TORCH_MODULE(PlanningLayer);
 class PlanningHeadImpl : public torch::nn::Module {
  public:
   explicit PlanningHeadImpl(const InvDriverConfig& config);
-  // The ego point queries before the decoder layers: (B, K_I * K_P, d).
-  torch::Tensor queries(const torch::Tensor& ego_status);
-  // ego_status (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s); agent_features
+  // The ego point queries before the decoder layers: (B, K_I * K_P, d). target is undefined
+  // unless the config's navigation uses the target point.
+  torch::Tensor queries(const torch::Tensor& ego_status, const torch::Tensor& target);
+  // ego_status (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s) (ignored when the
+  // config's ego_status is off); target (B, 2) ego-frame metres or undefined; agent_features
   // (B, N_O, d) with centres (B, N_O, 2) in [0, 1]; map_features (B, M_I, d) with centres
   // (B, M_I, 2) -> plan (B, K_I, K_P, 2) ego-frame positions in metres.
-  torch::Tensor forward(const torch::Tensor& ego_status, const torch::Tensor& agent_features,
-                        const torch::Tensor& agent_centres01, const torch::Tensor& map_features,
-                        const torch::Tensor& map_centres01);
+  torch::Tensor forward(const torch::Tensor& ego_status, const torch::Tensor& target,
+                        const torch::Tensor& agent_features, const torch::Tensor& agent_centres01,
+                        const torch::Tensor& map_features, const torch::Tensor& map_centres01);
   // The decoder on given queries (for tests of the layers): (B, K_I*K_P, d) -> plan.
   torch::Tensor decode(const torch::Tensor& queries, const torch::Tensor& agent_features,
                        const torch::Tensor& agent_centres01, const torch::Tensor& map_features,
                        const torch::Tensor& map_centres01);
 
   torch::Tensor ego_query, mode_embed, point_embed;  // (1, d), (K_I, d), (K_P, d)
-  Mlp status_mlp{nullptr};
+  Mlp status_mlp{nullptr};                           // null when ego_status is off
+  Mlp target_mlp{nullptr};                           // null unless navigation uses the target point
   torch::nn::LayerNorm query_norm{nullptr};
   PositionEncoder ego_pos{nullptr}, agent_pos{nullptr}, map_pos{nullptr};
   torch::nn::ModuleList layers{nullptr};

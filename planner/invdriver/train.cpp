@@ -21,6 +21,7 @@
 #include "planner/invdriver/dataset_index.h"
 #include "planner/invdriver/model.h"
 #include "planner/invdriver/runtime.h"
+#include "sim/world/atomic_file.h"
 
 namespace invd {
 namespace fs = std::filesystem;
@@ -54,8 +55,13 @@ class Trainee {
   virtual bool needsImages() const = 0;
   virtual LossTerms losses(const Batch& b, bool plan_losses) = 0;
   virtual void save(const std::string& path) = 0;
-  // Starts from the weights of a checkpoint of the same architecture (fine-tuning).
+  // Loads the weights of a checkpoint of the same architecture (resume).
   virtual void load(const std::string& path) = 0;
+  // Starts from a checkpoint's weights (fine-tuning); returns the parameters it did not have.
+  virtual std::vector<std::string> initFrom(const std::string& path) {
+    load(path);
+    return {};
+  }
   virtual json config() const = 0;
   // Empty if a sidecar with this config can be resumed; otherwise why not.
   virtual std::string incompatibility(const json& config) const = 0;
@@ -67,9 +73,9 @@ class InvDriverTrainee : public Trainee {
   torch::nn::Module& module() override { return *model_; }
   std::string kind() const override { return "invdriver"; }
   std::vector<std::string> terms() const override {
-    return {"map_cls",    "map_pts", "map_dir",        "det_cls",       "det_box",
-            "motion_reg", "motion_cls", "plan_l1",     "plan_collision", "plan_boundary",
-            "plan_direction"};
+    return {"map_cls",        "map_pts",       "map_dir",       "det_cls",
+            "det_box",        "motion_reg",    "motion_cls",    "plan_l1",
+            "plan_collision", "plan_boundary", "plan_direction"};
   }
   bool needsImages() const override { return true; }
   LossTerms losses(const Batch& b, bool plan_losses) override {
@@ -87,6 +93,9 @@ class InvDriverTrainee : public Trainee {
   }
   void save(const std::string& path) override { saveCheckpoint(path, model_); }
   void load(const std::string& path) override { loadCheckpoint(path, model_); }
+  std::vector<std::string> initFrom(const std::string& path) override {
+    return initFromCheckpoint(path, model_);
+  }
   json config() const override { return toJson(model_->config()); }
   std::string incompatibility(const json& config) const override {
     std::string why;
@@ -137,12 +146,10 @@ void setRngState(const torch::Tensor& state) {
   gen.set_state(state);
 }
 
-// Atomic replace: write to a temporary beside the target, then rename.
+// Checkpoints and their sidecars are replaced atomically (sim/world/atomic_file.h).
 template <typename Write>
 void atomicWrite(const std::string& path, Write write) {
-  const std::string tmp = path + ".tmp";
-  write(tmp);
-  fs::rename(tmp, path);
+  replaceFileAtomically(path, write);
 }
 
 // The CSV log: one row per step; a resumed run drops rows after its checkpoint.
@@ -317,8 +324,8 @@ int train(const TrainOptions& o, TrainSummary* summary) {
         return fail(sidecar + " was trained with another seed, batch size or training set (" +
                     st.dump() + "); resuming would not continue the same run");
       if (st.at("steps") != o.steps)
-        std::cerr << "train: warning: resuming a " << st.at("steps") << "-step run with steps = "
-                  << o.steps << " (the schedule changes)\n";
+        std::cerr << "train: warning: resuming a " << st.at("steps")
+                  << "-step run with steps = " << o.steps << " (the schedule changes)\n";
       top.read("model", m);
       module.load(m);
       top.read("optimizer", opt);
@@ -335,12 +342,20 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     std::cerr << "train: no resume state at " << sidecar << "; starting from step 0\n";
   }
   if (step == 0 && !o.init_from.empty()) {
+    std::vector<std::string> fresh;
     try {
-      trainee->load(o.init_from);
+      fresh = trainee->initFrom(o.init_from);
     } catch (const std::exception& e) {
       return fail("cannot start from " + o.init_from + ": " + e.what());
     }
-    if (!o.quiet) std::cerr << "train: starting from the weights of " << o.init_from << "\n";
+    if (!o.quiet) {
+      std::cerr << "train: starting from the weights of " << o.init_from << "\n";
+      if (!fresh.empty()) {
+        std::cerr << "train: " << fresh.size() << " tensors are new (not in it):";
+        for (const auto& name : fresh) std::cerr << " " << name;
+        std::cerr << "\n";
+      }
+    }
   }
   sum.start_step = step;
   sum.step = step;
@@ -479,8 +494,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
       s.precision(4);
       s << "[train] step " << step << "/" << o.steps << " ep ";
       s.precision(2);
-      s << epoch << (plan_losses ? "" : " stage1") << " | mean of " << window_steps
-        << ": total ";
+      s << epoch << (plan_losses ? "" : " stage1") << " | mean of " << window_steps << ": total ";
       s.precision(4);
       s << window_sum["total"] / window_steps;
       for (const auto& t : trainee->terms()) {
@@ -595,8 +609,8 @@ bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
       const double y = m * std::pow(10.0, e);
       if (std::log10(y) > ly1 + 1e-9) break;
       const int yy = py(y);
-      cv::line(img, {left, yy}, {w - right, yy}, m == 1 ? cv::Scalar(200, 200, 200)
-                                                        : cv::Scalar(235, 235, 235));
+      cv::line(img, {left, yy}, {w - right, yy},
+               m == 1 ? cv::Scalar(200, 200, 200) : cv::Scalar(235, 235, 235));
       char buf[32];
       std::snprintf(buf, sizeof buf, "%g", y);
       if (m == 1 || ly1 - ly0 <= 2)

@@ -1,4 +1,13 @@
 invd_library(invd_loop
-  SOURCES vehicle_model.cpp config.cpp scenario_runner.cpp results.cpp suite_runner.cpp
-          dataset_recorder.cpp video_observer.cpp
+  SOURCES vehicle_model.cpp plan_check.cpp provenance.cpp config.cpp scenario_runner.cpp
+          results.cpp suite_runner.cpp shards.cpp dataset_recorder.cpp video_observer.cpp
   DEPS invd_traffic invd_collision invd_metrics invd_planner invd_render yaml-cpp nlohmann_json::nlohmann_json)
+
+# The version results record (provenance.cpp), refreshed on every build.
+set(INVD_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/invd_version.h)
+add_custom_target(invd_version
+  COMMAND ${CMAKE_COMMAND} -DSRC=${PROJECT_SOURCE_DIR} -DOUT=${INVD_VERSION_HEADER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/version.cmake
+  BYPRODUCTS ${INVD_VERSION_HEADER})
+add_dependencies(invd_loop invd_version)
+target_include_directories(invd_loop PRIVATE ${CMAKE_BINARY_DIR}/generated)

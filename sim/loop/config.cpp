@@ -4,7 +4,9 @@
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
+#include <regex>
 #include <set>
 
 namespace invd {
@@ -17,6 +19,13 @@ class Reader {
   Reader(const YAML::Node& node, std::string file, std::string prefix)
       : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
     if (!node.IsMap()) fail(node, prefix_.empty() ? "(top level)" : prefix_, "must be a mapping");
+    std::set<std::string> seen;
+    for (const auto& kv : node) {
+      if (!kv.first.IsScalar())
+        fail(kv.first, prefix_.empty() ? "(key)" : prefix_, "keys must be plain names");
+      const std::string k = kv.first.Scalar();
+      if (!seen.insert(k).second) fail(kv.first, key(k), "is given twice");
+    }
   }
   [[noreturn]] void fail(const YAML::Node& at, const std::string& key,
                          const std::string& what) const {
@@ -49,7 +58,7 @@ class Reader {
   double number(const std::string& k, double fallback, double lo, double hi,
                 bool required = false) {
     const double v = value<double>(k, fallback, required);
-    if (v < lo || v > hi)
+    if (!(v >= lo && v <= hi))  // also refuses NaN
       fail(node_[k], key(k),
            "must lie in [" + std::to_string(lo) + ", " + std::to_string(hi) + "], got " +
                std::to_string(v));
@@ -57,7 +66,7 @@ class Reader {
   }
   void finish() const {
     for (const auto& kv : node_) {
-      const std::string k = kv.first.as<std::string>();
+      const std::string k = kv.first.Scalar();
       if (!used_.count(k)) fail(kv.first, key(k), "unknown key");
     }
   }
@@ -77,6 +86,16 @@ YAML::Node parseFile(const std::string& path) {
     throw ConfigError(path + ":" + std::to_string(e.mark.line + 1) + ":" +
                       std::to_string(e.mark.column + 1) + ": malformed YAML: " + e.msg);
   }
+}
+
+// A scenario's or suite's name: it names files and folders under --out, so it is one plain path
+// component, [A-Za-z0-9][A-Za-z0-9._-]*.
+std::string name(Reader& r) {
+  const std::string n = r.value<std::string>("name", "", true);
+  static const std::regex plain("[A-Za-z0-9][A-Za-z0-9._-]*");
+  if (!std::regex_match(n, plain))
+    r.fail(r.get("name"), "name", "'" + n + "' must match [A-Za-z0-9][A-Za-z0-9._-]*");
+  return n;
 }
 
 RouteSpec readRoute(Reader& r, const std::string& owner) {
@@ -102,7 +121,7 @@ ScenarioSpec loadScenario(const std::string& path) {
   Reader r(root, path, "");
   ScenarioSpec s;
   s.file = path;
-  s.name = r.value<std::string>("name", "", true);
+  s.name = name(r);
   const std::string map = r.value<std::string>("map", "", true);
   s.map_path = (fs::path(path).parent_path() / map).lexically_normal().string();
   if (!fs::exists(s.map_path)) r.fail(r.get("map"), "map", "no such file: " + s.map_path);
@@ -115,7 +134,7 @@ ScenarioSpec loadScenario(const std::string& path) {
     if (s.ego.route.edges.empty() && s.ego.route.from.empty())
       e.fail(r.get("ego"), "ego.route", "is required (or from/to)");
     s.ego.depart_pos = e.number("depart_pos", 0, 0, 1e6);
-    s.ego.depart_lane = e.value<int>("depart_lane", 0);
+    s.ego.depart_lane = e.value<int>("depart_lane", -1);
     s.ego.depart_speed = e.number("depart_speed", 0, 0, 70);
     s.ego.arrival_pos = e.number("arrival_pos", -1, -1, 1e6);
     e.finish();
@@ -144,7 +163,7 @@ ScenarioSpec loadScenario(const std::string& path) {
         a.fail(a.get("type"), a.key("type"), "must be car, truck, bus, bicycle or motorcycle");
       actor.route = readRoute(a, actor.id);
       actor.depart_pos = a.number("depart_pos", 0, 0, 1e6);
-      actor.depart_lane = a.value<int>("depart_lane", 0);
+      actor.depart_lane = a.value<int>("depart_lane", -1);
       actor.depart_speed = a.number("depart_speed", 0, 0, 70);
       actor.max_speed = a.number("max_speed", -1, -1, 70);
       a.finish();
@@ -197,9 +216,12 @@ SuiteSpec loadSuite(const std::string& path) {
   Reader r(root, path, "");
   SuiteSpec s;
   s.file = path;
-  s.name = r.value<std::string>("name", "", true);
+  s.name = name(r);
   const auto patterns = r.value<std::vector<std::string>>("scenarios", {}, true);
   s.seeds = r.value<std::vector<int>>("seeds", {});
+  for (size_t i = 0; i < s.seeds.size(); ++i)
+    if (std::count(s.seeds.begin(), s.seeds.begin() + long(i), s.seeds[i]))
+      r.fail(r.get("seeds"), "seeds", "seed " + std::to_string(s.seeds[i]) + " is given twice");
   r.finish();
   const fs::path dir = fs::path(path).parent_path();
   for (const auto& pattern : patterns) {
@@ -220,35 +242,53 @@ SuiteSpec loadSuite(const std::string& path) {
 
 namespace {
 
-nlohmann::json yamlToJson(const YAML::Node& n) {
+[[noreturn]] void failAt(const std::string& file, const YAML::Node& at, const std::string& key,
+                         const std::string& what) {
+  const auto m = at.Mark();
+  throw ConfigError(file + ":" + std::to_string(m.line + 1) + ":" + std::to_string(m.column + 1) +
+                    ": " + key + ": " + what);
+}
+
+// YAML -> JSON with yaml-cpp's own scalar typing (YAML 1.2 core schema: true/false, ints incl.
+// 0x.., floats incl. .inf/.nan, ~ and null as null; quoted scalars stay strings). Refuses keys
+// given twice and numbers that are not finite, naming file:line: key.
+nlohmann::json yamlToJson(const YAML::Node& n, const std::string& file, const std::string& key) {
+  const std::string here = key.empty() ? "(top level)" : key;
   if (n.IsMap()) {
     nlohmann::json j = nlohmann::json::object();
-    for (const auto& kv : n) j[kv.first.as<std::string>()] = yamlToJson(kv.second);
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar()) failAt(file, kv.first, here, "keys must be plain names");
+      const std::string k = kv.first.Scalar(), sub = key.empty() ? k : key + "." + k;
+      if (j.contains(k)) failAt(file, kv.first, sub, "is given twice");
+      j[k] = yamlToJson(kv.second, file, sub);
+    }
     return j;
   }
   if (n.IsSequence()) {
     nlohmann::json j = nlohmann::json::array();
-    for (const auto& v : n) j.push_back(yamlToJson(v));
+    for (size_t i = 0; i < n.size(); ++i)
+      j.push_back(yamlToJson(n[i], file, here + "[" + std::to_string(i) + "]"));
     return j;
   }
-  if (!n.IsScalar()) return nullptr;
+  if (!n.IsScalar()) return nullptr;  // ~, null, empty
   const std::string s = n.Scalar();
   if (n.Tag() == "!") return s;  // quoted
   if (s == "true" || s == "false") return s == "true";
-  try {
-    size_t used = 0;
-    const long long i = std::stoll(s, &used);
-    if (used == s.size()) return i;
-    const double d = std::stod(s, &used);
-    if (used == s.size()) return d;
-  } catch (const std::exception&) {
+  long long i = 0;
+  if (YAML::convert<long long>::decode(n, i)) return i;
+  double d = 0;
+  if (YAML::convert<double>::decode(n, d)) {
+    if (!std::isfinite(d)) failAt(file, n, here, "must be a finite number, got " + s);
+    return d;
   }
   return s;
 }
 
 }  // namespace
 
-nlohmann::json loadYamlAsJson(const std::string& path) { return yamlToJson(parseFile(path)); }
+nlohmann::json loadYamlAsJson(const std::string& path) {
+  return yamlToJson(parseFile(path), path, "");
+}
 
 DaggerConfig loadDaggerConfig(const std::string& path) {
   const YAML::Node root = parseFile(path);
@@ -298,6 +338,7 @@ LoopConfig loadLoopConfig(const std::string& path) {
   c.corridor_tolerance = r.number("corridor_tolerance", c.corridor_tolerance, 0, 10);
   c.blocked_time = r.number("blocked_time", c.blocked_time, 1, 1e5);
   c.blocked_speed = r.number("blocked_speed", c.blocked_speed, 0, 5);
+  c.fault_decel = r.number("fault_decel", c.fault_decel, 0.5, 10);
   if (r.has("controller")) {
     Reader k(r.get("controller"), path, "controller");
     c.controller.lookahead_min = k.number("lookahead_min", c.controller.lookahead_min, 0.5, 50);

@@ -33,6 +33,7 @@ struct LoopConfig {
   double corridor_tolerance = 1.0;    // m the ego box centre may lie outside a corridor lane
   double blocked_time = 60.0;         // s below blocked_speed that end the drive (blocked)
   double blocked_speed = 0.1;         // m/s
+  double fault_decel = 4.0;           // m/s^2: braking along the lane after a planner fault
   double timeout_factor = 20;  // a child may take this many times the scenario duration (wall)
   double min_timeout = 120;    // s
   ControllerConfig controller;
@@ -61,7 +62,7 @@ struct DaggerConfig {
   double lr = 1e-4;
   int warmup = 50;
   int workers = 2;
-  int threads = 1;          // torch threads per worker
+  int threads = 1;  // torch threads per worker
 };
 
 ScenarioSpec loadScenario(const std::string& path);

@@ -78,6 +78,7 @@ DatasetSample labelScene(const Scene& scene, const ExtractedMap& map) {
   s.accel = scene.ego.accel;
   s.yaw_rate = scene.ego.yaw_rate;
   s.command = scene.command;
+  s.target = worldToEgo(ego, scene.target);
   for (const MapElement& el : map.near(ego.position(), std::hypot(kRangeX, kRangeY) + 1)) {
     Polyline local;
     for (const auto& p : el.points) local.push_back(worldToEgo(ego, p));
@@ -98,7 +99,8 @@ DatasetSample labelScene(const Scene& scene, const ExtractedMap& map) {
     g.box = {c.x(), c.y(), wrapAngle(a.box.yaw - ego.yaw), a.box.length, a.box.width};
     g.height = a.height;
     const double cy = std::cos(ego.yaw), sy = std::sin(ego.yaw);
-    g.velocity = {cy * a.velocity.x() + sy * a.velocity.y(), -sy * a.velocity.x() + cy * a.velocity.y()};
+    g.velocity = {cy * a.velocity.x() + sy * a.velocity.y(),
+                  -sy * a.velocity.x() + cy * a.velocity.y()};
     s.agents.push_back(std::move(g));
   }
   return s;
@@ -185,7 +187,8 @@ ScenarioSpec varyScenario(const ScenarioSpec& spec, int seed) {
   s.traffic.pedestrians_per_hour *= uniform(0.7, 1.3);
   s.render.sun_elevation = std::clamp(spec.render.sun_elevation + uniform(-25, 25), 5.0, 85.0);
   s.render.sun_azimuth = spec.render.sun_azimuth + uniform(-90, 90);
-  s.render.fog = std::clamp(spec.render.fog + (uniform(0, 1) < 0.25 ? uniform(0, 0.4) : 0.0), 0.0, 1.0);
+  s.render.fog =
+      std::clamp(spec.render.fog + (uniform(0, 1) < 0.25 ? uniform(0, 0.4) : 0.0), 0.0, 1.0);
   s.render.brightness = std::clamp(spec.render.brightness * uniform(0.8, 1.2), 0.2, 2.0);
   return s;
 }

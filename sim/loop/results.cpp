@@ -10,18 +10,6 @@
 
 namespace invd {
 
-void writeFileAtomically(const std::string& path, const std::string& text) {
-  const std::string tmp = path + ".tmp";
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw std::runtime_error("cannot write " + tmp);
-    out << text;
-    if (!out.flush()) throw std::runtime_error("cannot write " + tmp);
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0)
-    throw std::runtime_error("cannot rename " + tmp + " to " + path);
-}
-
 namespace {
 
 nlohmann::json eventsJson(const std::vector<EventOutcome>& events) {
@@ -60,6 +48,7 @@ nlohmann::json scenarioResult(const std::string& name, int seed, const ScenarioR
   j["route_completed"] = run.record.route_completed;
   j["ticks"] = run.record.ticks.size();
   j["events"] = eventsJson(run.record.events);
+  if (run.record.planner_faults > 0) j["first_planner_fault"] = run.record.first_fault;
   j["timing"] = toTimingJson(m);
   return j;
 }
@@ -92,8 +81,8 @@ std::vector<RunEntry> compareEntries(const nlohmann::json& results) {
   std::vector<RunEntry> out;
   for (size_t i = 0; i < scenarios.size(); ++i) {
     const auto& s = scenarios[i];
-    RunEntry e{s.at("name").get<std::string>(), s.at("seed").get<long long>(),
-               entries[i].metrics, ""};
+    RunEntry e{s.at("name").get<std::string>(), s.at("seed").get<long long>(), entries[i].metrics,
+               ""};
     if (entries[i].failed)
       e.failure = s.value("error_kind", "error") + ": " + s.value("error", std::string());
     out.push_back(std::move(e));
@@ -126,11 +115,20 @@ std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
   md << "Weights: " << (r.weights.empty() ? "none" : r.weights) << "\n\n## Suite\n\n";
   md << "| figure | value |\n|---|---|\n";
   for (const auto& [k, v] : aggregate.items()) md << "| " << k << " | " << fmt(v) << " |\n";
-  const std::vector<std::string> cols{
-      "driving_score",  "route_completion", "collisions", "at_fault_collisions",
-      "off_road",       "wrong_way",        "red_light",  "events_skipped",
-      "progress_ratio", "min_ttc",          "comfort",    "cls",
-      "success"};
+  const std::vector<std::string> cols{"driving_score",
+                                      "route_completion",
+                                      "collisions",
+                                      "at_fault_collisions",
+                                      "off_road",
+                                      "wrong_way",
+                                      "red_light",
+                                      "events_skipped",
+                                      "planner_faults",
+                                      "progress_ratio",
+                                      "min_ttc",
+                                      "comfort",
+                                      "cls",
+                                      "success"};
   md << "\n## Scenarios\n\n| scenario | seed | status | ended_by |";
   for (const auto& c : cols) md << " " << c << " |";
   md << "\n|---|---|---|---|";
@@ -180,6 +178,15 @@ void writeSuiteOutputs(const SuiteReport& r, const std::string& dir) {
   j["suite"] = r.suite;
   j["planner"] = r.planner;
   j["weights"] = r.weights.empty() ? nlohmann::json() : nlohmann::json(r.weights);
+  // The run-level provenance its scenarios share (provenance.h).
+  for (const auto& s : r.scenarios)
+    if (s.contains("provenance")) {
+      nlohmann::json p;
+      for (const char* k : {"planner", "weights_sha256", "loop_config_sha256", "version"})
+        p[k] = s["provenance"].value(k, nlohmann::json());
+      j["provenance"] = p;
+      break;
+    }
   j["aggregate"] = toJson(agg);
   j["timing"] = toTimingJson(agg);
   j["scenarios"] = r.scenarios;

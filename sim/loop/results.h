@@ -9,11 +9,9 @@
 #include "sim/loop/scenario_runner.h"
 #include "sim/metrics/compare.h"
 #include "sim/metrics/suite_metrics.h"
+#include "sim/world/atomic_file.h"
 
 namespace invd {
-
-// Writes to path.tmp, then renames: a reader never sees half a file.
-void writeFileAtomically(const std::string& path, const std::string& text);
 
 // One scenario's result: status, ended_by, figures, events and timing. A failed run keeps its
 // error kind and message and the figures of what it reached (failedRunMetrics).

@@ -6,8 +6,10 @@
 
 #include "planner/baselines.h"
 #include "sim/collision/infractions.h"
+#include "sim/loop/plan_check.h"
 #include "sim/metrics/scenario_metrics.h"
 #include "sim/traffic/traffic_sim.h"
+#include "sim/world/frames.h"
 
 namespace invd {
 namespace {
@@ -23,6 +25,7 @@ Observation observe(const Scene& scene, const RunContext& ctx, const Planner& pl
   o.accel = scene.ego.accel;
   o.yaw_rate = scene.ego.yaw_rate;
   o.command = scene.command;
+  o.target = worldToEgo(scene.ego.pose, scene.target);
   return o;
 }
 
@@ -106,7 +109,18 @@ void runClosedLoop(const RunContext& ctx, Planner& planner, RunRecord& rec,
       } else {
         if (now.time + 1e-9 >= next_plan) {
           const auto t0 = std::chrono::steady_clock::now();
-          plan = callPlanner(planner, observe(now, ctx, planner), now);
+          std::string fault;
+          try {
+            plan = callPlanner(planner, observe(now, ctx, planner), now);
+            fault = planFault(plan);
+          } catch (const PlannerError& e) {
+            fault = e.what();
+          }
+          if (!fault.empty()) {
+            if (rec.planner_faults++ == 0)
+              rec.first_fault = "t=" + std::to_string(now.time) + " s: " + fault;
+            plan = brakePlan(now, ctx.loop.fault_decel);
+          }
           const auto t1 = std::chrono::steady_clock::now();
           rec.planner_ms.push_back(std::chrono::duration<double, std::milli>(t1 - t0).count());
           tracker.setPlan(plan, now.ego, now.time);

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/loop/provenance.h"
+
 namespace invd {
 namespace fs = std::filesystem;
 namespace {
@@ -97,6 +99,24 @@ std::string jobResultPath(const std::string& out_dir, const SuiteJob& job) {
   return out_dir + "/scenarios/" + jobStem(job) + ".json";
 }
 
+std::string staleReason(const nlohmann::json& r, const SuiteJob& job, const SuiteRunOptions& o) {
+  if (!r.is_object() || !r.contains("status") || !r["status"].is_string())
+    return "not a result (no status)";
+  if (r.value("name", nlohmann::json()) != job.name ||
+      r.value("seed", nlohmann::json()) != job.seed)
+    return "it is the result of another scenario or seed";
+  const std::string status = r["status"];
+  if (status != "ok" && status != "error") return "unknown status '" + status + "'";
+  if (o.child_command == "run-one" && status == "ok" &&
+      !(r.contains("metrics") && r["metrics"].is_object() &&
+        r["metrics"].contains("driving_score")))
+    return "an ok result without metrics";
+  if (!o.provenance) return "";
+  const std::string why =
+      provenanceMismatch(r.value("provenance", nlohmann::json()), o.provenance(job));
+  return why.empty() ? "" : "provenance: " + why;
+}
+
 std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
                                          const SuiteRunOptions& o) {
   fs::create_directories(o.out_dir + "/scenarios");
@@ -106,12 +126,18 @@ std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
   for (size_t i = 0; i < jobs.size(); ++i) {
     const std::string path = jobResultPath(o.out_dir, jobs[i]);
     if (o.resume && fs::exists(path)) {
-      std::ifstream in(path);
+      std::string why;
       try {
+        std::ifstream in(path);
         results[i] = nlohmann::json::parse(in);
-        continue;
+        why = staleReason(results[i], jobs[i], o);
       } catch (const std::exception&) {
+        why = "not valid JSON";
       }
+      if (why.empty()) continue;
+      results[i] = nlohmann::json();
+      std::fprintf(stderr, "resume: %s seed %d reruns: %s\n", jobs[i].name.c_str(), jobs[i].seed,
+                   why.c_str());
     }
     fs::remove(path);
     todo.push_back(i);
@@ -144,6 +170,10 @@ std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
       }
       const SuiteJob& job = jobs[r.job];
       results[r.job] = readResult(job, o, status, timed_out);
+      if (o.provenance && fs::exists(jobResultPath(o.out_dir, job))) {  // what the child wrote
+        results[r.job]["provenance"] = o.provenance(job);
+        writeFileAtomically(jobResultPath(o.out_dir, job), results[r.job].dump(2) + "\n");
+      }
       ++done;
       if (!o.quiet) {
         const double wall = std::chrono::duration<double>(Clock::now() - start).count();

@@ -2,6 +2,7 @@
 // a time; a crash, SUMO error or timeout in one is recorded and the suite goes on.
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -17,15 +18,22 @@ struct SuiteJob {
 };
 
 struct SuiteRunOptions {
-  std::string program;                 // the invdrive binary
+  std::string program;  // the invdrive binary
   std::string child_command = "run-one";
-  std::vector<std::string> child_args; // after `run-one FILE --seed S --out F`: planner etc.
+  std::vector<std::string> child_args;  // after `run-one FILE --seed S --out F`: planner etc.
   std::string out_dir;
   int workers = 1;
   bool resume = false;
   double timeout_factor = 20, min_timeout = 120;  // wall s per job: max(min, factor * duration)
   bool quiet = false;
+  // When set: stamped as "provenance" on every result, and --resume reuses a result only when
+  // it is well formed and its stamp equals this one (provenance.h).
+  std::function<nlohmann::json(const SuiteJob&)> provenance;
 };
+
+// Empty when a stored result of `job` can be reused as it is; otherwise why it must rerun.
+std::string staleReason(const nlohmann::json& stored, const SuiteJob& job,
+                        const SuiteRunOptions& options);
 
 // The result file of a job inside out_dir/scenarios/.
 std::string jobResultPath(const std::string& out_dir, const SuiteJob& job);

@@ -45,6 +45,9 @@ struct RunRecord {
   std::string ended_by = "duration";
   std::vector<EventOutcome> events;  // every scripted event: applied or skipped, and why
   std::vector<double> planner_ms;    // wall time of each planning call
+  // Planning calls whose plan was invalid or that threw (the ego then brakes along its lane).
+  int planner_faults = 0;
+  std::string first_fault;  // why the first faulty call was refused
 };
 
 }  // namespace invd

@@ -140,8 +140,11 @@ ScenarioMetrics computeMetrics(const RunRecord& run) {
   timing(run.planner_ms, m);
   m.driving_score = drivingScore(m, run.route_completed);
   m.cls = closedLoopScore(m);
+  m.planner_faults = run.planner_faults;
+  const size_t calls = std::max<size_t>(run.planner_ms.size(), size_t(run.planner_faults));
+  m.planner_fault_rate = calls ? double(run.planner_faults) / double(calls) : 0.0;
   m.success = run.route_completed && m.collisions == 0 && !m.off_road && m.red_light == 0 &&
-              m.wrong_way == 0;
+              m.wrong_way == 0 && m.planner_faults == 0;
   return m;
 }
 

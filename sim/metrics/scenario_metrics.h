@@ -30,6 +30,8 @@ struct ScenarioMetrics {
   double wrong_way_m = 0;         // rear-axle distance driven the wrong way
   double wrong_way_1s_max_m = 0;  // the most of it within any 1 s window (nuPlan's direction rule)
   int events_skipped = 0;         // scripted events that could not apply
+  int planner_faults = 0;         // planning calls refused (invalid plan or a throw)
+  double planner_fault_rate = 0;  // planner_faults / planning calls (0 without any call)
   // Credited route progress, m: each tick adds how far it moved the high-water mark of
   // route_progress, but only while the ego is in the route corridor, on road and not driving
   // the wrong way (CARLA leaderboard 2.0); a completed route credits its last metres as well.

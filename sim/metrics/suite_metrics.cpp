@@ -71,6 +71,8 @@ const std::vector<MetricInfo>& metricTable() {
       INVD_METRIC(wrong_way_m, true, false, false),
       INVD_METRIC(wrong_way_1s_max_m, true, false, false),
       INVD_METRIC(events_skipped, true, false, true),
+      INVD_METRIC(planner_faults, true, false, true),
+      INVD_METRIC(planner_fault_rate, true, false, false),
       INVD_METRIC(min_ttc, false, false, false),
       INVD_METRIC(comfort, false, false, false),
       INVD_METRIC(oscillation, true, false, false),

@@ -100,11 +100,12 @@ LaidOutRoute layOutRoute(const RoadNetwork& net, const std::vector<std::string>&
     // Pick the connection from exit_lane, preferring a target lane usable further on.
     const NetConnection* conn = nullptr;
     std::vector<int> next_towards;
-    if (i + 2 < edges.size()) next_towards = lanesTowards(net, *net.edge(edges[i + 1]), edges[i + 2]);
+    if (i + 2 < edges.size())
+      next_towards = lanesTowards(net, *net.edge(edges[i + 1]), edges[i + 2]);
     for (const auto& c : net.connectionsFrom(e->id)) {
       if (c.to != edges[i + 1] || c.from_lane != exit_lane) continue;
-      const bool good = std::find(next_towards.begin(), next_towards.end(), c.to_lane) !=
-                        next_towards.end();
+      const bool good =
+          std::find(next_towards.begin(), next_towards.end(), c.to_lane) != next_towards.end();
       if (!conn || good) conn = &c;
       if (good) break;
     }
@@ -152,6 +153,11 @@ Command commandAt(const RoutePath& path, double s, double lookahead) {
     if (path.turn_sign[i] < 0) return Command::right;
   }
   return Command::straight;
+}
+
+Vec2 targetPointAt(const RoutePath& path, double s, double ahead) {
+  if (path.points.empty()) throw std::runtime_error("targetPointAt: empty route path");
+  return pointAt(path.points, path.s, std::clamp(s + ahead, 0.0, path.length()));
 }
 
 }  // namespace invd

@@ -33,4 +33,11 @@ void trimPath(RoutePath& path, double s_end);
 // `lookahead` metres (left / right), else straight. The closed loop and the dataset share it.
 Command commandAt(const RoutePath& path, double s, double lookahead);
 
+// How far ahead along the route the navigation target point lies (TransFuser-style guidance).
+constexpr double kTargetDistance = 30.0;
+
+// The navigation target point (world frame): the path point `ahead` metres past arc length s,
+// or the path's end when that lies beyond it.
+Vec2 targetPointAt(const RoutePath& path, double s, double ahead = kTargetDistance);
+
 }  // namespace invd

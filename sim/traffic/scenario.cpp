@@ -28,14 +28,24 @@ void resolveRoute(const ScenarioSpec& s, const std::string& key, RouteSpec& r,
   }
 }
 
+// Checks the departure and resolves depart_lane -1 to the rightmost lane that allows cars.
 void checkDeparture(const ScenarioSpec& s, const std::string& key, const RouteSpec& r, double pos,
-                    int lane, const RoadNetwork& net) {
+                    int& lane, const RoadNetwork& net) {
   const NetEdge* e = net.edge(r.edges.front());
-  if (pos < 0 || pos > e->length())
+  if (!(pos >= 0 && pos <= e->length()))
     fail(s, key + ".depart_pos",
          "must lie in [0, " + std::to_string(e->length()) + "] on '" + e->id + "'");
-  if (lane < 0 || lane >= int(e->lanes.size()) || !e->lanes[lane].allows_car)
-    fail(s, key + ".depart_lane", "edge '" + e->id + "' has no car lane " + std::to_string(lane));
+  std::string car_lanes;
+  for (const NetLane& l : e->lanes)
+    if (l.allows_car) {
+      if (lane == -1) lane = l.index;
+      car_lanes += (car_lanes.empty() ? "" : ", ") + std::to_string(l.index);
+    }
+  if (lane < 0 || lane >= int(e->lanes.size()) || !e->lanes[size_t(lane)].allows_car)
+    fail(s, key + ".depart_lane",
+         "lane " + std::to_string(lane) + " of edge '" + e->id +
+             "' does not allow passenger cars; lanes that do: " +
+             (car_lanes.empty() ? "none" : car_lanes));
 }
 
 }  // namespace

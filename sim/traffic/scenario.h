@@ -17,7 +17,7 @@ struct RouteSpec {
 struct EgoSpec {
   RouteSpec route;
   double depart_pos = 0;  // m along the first edge (front bumper, as SUMO)
-  int depart_lane = 0;
+  int depart_lane = -1;   // -1: the rightmost lane that allows passenger cars (resolveAndCheck)
   double depart_speed = 0;
   double arrival_pos = -1;  // m along the last edge where the route ends; < 0: its end
 };
@@ -34,17 +34,17 @@ struct ActorSpec {
   std::string type = "car";  // car, truck, bus, bicycle, motorcycle
   RouteSpec route;           // empty = the ego route
   double depart_pos = 0;
-  int depart_lane = 0;
+  int depart_lane = -1;  // -1: the rightmost lane that allows passenger cars
   double depart_speed = 0;
   double max_speed = -1;  // < 0: the type's default
 };
 
 struct EventSpec {
   double at = 0;
-  std::string type;    // brake, cut_in, pedestrian_crossing
-  std::string target;  // actor id or "lead" (brake, cut_in)
-  double decel = 6.0;  // brake
-  double hold = -1;    // brake: seconds to stay stopped before driving on; < 0: for good
+  std::string type;               // brake, cut_in, pedestrian_crossing
+  std::string target;             // actor id or "lead" (brake, cut_in)
+  double decel = 6.0;             // brake
+  double hold = -1;               // brake: seconds to stay stopped before driving on; < 0: for good
   std::string crossing = "auto";  // pedestrian_crossing: crossing edge id or auto
   double speed = 1.4;             // pedestrian_crossing walking speed
 };

@@ -489,6 +489,7 @@ void TrafficSim::trackProgress() {
   const size_t seg = std::min(pr.segment, path.speed_limit.size() - 1);
   scene_.speed_limit = path.speed_limit[seg];
   scene_.command = commandAt(path, egoFrontProgress(), 20.0 + 2.0 * scene_.ego.speed);
+  scene_.target = targetPointAt(path, scene_.route_progress);
 }
 
 double TrafficSim::egoFrontProgress() const {

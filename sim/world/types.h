@@ -117,6 +117,7 @@ struct Scene {
   double route_progress = 0;         // arc length of the rear axle along the route path
   double speed_limit = 13.9;         // at the ego position
   Command command = Command::straight;
+  Vec2 target{0, 0};  // world frame: the route point kTargetDistance ahead (navigation input)
 };
 
 }  // namespace invd

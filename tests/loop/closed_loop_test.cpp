@@ -99,6 +99,56 @@ TEST(ClosedLoop, ConstantVelocityHitsTheBrakingLeadOnceAtFault) {
   EXPECT_LT(m.driving_score, 0.61);
 }
 
+// After 1 s its plans go bad: NaN points, one point, a zero dt, or it throws a non-std value.
+class FaultyPlanner : public ConstantVelocityPlanner {
+ public:
+  std::string name() const override { return "faulty"; }
+  Plan plan(const Observation& obs, const Scene& scene) override {
+    Plan p = ConstantVelocityPlanner::plan(obs, scene);
+    if (obs.time < 1.0) return p;
+    switch (calls_++ % 4) {
+      case 0:
+        p.modes[0].points[2].x() = std::nan("");
+        break;
+      case 1:
+        p.modes[0].points.resize(1);
+        break;
+      case 2:
+        p.dt = 0;
+        break;
+      default:
+        throw 42;
+    }
+    return p;
+  }
+
+ private:
+  int calls_ = 0;
+};
+
+TEST(ClosedLoop, FaultyPlansAreCountedAndTheEgoBrakesAlongItsLane) {
+  Loaded l(writeScenario("faulty",
+                         "duration: 6\nego: {route: [eb1], depart_pos: 20, "
+                         "depart_speed: 8}\n"));
+  FaultyPlanner planner;
+  const ScenarioRun r = runScenario({l.spec, l.net, l.map, 0, LoopConfig{}, false}, planner);
+  ASSERT_EQ(r.status, "ok") << r.error;
+  EXPECT_EQ(r.record.ended_by, "duration");  // the run goes on to its end
+  const int calls = int(r.record.planner_ms.size());
+  EXPECT_GE(r.record.planner_faults, calls - 3);  // every call from t = 1 s on
+  EXPECT_GT(r.record.planner_faults, 4);
+  EXPECT_NE(r.record.first_fault.find("not finite"), std::string::npos) << r.record.first_fault;
+  EXPECT_LT(r.record.ticks.back().speed, 0.1);  // braked to a stop
+  for (const auto& t : r.record.ticks) EXPECT_TRUE(t.in_corridor && !t.off_road);
+  const ScenarioMetrics m = computeMetrics(r.record);
+  EXPECT_EQ(m.planner_faults, r.record.planner_faults);
+  EXPECT_NEAR(m.planner_fault_rate, double(r.record.planner_faults) / calls, 1e-12);
+  EXPECT_EQ(m.success, 0);
+  const auto j = scenarioResult("faulty", 0, r);
+  EXPECT_EQ(j["metrics"]["planner_faults"], r.record.planner_faults);
+  EXPECT_TRUE(j.contains("first_planner_fault"));
+}
+
 TEST(ClosedLoop, ACollisionEndsTheDriveWithTheRouteReachedSoFar) {
   const std::string f = path("scenarios/smoke/smoke-arterial-lead-brake.yaml");
   const ScenarioRun ended = run(f, "constant-velocity");

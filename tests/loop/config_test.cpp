@@ -30,8 +30,8 @@ std::string errorOf(const std::string& path) {
 }
 
 TEST(Config, LoadsAScenarioWithDefaults) {
-  const auto p = writeScenario("ok", "name: ok\n" + kMap +
-                                         "duration: 12\nego: {route: [eb1, eb2], depart_pos: 5}\n");
+  const auto p = writeScenario(
+      "ok", "name: ok\n" + kMap + "duration: 12\nego: {route: [eb1, eb2], depart_pos: 5}\n");
   const ScenarioSpec s = loadScenario(p);
   EXPECT_EQ(s.name, "ok");
   EXPECT_DOUBLE_EQ(s.duration, 12);
@@ -41,8 +41,8 @@ TEST(Config, LoadsAScenarioWithDefaults) {
 }
 
 TEST(Config, UnknownKeyNamesFileLineAndKey) {
-  const auto p = writeScenario("unknown", "name: u\n" + kMap +
-                                              "duration: 12\nego:\n  route: [eb1]\n  speeed: 3\n");
+  const auto p = writeScenario(
+      "unknown", "name: u\n" + kMap + "duration: 12\nego:\n  route: [eb1]\n  speeed: 3\n");
   const std::string e = errorOf(p);
   EXPECT_NE(e.find("unknown.yaml:6:"), std::string::npos) << e;
   EXPECT_NE(e.find("ego.speeed: unknown key"), std::string::npos) << e;
@@ -51,23 +51,92 @@ TEST(Config, UnknownKeyNamesFileLineAndKey) {
 TEST(Config, MalformedYamlNegativeDurationMissingMap) {
   EXPECT_NE(errorOf(writeScenario("bad", "name: [unclosed\n")).find("malformed YAML"),
             std::string::npos);
-  const std::string neg = errorOf(writeScenario("neg", "name: n\n" + kMap +
-                                                           "duration: -3\nego: {route: [eb1]}\n"));
+  const std::string neg =
+      errorOf(writeScenario("neg", "name: n\n" + kMap + "duration: -3\nego: {route: [eb1]}\n"));
   EXPECT_NE(neg.find("duration: must lie in"), std::string::npos) << neg;
-  const std::string map = errorOf(writeScenario("nomap", "name: n\nmap: nowhere.net.xml\n"
-                                                         "duration: 3\nego: {route: [eb1]}\n"));
+  const std::string map = errorOf(writeScenario("nomap",
+                                                "name: n\nmap: nowhere.net.xml\n"
+                                                "duration: 3\nego: {route: [eb1]}\n"));
   EXPECT_NE(map.find("map: no such file"), std::string::npos) << map;
-  const std::string type = errorOf(writeScenario("type", "name: n\n" + kMap +
-                                                            "duration: soon\nego: {route: [eb1]}\n"));
+  const std::string type =
+      errorOf(writeScenario("type", "name: n\n" + kMap + "duration: soon\nego: {route: [eb1]}\n"));
   EXPECT_NE(type.find("duration: has the wrong type"), std::string::npos) << type;
   const std::string ev = errorOf(writeScenario(
-      "ev", "name: n\n" + kMap + "duration: 3\nego: {route: [eb1]}\nevents: [{at: 1, type: boom}]\n"));
+      "ev",
+      "name: n\n" + kMap + "duration: 3\nego: {route: [eb1]}\nevents: [{at: 1, type: boom}]\n"));
   EXPECT_NE(ev.find("events[0].type"), std::string::npos) << ev;
 }
 
+TEST(Config, NumbersMustBeFiniteAndKeysGivenOnce) {
+  for (const std::string bad : {".nan", ".inf", "-.inf", "1e300"}) {
+    const std::string e = errorOf(
+        writeScenario("num", "name: n\n" + kMap + "duration: " + bad + "\nego: {route: [eb1]}\n"));
+    EXPECT_NE(e.find("num.yaml:3:"), std::string::npos) << bad << ": " << e;
+    EXPECT_NE(e.find("duration: must lie in"), std::string::npos) << bad << ": " << e;
+  }
+  const std::string at =
+      errorOf(writeScenario("at", "name: n\n" + kMap +
+                                      "duration: 3\nego: {route: [eb1]}\nevents: [{at: .nan, type: "
+                                      "pedestrian_crossing}]\n"));
+  EXPECT_NE(at.find("events[0].at: must lie in"), std::string::npos) << at;
+  const std::string twice = errorOf(writeScenario(
+      "twice", "name: n\n" + kMap + "duration: 5\nego: {route: [eb1]}\nduration: 500000\n"));
+  EXPECT_NE(twice.find("twice.yaml:5:"), std::string::npos) << twice;
+  EXPECT_NE(twice.find("duration: is given twice"), std::string::npos) << twice;
+  const std::string nested = errorOf(writeScenario(
+      "nested", "name: n\n" + kMap + "duration: 5\nego: {route: [eb1], route: [eb2]}\n"));
+  EXPECT_NE(nested.find("ego.route: is given twice"), std::string::npos) << nested;
+}
+
+TEST(Config, NamesArePlainPathComponents) {
+  for (const std::string bad : {"../../escape", "a/b", ".hidden", "", "sp ace", "-dash"}) {
+    const std::string e = errorOf(writeScenario(
+        "named", "name: '" + bad + "'\n" + kMap + "duration: 3\nego: {route: [eb1]}\n"));
+    EXPECT_NE(e.find("name: '" + bad + "' must match"), std::string::npos) << bad << ": " << e;
+  }
+  EXPECT_EQ(errorOf(writeScenario(
+                "named", "name: ok.name_2-x\n" + kMap + "duration: 3\nego: {route: [eb1]}\n")),
+            "");
+  const fs::path dir = fs::path(testing::TempDir()) / "invd_config_test";
+  std::ofstream(dir / "suite_bad.yaml") << "name: ../up\nscenarios: ['named.yaml']\n";
+  EXPECT_THROW(loadSuite((dir / "suite_bad.yaml").string()), ConfigError);
+  std::ofstream(dir / "suite_seeds.yaml")
+      << "name: s\nscenarios: ['named.yaml']\nseeds: [1, 2, 1]\n";
+  try {
+    loadSuite((dir / "suite_seeds.yaml").string());
+    FAIL() << "duplicate seeds accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("seed 1 is given twice"), std::string::npos) << e.what();
+  }
+}
+
+TEST(Config, YamlAsJsonTypesScalarsTheYamlWay) {
+  const fs::path p = fs::path(testing::TempDir()) / "invd_config_test/model.yaml";
+  std::ofstream(p) << "a: 0x10\nb: ~\nc: null\nd: '12'\ne: 1.5\nf: true\ng: [1, two]\n";
+  const auto j = loadYamlAsJson(p.string());
+  EXPECT_EQ(j["a"], 16);
+  EXPECT_TRUE(j["b"].is_null());
+  EXPECT_TRUE(j["c"].is_null());
+  EXPECT_EQ(j["d"], "12");
+  EXPECT_EQ(j["e"], 1.5);
+  EXPECT_EQ(j["f"], true);
+  EXPECT_EQ(j["g"][1], "two");
+  std::ofstream(p) << "embed_dim: 64\nloss:\n  map_cls: .nan\n";
+  try {
+    loadYamlAsJson(p.string());
+    FAIL() << "NaN accepted";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("model.yaml:3:"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("loss.map_cls: must be a finite number"),
+              std::string::npos)
+        << e.what();
+  }
+  std::ofstream(p) << "embed_dim: 64\nembed_dim: 32\n";
+  EXPECT_THROW(loadYamlAsJson(p.string()), ConfigError);
+}
+
 TEST(Config, SuitesExpandGlobsInOrder) {
-  const std::string suite =
-      std::string(INVD_SOURCE_DIR) + "/scenarios/suites/smoke.yaml";
+  const std::string suite = std::string(INVD_SOURCE_DIR) + "/scenarios/suites/smoke.yaml";
   const SuiteSpec s = loadSuite(suite);
   EXPECT_EQ(s.name, "smoke");
   EXPECT_EQ(s.scenario_files.size(), 3u);

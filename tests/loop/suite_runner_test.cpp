@@ -9,6 +9,7 @@
 #include <iterator>
 #include <string>
 
+#include "sim/loop/provenance.h"
 #include "sim/loop/results.h"
 #include "sim/metrics/compare.h"
 
@@ -108,47 +109,162 @@ TEST(SuiteRunner, AFailingScenarioIsRecordedAndTheSuiteGoesOn) {
   EXPECT_EQ(fs::last_write_time(done), before);
 }
 
-TEST(SuiteRunner, APlannerThatThrowsScoresZeroIsListedAndPaired) {
-  const fs::path dir = freshDir("invd_suite_throw");
-  for (const std::string name : {"a-fine", "b-throw"})
+// Two scenarios through the test child (see throwing_planner_child.cpp): "a-fine" and `second`.
+std::vector<nlohmann::json> runWithChild(const std::string& tag, const std::string& second) {
+  const fs::path dir = freshDir("invd_suite_" + tag);
+  for (const std::string& name : {std::string("a-fine"), second})
     std::ofstream(dir / (name + ".yaml"))
         << "name: " << name << "\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 4\n"
         << "ego: {route: [eb1], depart_pos: 20, depart_speed: 8}\n";
   const std::vector<SuiteJob> jobs{{(dir / "a-fine.yaml").string(), "a-fine", 0, 4},
-                                   {(dir / "b-throw.yaml").string(), "b-throw", 0, 4}};
+                                   {(dir / (second + ".yaml")).string(), second, 0, 4}};
   SuiteRunOptions o;
   o.program = std::string(INVD_BINARY_DIR) + "/tests/loop/throwing_planner_child";
   o.out_dir = (dir / "out").string();
   o.workers = 2;
   o.quiet = true;
-  const auto results = runSuiteJobs(jobs, o);
+  auto results = runSuiteJobs(jobs, o);
+  writeSuiteOutputs({tag, "constant-velocity", "", results}, o.out_dir);
+  return results;
+}
+
+TEST(SuiteRunner, APlannerThatThrowsIsAFaultAndTheRunGoesOn) {
+  const auto results = runWithChild("throw", "b-throw");
+  ASSERT_EQ(results.size(), 2u);
+  const auto& faulted = results[1];
+  EXPECT_EQ(faulted["status"], "ok") << faulted.dump();
+  EXPECT_GT(faulted["metrics"]["planner_faults"].get<int>(), 0);
+  EXPECT_GT(faulted["metrics"]["planner_fault_rate"].get<double>(), 0.0);
+  EXPECT_EQ(faulted["metrics"]["success"], 0);
+  EXPECT_NE(faulted["first_planner_fault"].get<std::string>().find("injected"), std::string::npos);
+  EXPECT_EQ(results[0]["metrics"]["planner_faults"], 0);
+  const auto j = readJson(fs::path(testing::TempDir()) / "invd_suite_throw/out/results.json");
+  EXPECT_GT(j["aggregate"]["planner_fault_rate"].get<double>(), 0.0);
+}
+
+TEST(SuiteRunner, ACrashedRunScoresZeroIsListedAndPaired) {
+  const auto results = runWithChild("crash", "b-crash");
   ASSERT_EQ(results.size(), 2u);
   EXPECT_EQ(results[0]["status"], "ok") << results[0].dump();
   const auto& failed = results[1];
   EXPECT_EQ(failed["status"], "error");
-  EXPECT_EQ(failed["error_kind"], "planner");
-  EXPECT_NE(failed["error"].get<std::string>().find("injected"), std::string::npos);
+  EXPECT_EQ(failed["error_kind"], "crash");
   EXPECT_EQ(failed["metrics"]["driving_score"], 0);
   EXPECT_EQ(failed["metrics"]["cls"], 0);
   EXPECT_EQ(failed["metrics"]["success"], 0);
-  EXPECT_GT(failed["metrics"]["route_completion"].get<double>(), 0.0) << "kept what it reached";
   EXPECT_EQ(suiteExitCode(results), 1);
 
-  writeSuiteOutputs({"throw", "constant-velocity", "", results}, o.out_dir);
+  const fs::path dir = fs::path(testing::TempDir()) / "invd_suite_crash";
   const auto j = readJson(dir / "out/results.json");
   EXPECT_EQ(j["aggregate"]["scenarios_error"], 1);
   EXPECT_NEAR(j["aggregate"]["driving_score"].get<double>(),
               0.5 * results[0]["metrics"]["driving_score"].get<double>(), 1e-12);
   std::ifstream md_in(dir / "out/report.md");
   const std::string md((std::istreambuf_iterator<char>(md_in)), std::istreambuf_iterator<char>());
-  EXPECT_NE(md.find("b-throw (seed 0), planner: "), std::string::npos) << md;
+  EXPECT_NE(md.find("b-crash (seed 0), crash: "), std::string::npos) << md;
 
   // compare pairs the failed run like any other (scored 0) and names it.
   const nlohmann::json cmp = compareRuns(compareEntries(j), compareEntries(j));
   EXPECT_EQ(cmp["pairs"], 2);
   ASSERT_EQ(cmp["failed_a"].size(), 1u);
-  EXPECT_EQ(cmp["failed_a"][0]["name"], "b-throw");
-  EXPECT_NE(compareMarkdown(cmp).find("b-throw (seed 0): planner:"), std::string::npos);
+  EXPECT_EQ(cmp["failed_a"][0]["name"], "b-crash");
+  EXPECT_NE(compareMarkdown(cmp).find("b-crash (seed 0): crash:"), std::string::npos);
+}
+
+// --resume reuses a result only when it is well formed and was made by the same planner,
+// weights, loop config, scenario, network and code; anything else reruns.
+TEST(SuiteRunner, ResumeReusesOnlyWhatMatches) {
+  const fs::path dir = freshDir("invd_suite_resume");
+  std::vector<SuiteJob> jobs;
+  for (const std::string name : {"r-one", "r-two", "r-three"}) {
+    std::ofstream(dir / (name + ".yaml"))
+        << "name: " << name << "\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 2\n"
+        << "ego: {route: [eb1], depart_pos: 20, depart_speed: 8}\n";
+    jobs.push_back({(dir / (name + ".yaml")).string(), name, 0, 2});
+  }
+  const std::string wa = (dir / "a.pt").string(), wb = (dir / "b.pt").string();
+  std::ofstream(wa) << "weights A";
+  std::ofstream(wb) << "weights B";
+  auto stamp = [](const std::string& weights) {
+    const auto run = runProvenance("constant-velocity", weights, "");
+    return [run](const SuiteJob& j) {
+      return jobProvenance(run, j.scenario_file, kSource + "/maps/arterial.net.xml");
+    };
+  };
+  SuiteRunOptions o;
+  o.program = std::string(INVD_BINARY_DIR) + "/tests/loop/throwing_planner_child";
+  o.out_dir = (dir / "out").string();
+  o.workers = 2;
+  o.quiet = true;
+  o.provenance = stamp(wa);
+  auto weightsOf = [&](size_t i) {
+    return readJson(jobResultPath(o.out_dir, jobs[i]))["provenance"]["weights_sha256"];
+  };
+  runSuiteJobs(jobs, o);
+  for (size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(weightsOf(i), sha256File(wa));
+  o.resume = true;
+  const auto kept = fs::last_write_time(jobResultPath(o.out_dir, jobs[0]));
+  runSuiteJobs(jobs, o);  // same stamp: nothing reruns
+  EXPECT_EQ(fs::last_write_time(jobResultPath(o.out_dir, jobs[0])), kept);
+  o.provenance = stamp(wb);  // other weights: everything reruns
+  const auto results = runSuiteJobs(jobs, o);
+  for (size_t i = 0; i < jobs.size(); ++i) EXPECT_EQ(weightsOf(i), sha256File(wb));
+  // A truncated and an empty result rerun; the third is kept.
+  const std::string one = jobResultPath(o.out_dir, jobs[0]),
+                    two = jobResultPath(o.out_dir, jobs[1]);
+  const std::string text = results[0].dump();
+  std::ofstream(one) << text.substr(0, text.size() / 2);
+  std::ofstream(two) << "{}";
+  const auto third = fs::last_write_time(jobResultPath(o.out_dir, jobs[2]));
+  const auto again = runSuiteJobs(jobs, o);
+  for (const auto& r : again) EXPECT_EQ(r["status"], "ok") << r.dump();
+  EXPECT_EQ(again[0]["metrics"], results[0]["metrics"]);
+  EXPECT_TRUE(again[1]["metrics"].is_object());
+  EXPECT_EQ(fs::last_write_time(jobResultPath(o.out_dir, jobs[2])), third);
+  // Why a stored result is stale.
+  EXPECT_EQ(staleReason(nlohmann::json::object(), jobs[0], o), "not a result (no status)");
+  nlohmann::json no_metrics{{"name", "r-one"}, {"seed", 0}, {"status", "ok"}};
+  EXPECT_EQ(staleReason(no_metrics, jobs[0], o), "an ok result without metrics");
+  EXPECT_NE(staleReason(again[1], jobs[0], o).find("another scenario"), std::string::npos);
+}
+
+// Everything but the wall-time figures, which differ from run to run.
+nlohmann::json withoutTimings(nlohmann::json j) {
+  if (j.is_object()) {
+    j.erase("timing");
+    for (auto& [k, v] : j.items()) v = withoutTimings(v);
+  } else if (j.is_array()) {
+    for (auto& v : j) v = withoutTimings(v);
+  }
+  return j;
+}
+
+TEST(SuiteRunner, MergedShardsEqualAOneMachineRun) {
+  const fs::path dir = freshDir("invd_suite_shards");
+  const std::string suite = kSource + "/scenarios/suites/smoke.yaml";
+  const std::string common = " --planner constant-velocity --out ";
+  ASSERT_EQ(sh(kInvdrive + " run " + suite + common + (dir / "whole").string()), 0);
+  std::string shards;
+  for (int i = 0; i < 2; ++i) {
+    const fs::path d = dir / ("shard" + std::to_string(i));
+    ASSERT_EQ(sh(kInvdrive + " run " + suite + common + d.string() + " --shard " +
+                 std::to_string(i) + "/2"),
+              0);
+    shards += " " + d.string();
+  }
+  ASSERT_EQ(sh(kInvdrive + " merge" + shards + " --out " + (dir / "merged").string()), 0);
+  const auto whole = readJson(dir / "whole/results.json");
+  const auto merged = readJson(dir / "merged/results.json");
+  ASSERT_EQ(merged["scenarios"].size(), 3u);
+  EXPECT_EQ(withoutTimings(merged), withoutTimings(whole));
+  EXPECT_TRUE(fs::exists(dir / "merged/scenarios/smoke-arterial-straight__s0.json"));
+  // A shard missing, or given twice: refused, by name.
+  EXPECT_EQ(
+      sh(kInvdrive + " merge " + (dir / "shard0").string() + " --out " + (dir / "bad").string()),
+      2);
+  EXPECT_EQ(sh(kInvdrive + " merge" + shards + " " + (dir / "shard1").string() + " --out " +
+               (dir / "bad").string()),
+            2);
 }
 
 TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {

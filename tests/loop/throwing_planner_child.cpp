@@ -1,6 +1,8 @@
-// A stand-in for `invdrive run-one` whose planner throws once the drive is 1 s old on scenarios
-// whose name contains "throw" (and drives at constant velocity elsewhere): the suite runner's
-// child contract when a planner fails. Usage: CHILD run-one SCENARIO --seed S --out FILE.
+// A stand-in for `invdrive run-one` whose planner, once the drive is 1 s old, throws on scenarios
+// whose name contains "throw" and aborts the process on those whose name contains "crash" (and
+// drives at constant velocity elsewhere): the suite runner's child contract when a planner
+// fails. Usage: CHILD run-one SCENARIO --seed S --out FILE.
+#include <cstdlib>
 #include <fstream>
 #include <stdexcept>
 #include <string>
@@ -13,14 +15,16 @@ namespace {
 
 class ThrowingPlanner : public invd::ConstantVelocityPlanner {
  public:
-  explicit ThrowingPlanner(bool throws) : throws_(throws) {}
+  explicit ThrowingPlanner(const std::string& name) : name_(name) {}
   invd::Plan plan(const invd::Observation& obs, const invd::Scene& scene) override {
-    if (throws_ && obs.time >= 1.0) throw std::runtime_error("injected planner failure");
+    if (obs.time >= 1.0 && name_.find("throw") != std::string::npos)
+      throw std::runtime_error("injected planner failure");
+    if (obs.time >= 1.0 && name_.find("crash") != std::string::npos) std::abort();
     return ConstantVelocityPlanner::plan(obs, scene);
   }
 
  private:
-  bool throws_;
+  std::string name_;
 };
 
 }  // namespace
@@ -34,7 +38,7 @@ int main(int argc, char** argv) {
   invd::resolveAndCheck(spec, net);
   const invd::ExtractedMap map = invd::extractMap(net);
   const invd::LoopConfig loop;
-  ThrowingPlanner planner(spec.name.find("throw") != std::string::npos);
+  ThrowingPlanner planner(spec.name);
   const invd::ScenarioRun run = invd::runScenario({spec, net, map, seed, loop, false}, planner);
   std::ofstream(out) << invd::scenarioResult(spec.name, seed, run).dump(2) << "\n";
   return run.status == "ok" ? 0 : 1;

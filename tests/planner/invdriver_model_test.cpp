@@ -89,7 +89,7 @@ TEST(InvDriverModel, PlanningIntraAttentionKeepsModesApart) {
   const int64_t d = c.embed_dim, kp = c.plan_points;
   auto agents = torch::randn({1, 8, d}), acent = torch::rand({1, 8, 2});
   auto map = torch::randn({1, 10, d}), mcent = torch::rand({1, 10, 2});
-  auto q = head->queries(torch::tensor({{5.0, 0.5, 0.1}}));
+  auto q = head->queries(torch::tensor({{5.0, 0.5, 0.1}}), torch::Tensor());
   auto q2 = q.clone();
   q2.slice(1, 0, kp) += torch::randn({1, kp, d});  // change mode 0's queries only
   auto a = head->decode(q, agents, acent, map, mcent),
@@ -147,6 +147,63 @@ TEST(InvDriverModel, CheckpointRoundTripAndArchitectureCheck) {
   } catch (const std::runtime_error& e) {
     EXPECT_NE(std::string(e.what()).find("planning_intra"), std::string::npos) << e.what();
   }
+  std::remove(path.c_str());
+}
+
+// The navigation inputs: a target-point model fine-tuned from a command model starts as that
+// model (the target enters at zero), reads the target once trained, and with the target alone
+// ignores the command; ego_status off makes the plan independent of the ego status.
+TEST(InvDriverModel, NavigationAndEgoStatusInputs) {
+  const InvDriverConfig c = tiny();
+  torch::manual_seed(4);
+  InvDriverModel base(c);
+  const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_nav_test.ckpt";
+  saveCheckpoint(path, base);
+  InvDriverConfig both = c;
+  both.navigation = "both";
+  torch::manual_seed(5);
+  InvDriverModel nav(both);
+  const auto fresh = initFromCheckpoint(path, nav);
+  ASSERT_FALSE(fresh.empty());
+  for (const auto& name : fresh) EXPECT_NE(name.find("target_mlp"), std::string::npos) << name;
+  base->eval();
+  nav->eval();
+  torch::NoGradGuard no_grad;
+  torch::manual_seed(6);
+  ModelInput in = randomInput(c, 2);
+  in.command = torch::tensor({0, 1}, torch::kLong);
+  in.target = torch::tensor({{30.0f, 0.0f}, {10.0f, 25.0f}});
+  EXPECT_TRUE(torch::allclose(base(in).plan, nav(in).plan, 1e-5, 1e-5));
+  for (auto& p : nav->planning_head->target_mlp->fc2->parameters()) p.normal_(0, 0.5);
+  ModelInput moved = in;
+  moved.target = torch::tensor({{0.0f, -30.0f}, {30.0f, 0.0f}});
+  EXPECT_GT((nav(in).plan - nav(moved).plan).abs().max().item<float>(), 1e-4);
+  // The command picks the mode under "both" and nothing under "target".
+  auto out = nav(in);
+  EXPECT_TRUE(torch::equal(out.plan_chosen[1], out.plan[1][1]));
+  InvDriverConfig target_only = c;
+  target_only.navigation = "target";
+  InvDriverModel t(target_only);
+  t->eval();
+  auto a = t(in);
+  ModelInput other_cmd = in;
+  other_cmd.command = torch::tensor({2, 2}, torch::kLong);
+  EXPECT_TRUE(torch::equal(a.plan_chosen, t(other_cmd).plan_chosen));
+  EXPECT_TRUE(torch::equal(a.plan_chosen[1], a.plan[1][0]));
+  // No ego status: none of its parameters, and the plan ignores it.
+  InvDriverConfig blind = c;
+  blind.ego_status = false;
+  InvDriverModel nb(blind);
+  nb->eval();
+  EXPECT_TRUE(nb->planning_head->status_mlp.is_empty());
+  ModelInput fast = in;
+  fast.ego_status = torch::tensor({{12.0f, 1.0f, 0.2f}, {3.0f, -2.0f, 0.0f}});
+  EXPECT_TRUE(torch::equal(nb(in).plan, nb(fast).plan));
+  // Another architecture beyond the inputs is refused.
+  InvDriverConfig wider = both;
+  wider.embed_dim = c.embed_dim * 2;
+  InvDriverModel w(wider);
+  EXPECT_THROW(initFromCheckpoint(path, w), std::runtime_error);
   std::remove(path.c_str());
 }
 

@@ -47,6 +47,7 @@ Shard shardOf(const CameraRig& rig, const std::vector<CameraImage>& images, int 
   s.accel = -0.4;
   s.yaw_rate = 0.05;
   s.command = Command::left;
+  s.target = {28.5, -6.25};
   for (const auto& im : images) s.jpeg.push_back(encodeJpeg(im, quality));
   shard.samples.push_back(s);
   return shard;
@@ -65,6 +66,7 @@ void expectSameInput(int width, int height) {
   obs.accel = -0.4;
   obs.yaw_rate = 0.05;
   obs.command = Command::left;
+  obs.target = {28.5, -6.25};
   obs.images = images;
   const ModelInput live = observationInput(obs, rig, cfg);
 
@@ -72,6 +74,7 @@ void expectSameInput(int width, int height) {
   EXPECT_TRUE(torch::allclose(train.input.extrinsics, live.extrinsics, 1e-5, 1e-5));
   EXPECT_TRUE(torch::equal(train.input.ego_status, live.ego_status));
   EXPECT_TRUE(torch::equal(train.input.command, live.command));
+  EXPECT_TRUE(torch::equal(train.input.target, live.target));
   ASSERT_EQ(train.input.images.sizes(), live.images.sizes());
   // JPEG at quality 100 moves pixels by a few levels (one level is 0.017 after normalising).
   const double mean_diff = (train.input.images - live.images).abs().mean().item<double>();
@@ -84,7 +87,7 @@ void expectSameInput(int width, int height) {
 }
 
 TEST(Preprocess, TrainingAndInferenceBuildTheSameInput) {
-  expectSameInput(176, 99);  // the model's own size: no resize
+  expectSameInput(176, 99);   // the model's own size: no resize
   expectSameInput(352, 198);  // shrunk to it
 }
 

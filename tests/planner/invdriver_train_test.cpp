@@ -161,8 +161,9 @@ TEST_F(InvDriverTrain, NonFiniteLossStopsAndKeepsTheCheckpoint) {
   ASSERT_EQ(train(o), 0);
   const auto before = fs::last_write_time(o.out);
   const auto size = fs::file_size(o.out);
-  // A NaN loss weight: the total becomes NaN at the first step of the next run.
-  o.model.loss.det_box = std::numeric_limits<double>::quiet_NaN();
+  // A loss weight beyond float range (a NaN one is refused up front): the float32 total becomes
+  // infinite at the first step of the next run.
+  o.model.loss.det_box = 1e300;
   o.steps = 5;
   testing::internal::CaptureStderr();
   EXPECT_EQ(train(o), 2);

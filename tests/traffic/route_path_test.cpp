@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "sim/world/frames.h"
 #include "sim/world/polyline.h"
 #include "tests/traffic/maps.h"
 
@@ -33,8 +34,8 @@ TEST(RoutePath, StraightRouteIsContinuousAndEndsAtTheLastEdge) {
   const RoadNetwork net = RoadNetwork::load(test::mapPath("arterial"));
   const LaidOutRoute r = layOutRoute(net, {"eb0", "eb1", "eb2"}, 0);
   EXPECT_LT(maxKink(r.path), 0.5);
-  const double edges = net.edge("eb0")->length() + net.edge("eb1")->length() +
-                       net.edge("eb2")->length();
+  const double edges =
+      net.edge("eb0")->length() + net.edge("eb1")->length() + net.edge("eb2")->length();
   EXPECT_GT(r.path.length(), edges);  // plus the junction passages
   EXPECT_LT(r.path.length(), edges + 80);
   EXPECT_EQ(r.junction_spans.size(), 2u);
@@ -76,6 +77,23 @@ TEST(RoutePath, TrimCutsAtTheGivenArcLength) {
   trimPath(r.path, 50.0);
   EXPECT_NEAR(r.path.length(), 50.0, 1e-6);
   EXPECT_EQ(r.path.points.size(), r.path.speed_limit.size());
+}
+
+TEST(RoutePath, TargetPointLiesAlongTheRouteAndIsSeenInTheEgoFrame) {
+  // A hand-made L: 40 m east, then 40 m north.
+  RoutePath p;
+  p.points = {{0, 0}, {40, 0}, {40, 40}};
+  p.s = {0, 40, 80};
+  EXPECT_TRUE(targetPointAt(p, 0).isApprox(Vec2(30, 0)));
+  EXPECT_TRUE(targetPointAt(p, 20).isApprox(Vec2(40, 10)));  // round the corner
+  EXPECT_TRUE(targetPointAt(p, 70).isApprox(Vec2(40, 40)));  // clamped at the end
+  EXPECT_TRUE(targetPointAt(p, -50).isApprox(Vec2(0, 0)));   // clamped at the start
+  // An ego at (20, 0) heading east: 30 m ahead is 20 m forward and 10 m to the left.
+  const Pose2 ego{20, 0, 0};
+  EXPECT_TRUE(worldToEgo(ego, targetPointAt(p, 20)).isApprox(Vec2(20, 10)));
+  // The same ego turned to face north: the point is 20 m to its right and 10 m ahead.
+  const Pose2 north{20, 0, M_PI / 2};
+  EXPECT_TRUE(worldToEgo(north, targetPointAt(p, 20)).isApprox(Vec2(10, -20), 1e-9));
 }
 
 TEST(RoutePath, UnconnectedEdgesAreAnError) {

@@ -2,6 +2,8 @@
 
 #include <gtest/gtest.h>
 
+#include <fstream>
+
 #include "tests/traffic/maps.h"
 
 namespace invd {
@@ -33,6 +35,33 @@ TEST(ScenarioCheck, AcceptsAValidScenarioAndResolvesFromTo) {
   s.ego.route = {{}, "eb0", "eb3"};
   resolveAndCheck(s, net);
   EXPECT_EQ(s.ego.route.edges.size(), 4u);
+}
+
+// An OpenStreetMap-style edge whose lane 0 is a sidewalk: the ego departs on the rightmost lane
+// that allows passenger cars, and a sidewalk lane is refused with the lanes that allow cars.
+TEST(ScenarioCheck, DepartLaneDefaultsToTheRightmostCarLane) {
+  std::ifstream in(test::mapPath("arterial"));
+  const std::string sidewalked = testing::TempDir() + "/arterial_sidewalk.net.xml";
+  std::ofstream out(sidewalked);
+  for (std::string line; std::getline(in, line);) {
+    const auto at = line.find("<lane id=\"eb1_0\"");
+    if (at != std::string::npos) line.insert(at + 6, "allow=\"pedestrian\" ");
+    out << line << "\n";
+  }
+  out.close();
+  const RoadNetwork net = RoadNetwork::load(sidewalked);
+  ScenarioSpec s = base();
+  resolveAndCheck(s, net);
+  EXPECT_EQ(s.ego.depart_lane, 1);
+  s = base();
+  s.ego.depart_lane = 0;
+  const std::string e = errorOf(s, net);
+  EXPECT_NE(e.find("lane 0 of edge 'eb1' does not allow passenger cars; lanes that do: 1"),
+            std::string::npos)
+      << e;
+  ScenarioSpec plain = base();
+  resolveAndCheck(plain, RoadNetwork::load(test::mapPath("arterial")));
+  EXPECT_EQ(plain.ego.depart_lane, 0);
 }
 
 TEST(ScenarioCheck, ErrorsNameFileAndKey) {

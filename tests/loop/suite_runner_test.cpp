@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -265,6 +266,43 @@ TEST(SuiteRunner, MergedShardsEqualAOneMachineRun) {
   EXPECT_EQ(sh(kInvdrive + " merge" + shards + " " + (dir / "shard1").string() + " --out " +
                (dir / "bad").string()),
             2);
+}
+
+// --weights is loaded once before any run: a checkpoint of another model, a truncated one or a
+// planner that takes none is refused with one line and exit code 2, and nothing runs.
+TEST(SuiteRunner, BadWeightsAreRefusedBeforeTheSuiteStarts) {
+  const fs::path dir = freshDir("invd_suite_weights");
+  const std::string shipped = kSource + "/planner/weights/invdriver-masked.pt";
+  const fs::path truncated = dir / "truncated.pt";
+  {
+    std::ifstream in(shipped, std::ios::binary);
+    std::string head(4096, '\0');
+    in.read(head.data(), std::streamsize(head.size()));
+    std::ofstream(truncated, std::ios::binary) << head;
+  }
+  const std::string suite = kSource + "/scenarios/suites/smoke.yaml";
+  const std::string ego_mlp = kSource + "/planner/weights/ego-mlp/ego-mlp.pt";
+  const std::vector<std::pair<std::string, std::string>> cases = {{"invdriver", truncated.string()},
+                                                                  {"invdriver", ego_mlp},
+                                                                  {"ego-mlp", shipped},
+                                                                  {"idm", shipped}};
+  for (const auto& [planner, weights] : cases) {
+    SCOPED_TRACE(planner + " " + weights);
+    const fs::path out = dir / ("out-" + planner), log = dir / "err.txt";
+    const int rc =
+        std::system((kInvdrive + " run " + suite + " --planner " + planner + " --weights " +
+                     weights + " --out " + out.string() + " > " + log.string() + " 2>&1")
+                        .c_str());
+    EXPECT_EQ(WEXITSTATUS(rc), 2);
+    std::ifstream in(log);
+    const std::string err((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+    EXPECT_EQ(err.find("Exception raised from"), std::string::npos) << err;
+    if (planner != "idm") {
+      EXPECT_NE(err.find(weights), std::string::npos) << err;
+    }
+    EXPECT_FALSE(fs::exists(out / "scenarios")) << "a run started";
+  }
 }
 
 TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {

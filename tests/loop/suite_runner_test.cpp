@@ -305,6 +305,34 @@ TEST(SuiteRunner, BadWeightsAreRefusedBeforeTheSuiteStarts) {
   }
 }
 
+TEST(SuiteRunner, MergedDatasetShardsEqualAOneMachineCollection) {
+  const fs::path dir = freshDir("invd_dataset_shards");
+  const std::string suite = kSource + "/scenarios/suites/smoke.yaml";
+  ASSERT_EQ(sh(kInvdrive + " dataset " + suite + " --out " + (dir / "whole").string()), 0);
+  std::string shards;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path d = dir / ("shard" + std::to_string(i));
+    ASSERT_EQ(sh(kInvdrive + " dataset " + suite + " --out " + d.string() + " --shard " +
+                 std::to_string(i) + "/3"),
+              0);
+    shards += " " + d.string();
+  }
+  ASSERT_EQ(sh(kInvdrive + " merge" + shards + " --out " + (dir / "merged").string()), 0);
+  EXPECT_EQ(withoutTimings(readJson(dir / "merged/index.json")),
+            withoutTimings(readJson(dir / "whole/index.json")));
+  size_t files = 0;
+  for (const auto& f : fs::directory_iterator(dir / "whole/shards")) {
+    const fs::path twin = dir / "merged/shards" / f.path().filename();
+    ASSERT_TRUE(fs::exists(twin)) << twin;
+    std::ifstream a(f.path(), std::ios::binary), b(twin, std::ios::binary);
+    EXPECT_TRUE(std::equal(std::istreambuf_iterator<char>(a), std::istreambuf_iterator<char>(),
+                           std::istreambuf_iterator<char>(b)))
+        << f.path();
+    ++files;
+  }
+  EXPECT_EQ(files, 3u);
+}
+
 TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {
   const fs::path dir = freshDir("invd_suite_bad");
   std::ofstream(dir / "bad.yaml") << "name: bad\nmap: " << kSource

@@ -119,6 +119,12 @@ std::vector<std::string> provenanceWarnings(const nlohmann::json& a, const nlohm
   };
   const auto va = field(field(a, "provenance"), "version"),
              vb = field(field(b, "provenance"), "version");
+  if (va.is_null() || vb.is_null()) {  // made before results recorded where they came from
+    if (!(va.is_null() && vb.is_null()))
+      out.push_back(std::string(va.is_null() ? "the first" : "the second") +
+                    " side carries no provenance: code and scenario files cannot be compared");
+    return out;
+  }
   if (va != vb)
     out.push_back("the two sides ran different code: " + va.dump() + " vs " + vb.dump());
   std::map<std::string, nlohmann::json> by_name;

@@ -49,6 +49,10 @@ TEST(Provenance, CompareWarnsAboutOtherCodeAndOtherScenarioFiles) {
   const auto files = provenanceWarnings(results("v1", "x"), results("v1", "y"));
   ASSERT_EQ(files.size(), 1u);
   EXPECT_NE(files[0].find("s1: the two sides ran different scenario files"), std::string::npos);
+  const auto old = provenanceWarnings(nlohmann::json{{"scenarios", nlohmann::json::array()}},
+                                      results("v1", "x"));
+  ASSERT_EQ(old.size(), 1u);  // one line, not one per scenario
+  EXPECT_NE(old[0].find("the first side carries no provenance"), std::string::npos);
 }
 
 }  // namespace

@@ -51,15 +51,12 @@ std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std
   return jobs;
 }
 
-std::function<nlohmann::json(const SuiteJob&)> jobStamp(const std::string& planner,
-                                                        const std::string& weights,
-                                                        const std::string& loop_config) {
-  const nlohmann::json run = runProvenance(planner, weights, loop_config);
-  auto cache = std::make_shared<std::map<std::string, nlohmann::json>>();
-  return [run, cache](const SuiteJob& job) {
-    auto it = cache->find(job.scenario_file);
-    if (it == cache->end())
-      it = cache
+std::function<nlohmann::json(const SuiteJob&)> jobStamp(const nlohmann::json& run) {
+  auto stamps = std::make_shared<std::map<std::string, nlohmann::json>>();  // per scenario file
+  return [run, stamps](const SuiteJob& job) {
+    auto it = stamps->find(job.scenario_file);
+    if (it == stamps->end())
+      it = stamps
                ->emplace(job.scenario_file, jobProvenance(run, job.scenario_file,
                                                           loadScenario(job.scenario_file).map_path))
                .first;
@@ -142,6 +139,7 @@ int cmdCheck(const std::string& target, const std::string& loop_config,
 int cmdRun(const RunArgs& a, const std::string& program) {
   std::string suite;
   std::vector<SuiteJob> jobs;
+  nlohmann::json provenance;  // of the run (provenance.h), computed once
   LoopConfig loop;
   try {
     if ((a.planner == "invdriver" || a.planner == "ego-mlp") && a.weights.empty())
@@ -155,8 +153,8 @@ int cmdRun(const RunArgs& a, const std::string& program) {
     loop = loopConfigFrom(a.loop_config);
     jobs = planJobs(a.target, a.seed, &suite);
     fs::create_directories(a.out);
-    jobs = selectShard(jobs, a.shard, suite, runProvenance(a.planner, a.weights, a.loop_config),
-                       a.out);
+    provenance = runProvenance(a.planner, a.weights, a.loop_config);
+    jobs = selectShard(jobs, a.shard, suite, provenance, a.out);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -168,7 +166,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   o.resume = a.resume;
   o.timeout_factor = loop.timeout_factor;
   o.min_timeout = loop.min_timeout;
-  o.provenance = jobStamp(a.planner, a.weights, a.loop_config);
+  o.provenance = jobStamp(provenance);
   const int cores = int(std::max(1u, std::thread::hardware_concurrency()));
   const int threads = a.threads > 0 ? a.threads : std::max(1, cores / std::max(1, a.workers));
   o.child_args = {"--planner", a.planner, "--threads", std::to_string(threads)};

@@ -78,9 +78,8 @@ RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height);
 // Loads and checks every scenario of a scenario or suite file against its network: the jobs.
 // Throws ConfigError / std::runtime_error on bad input.
 // The provenance stamp of a suite's jobs (sim/loop/provenance.h), each scenario hashed once.
-std::function<nlohmann::json(const SuiteJob&)> jobStamp(const std::string& planner,
-                                                        const std::string& weights,
-                                                        const std::string& loop_config);
+// `run` is runProvenance(planner, weights, loop config), computed once by the caller.
+std::function<nlohmann::json(const SuiteJob&)> jobStamp(const nlohmann::json& run);
 std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite);
 LoopConfig loopConfigFrom(const std::string& path);
 

@@ -65,6 +65,7 @@ std::string recipeOf(const DatasetArgs& a) {
 int cmdDataset(const DatasetArgs& a, const std::string& program) {
   std::string suite;
   std::vector<SuiteJob> jobs;
+  nlohmann::json provenance;  // of the collection recipe, computed once
   try {
     validateResolution(a.width, a.height);
     if (!a.drive.empty() || a.perturb > 0) {  // the planners load now, or the input is bad
@@ -73,7 +74,8 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
     }
     jobs = planJobs(a.target, -1, &suite);
     fs::create_directories(fs::path(a.out) / "shards");
-    jobs = selectShard(jobs, a.shard, suite, runProvenance(recipeOf(a), a.weights, ""), a.out);
+    provenance = runProvenance(recipeOf(a), a.weights, "");
+    jobs = selectShard(jobs, a.shard, suite, provenance, a.out);
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -85,7 +87,7 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
   o.out_dir = a.out;
   o.workers = a.workers;
   o.resume = a.resume;
-  o.provenance = jobStamp(recipeOf(a), a.weights, "");
+  o.provenance = jobStamp(provenance);
   spdlog::info("dataset {}: {} rollouts on {} worker(s) -> {}", suite, jobs.size(), a.workers,
                a.out);
   const auto results = runSuiteJobs(jobs, o);

@@ -7,6 +7,7 @@
 #include "planner/invdriver/inference.h"
 #include "planner/invdriver/open_loop.h"
 #include "planner/invdriver/train.h"
+#include "sim/loop/config.h"
 #include "tools/commands.h"
 
 namespace invd {
@@ -62,6 +63,15 @@ int cmdTrain(const TrainArgs& a) {
   TrainOptions o;
   try {
     if (!a.ego_mlp) o.model = loadInvDriverConfig(a.config);
+    // The ego MLP's config (planner/configs/ego-mlp*.yaml) is optional: defaults otherwise.
+    if (a.ego_mlp && !a.config.empty()) {
+      const auto j = loadYamlAsJson(a.config);
+      try {
+        o.ego_mlp_config = egoMlpConfigFromJson(j);
+      } catch (const std::exception& e) {
+        throw std::runtime_error(a.config + ": " + e.what());
+      }
+    }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
     return 2;
@@ -79,6 +89,7 @@ int cmdTrain(const TrainArgs& a) {
   o.seed = uint64_t(a.seed);
   o.resume = a.resume;
   o.init_from = a.init;
+  o.prior_from = a.prior_from;
   o.batch_size = a.batch;
   o.steps = a.steps;
   o.lr = a.lr;

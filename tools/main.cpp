@@ -172,6 +172,10 @@ int main(int argc, char** argv) {
   train_cmd->add_flag("--resume", tr.resume, "continue where the last run stopped");
   train_cmd->add_option("--init", tr.init, "start from this checkpoint's weights (fine-tune)")
       ->check(CLI::ExistingFile);
+  train_cmd
+      ->add_option("--prior-from", tr.prior_from,
+                   "ego-MLP checkpoint: the plan prior of a plan_prior model")
+      ->check(CLI::ExistingFile);
   train_cmd->add_flag("--ego-mlp", tr.ego_mlp, "train the ego-status-only MLP baseline");
   train_cmd->add_option("--threads", tr.threads, "torch threads")->check(CLI::Range(1, 64));
   train_cmd->add_option("--seed", tr.seed, "seed")->check(CLI::NonNegativeNumber);

@@ -18,7 +18,7 @@ namespace {
   X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)           \
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
-  X(navigation) X(ego_status)
+  X(navigation) X(ego_status) X(plan_prior)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob)
@@ -187,6 +187,9 @@ void validate(const InvDriverConfig& c) {
     fail("navigation must be command, target or both, got '" + c.navigation + "'");
   if (usesCommand(c) && c.plan_modes < 3)
     fail("navigation " + c.navigation + " needs plan_modes >= 3 (one per command), got " +
+         std::to_string(c.plan_modes));
+  if (c.plan_prior && usesCommand(c) && c.plan_modes != 3)
+    fail("plan_prior with the command needs plan_modes 3 (right, left, straight), got " +
          std::to_string(c.plan_modes));
 }
 

@@ -107,6 +107,11 @@ struct InvDriverConfig {
   // the plan), or "both" (the target point enters the query and the command picks the mode).
   std::string navigation = "command";
   bool ego_status = true;  // speed, acceleration and yaw rate enter the ego query
+  // A plan prior: an ego-MLP (EgoMlpConfig's defaults, reading the ego status when ego_status,
+  // the command as each mode's one-hot and the target point when navigation uses it) gives
+  // every mode a trajectory, and the decoder's output is added to it as a scene-dependent
+  // correction. Initialised from a trained ego-MLP checkpoint (initPlanPrior).
+  bool plan_prior = false;
 
   // Intra-instance self-attention.
   AttentionMode attention_mode = AttentionMode::grouped;

@@ -1,5 +1,6 @@
-// The ego-status-only baseline: an MLP from (speed, acceleration, yaw rate, command one-hot) to
-// the 6 future ego positions (0.5 s apart, ego frame), its L1 loss and its checkpoint format.
+// The ego-status-only baseline: an MLP from (speed, acceleration, yaw rate, command one-hot and,
+// optionally, the navigation target point) to the 6 future ego positions (0.5 s apart, ego
+// frame) and its checkpoint format (its L1 loss: egoMlpLoss in losses.h).
 #pragma once
 
 #include <torch/torch.h>
@@ -7,8 +8,6 @@
 #include <nlohmann/json_fwd.hpp>
 #include <string>
 #include <vector>
-
-#include "planner/invdriver/losses.h"
 
 namespace invd {
 
@@ -18,6 +17,8 @@ struct EgoMlpConfig {
   int future_steps = 6;  // 0.5 s apart
   // Fixed input scales (speed m/s, acceleration m/s^2, yaw rate rad/s) and output scale (m).
   double speed_scale = 10.0, accel_scale = 3.0, yaw_rate_scale = 0.5, output_scale = 10.0;
+  bool target = false;         // also reads the route point 30 m ahead (ego frame)
+  double target_scale = 30.0;  // m
 };
 
 nlohmann::json toJson(const EgoMlpConfig& c);
@@ -27,8 +28,10 @@ EgoMlpConfig egoMlpConfigFromJson(const nlohmann::json& j);
 class EgoMlpImpl : public torch::nn::Module {
  public:
   explicit EgoMlpImpl(const EgoMlpConfig& config = {});
-  // ego_status (B, 3), command (B) int64 -> (B, future_steps, 2) positions in metres.
-  torch::Tensor forward(const torch::Tensor& ego_status, const torch::Tensor& command);
+  // ego_status (B, 3), command (B) int64, target (B, 2) metres (read only when config().target)
+  // -> (B, future_steps, 2) positions in metres.
+  torch::Tensor forward(const torch::Tensor& ego_status, const torch::Tensor& command,
+                        const torch::Tensor& target = {});
   const EgoMlpConfig& config() const { return config_; }
   torch::nn::Sequential net{nullptr};
 
@@ -36,9 +39,6 @@ class EgoMlpImpl : public torch::nn::Module {
   EgoMlpConfig config_;
 };
 TORCH_MODULE(EgoMlp);
-
-// {"plan_l1": mean |error| over valid future coordinates, "total": the same}.
-LossTerms egoMlpLoss(const torch::Tensor& plan, const std::vector<SampleTargets>& targets);
 
 // A torch archive of the parameters plus "ego_mlp_config" (JSON).
 void saveEgoMlp(const std::string& path, EgoMlp& model);

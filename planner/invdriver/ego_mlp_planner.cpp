@@ -17,9 +17,13 @@ EgoMlpPlanner::~EgoMlpPlanner() = default;
 
 Plan EgoMlpPlanner::plan(const Observation& obs, const Scene&) {
   torch::NoGradGuard no_grad;
-  const auto status = torch::tensor({obs.speed, obs.accel, obs.yaw_rate}, torch::kFloat).view({1, 3});
+  const auto status =
+      torch::tensor({obs.speed, obs.accel, obs.yaw_rate}, torch::kFloat).view({1, 3});
   const auto command = torch::tensor({int64_t(obs.command)}, torch::kLong);
-  const auto points = impl_->model->forward(status, command).to(torch::kDouble).contiguous();
+  const auto target =
+      torch::tensor({float(obs.target.x()), float(obs.target.y())}, torch::kFloat).view({1, 2});
+  const auto points =
+      impl_->model->forward(status, command, target).to(torch::kDouble).contiguous();
   const auto a = points.accessor<double, 3>();
   Trajectory t;
   for (int64_t k = 0; k < a.size(1); ++k) t.points.emplace_back(a[0][k][0], a[0][k][1]);

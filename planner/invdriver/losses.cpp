@@ -440,4 +440,16 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
   return terms;
 }
 
+LossTerms egoMlpLoss(const torch::Tensor& plan, const std::vector<SampleTargets>& targets) {
+  std::vector<torch::Tensor> fut, valid;
+  const int64_t steps = plan.size(1);
+  for (const auto& t : targets) {
+    fut.push_back(t.ego_future.narrow(0, 0, steps).to(plan.options()));
+    valid.push_back(t.ego_future_valid.narrow(0, 0, steps).to(plan.options()));
+  }
+  auto gt = torch::stack(fut), v = torch::stack(valid);
+  auto l1 = ((plan - gt).abs() * v.unsqueeze(-1)).sum() / (2 * v.sum()).clamp_min(1);
+  return {{"plan_l1", l1}, {"total", l1}};
+}
+
 }  // namespace invd

@@ -36,6 +36,10 @@ struct SampleTargets {
 // det_box over the earlier detection layers). All are scalars.
 using LossTerms = std::map<std::string, torch::Tensor>;
 
+// The ego-MLP baseline's loss: {"plan_l1": mean |error| over valid future coordinates, "total":
+// the same}; plan (B, steps, 2).
+LossTerms egoMlpLoss(const torch::Tensor& plan, const std::vector<SampleTargets>& targets);
+
 // plan_losses = false (VAD stage 1) drops the constraints; train.cpp also drops plan_l1 from total.
 LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
                         const InvDriverConfig& config, bool plan_losses = true);

@@ -1,5 +1,6 @@
 #include "planner/invdriver/model.h"
 
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
 
@@ -153,10 +154,27 @@ void loadPresent(torch::nn::Module& module, torch::serialize::InputArchive& arch
 
 }  // namespace
 
+void initPlanPrior(const std::string& ego_mlp_path, InvDriverModel& model) {
+  auto& head = *model->planning_head;
+  if (head.prior.is_empty())
+    throw std::runtime_error("initPlanPrior: the model has no plan prior (plan_prior: false)");
+  const EgoMlpConfig want = planPriorConfig(model->config());
+  EgoMlp mlp = loadEgoMlp(ego_mlp_path);
+  const EgoMlpConfig got = mlp->config();
+  if (toJson(got) != toJson(want))
+    throw std::runtime_error(ego_mlp_path + ": an ego-MLP of config " + toJson(got).dump() +
+                             ", the plan prior needs " + toJson(want).dump());
+  torch::NoGradGuard no_grad;
+  auto dst = head.prior->named_parameters();
+  for (const auto& kv : mlp->named_parameters()) dst[kv.key()].copy_(kv.value());
+  for (auto& p : head.head->fc2->parameters()) p.zero_();
+}
+
 std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverModel& model) {
   InvDriverConfig trained = readCheckpointConfig(path);
   trained.navigation = model->config().navigation;
   trained.ego_status = model->config().ego_status;
+  trained.plan_prior = model->config().plan_prior;
   const auto diff = architectureMismatches(trained, model->config());
   if (!diff.empty()) {
     std::ostringstream msg;

@@ -72,9 +72,15 @@ InvDriverConfig readCheckpointConfig(const std::string& path);
 // the checkpoint's architecture differs.
 void loadCheckpoint(const std::string& path, InvDriverModel& model);
 // Starts a model from a checkpoint whose architecture differs only in its inputs (navigation,
-// ego_status): every parameter and buffer the checkpoint holds is loaded, the model's others keep
-// their initial values (a new target input starts at zero output). Returns the names left at
-// their initial values; throws std::runtime_error for any other difference or a shape mismatch.
+// ego_status) or plan prior (plan_prior): every parameter and buffer the checkpoint holds is
+// loaded, the model's others keep their initial values (a new target input starts at zero output).
+// Returns the names left at their initial values; throws std::runtime_error for any other
+// difference or a shape mismatch.
 std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverModel& model);
+// Loads a trained ego-MLP checkpoint (of planPriorConfig's architecture) into the plan prior of
+// a plan_prior model and zeroes the decoder head's output layer, so that the model's plan starts
+// as the ego-MLP's and the decoder learns the scene's correction. Throws std::runtime_error for a
+// model without the prior or an ego-MLP of another architecture or inputs.
+void initPlanPrior(const std::string& ego_mlp_path, InvDriverModel& model);
 
 }  // namespace invd

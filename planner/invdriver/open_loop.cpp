@@ -721,6 +721,10 @@ int evaluate(const EvalOptions& o) {
     return fail(e.what());
   }
   OpenLoopEvaluator ev_model(o.metrics), ev_cv(o.metrics), ev_mlp(o.metrics);
+  // The same figures per navigation command (right, left, straight): turns are where the
+  // learned planners fail in closed loop, and the split is mostly straight.
+  std::vector<OpenLoopEvaluator> cmd_model(3, OpenLoopEvaluator(o.metrics)), cmd_cv = cmd_model,
+                                                                             cmd_mlp = cmd_model;
   ConstantVelocityPlanner cv_planner;
   std::vector<size_t> draw_at;
   for (int k = 0; k < o.bev_images && !idx.empty(); ++k)
@@ -750,7 +754,9 @@ int evaluate(const EvalOptions& o) {
       }
       if (mlp) {
         const Batch batch = makeBatch(refs, cfg, /*with_images=*/false);
-        const auto plan = mlp->forward(batch.input.ego_status, batch.input.command).contiguous();
+        const auto plan =
+            mlp->forward(batch.input.ego_status, batch.input.command, batch.input.target)
+                .contiguous();
         auto a = plan.accessor<float, 3>();
         for (size_t j = 0; j < refs.size(); ++j) {
           for (int64_t t = 0; t < plan.size(1); ++t)
@@ -769,9 +775,11 @@ int evaluate(const EvalOptions& o) {
         OpenLoopPrediction cvp;
         cvp.plan = cv_planner.plan(obs, Scene{}).best().points;
         cvp.plan_modes = {cvp.plan};
+        const size_t c = size_t(s.command);
         ev_cv.add(s, cvp);
-        if (model) ev_model.add(s, inv[j]);
-        if (mlp) ev_mlp.add(s, mlp_p[j]);
+        cmd_cv[c].add(s, cvp);
+        if (model) ev_model.add(s, inv[j]), cmd_model[c].add(s, inv[j]);
+        if (mlp) ev_mlp.add(s, mlp_p[j]), cmd_mlp[c].add(s, mlp_p[j]);
         if (std::find(draw_at.begin(), draw_at.end(), i + j) != draw_at.end()) {
           const OpenLoopPrediction& shown = model ? inv[j] : mlp ? mlp_p[j] : cvp;
           char name[64];
@@ -798,6 +806,13 @@ int evaluate(const EvalOptions& o) {
   if (model) rows.emplace_back("invdriver", ev_model.result());
   rows.emplace_back("constant-velocity", ev_cv.result());
   if (mlp) rows.emplace_back("ego-mlp", ev_mlp.result());
+  std::vector<std::pair<std::string, json>> cmd_rows;
+  for (const Command c : {Command::left, Command::right, Command::straight}) {
+    const std::string tag = std::string(", ") + toString(c);
+    if (model) cmd_rows.emplace_back("invdriver" + tag, cmd_model[size_t(c)].result());
+    cmd_rows.emplace_back("constant-velocity" + tag, cmd_cv[size_t(c)].result());
+    if (mlp) cmd_rows.emplace_back("ego-mlp" + tag, cmd_mlp[size_t(c)].result());
+  }
   json j;
   j["split"] = o.data_dir;
   j["samples"] = idx.size();
@@ -805,6 +820,8 @@ int evaluate(const EvalOptions& o) {
   j["ego_mlp_weights"] = o.ego_mlp_weights;
   j["planners"] = json::object();
   for (const auto& [n, r] : rows) j["planners"][n] = r;
+  j["by_command"] = json::object();
+  for (const auto& [n, r] : cmd_rows) j["by_command"][n] = r;
   if (model && !idx.empty()) j["invdriver_ms_per_sample"] = 1000 * model_secs / double(idx.size());
   if (model) j["invdriver_image_swap"] = probe.result();
   j["seconds"] = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
@@ -817,7 +834,9 @@ int evaluate(const EvalOptions& o) {
      << "L2 in m and collision rate as a fraction (mean over the steps up to t, VAD/ST-P3 style; "
         "samples with a full expert future); APs in [0, 1]; minADE/minFDE in m; smoothness: "
         "mean |heading change| per segment in rad (ground truth in brackets); – where a planner "
-        "has no such output.\n";
+        "has no such output.\n\n"
+     << "## By navigation command\n\n"
+     << OpenLoopEvaluator::markdown(cmd_rows) << "\n";
   if (model && !j["invdriver_image_swap"].is_null()) {
     const json& sw = j["invdriver_image_swap"];
     char line[320];

@@ -33,7 +33,7 @@ struct OpenLoopPrediction {
 };
 
 struct OpenLoopOptions {
-  std::vector<double> map_thresholds = {0.5, 1.0, 1.5};      // m, Chamfer (MapTR)
+  std::vector<double> map_thresholds = {0.5, 1.0, 1.5};       // m, Chamfer (MapTR)
   std::vector<double> det_thresholds = {0.5, 1.0, 2.0, 4.0};  // m, centre distance (nuScenes)
   int chamfer_points = 100;      // points per polyline resampled for the Chamfer distance
   double score_threshold = 0.5;  // predicted agents matched for motion, map for smoothness
@@ -108,7 +108,7 @@ struct EvalOptions {
   int threads = 2;
   int max_samples = -1;  // > 0: that many samples spread evenly over the split
   int batch_size = 4;
-  int bev_images = 4;    // BEV drawings of predictions against the ground truth
+  int bev_images = 4;  // BEV drawings of predictions against the ground truth
   OpenLoopOptions metrics;
 };
 
@@ -119,7 +119,7 @@ int evaluate(const EvalOptions& options);
 // BEV drawing (x forward up, y left to the left): GT map grey, predicted map by class, GT agents
 // white outlines, confident predicted agents green with their modes, the expert future and the
 // planned modes. The title is split onto lines at double spaces.
-void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p,
-                     const std::string& title, const std::string& path);
+void drawOpenLoopBev(const DatasetSample& gt, const OpenLoopPrediction& p, const std::string& title,
+                     const std::string& path);
 
 }  // namespace invd

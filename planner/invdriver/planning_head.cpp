@@ -40,6 +40,27 @@ PlanningHeadImpl::PlanningHeadImpl(const InvDriverConfig& c) : config_(c) {
   layers = register_module("layers", torch::nn::ModuleList());
   for (int i = 0; i < c.plan_layers; ++i) layers->push_back(PlanningLayer(c));
   head = register_module("head", Mlp(d, d, 2));
+  if (c.plan_prior) prior = register_module("prior", EgoMlp(planPriorConfig(c)));
+}
+
+EgoMlpConfig planPriorConfig(const InvDriverConfig& c) {
+  EgoMlpConfig p;
+  p.future_steps = c.plan_points;
+  p.target = usesTarget(c);
+  return p;
+}
+
+torch::Tensor PlanningHeadImpl::priorPlan(const torch::Tensor& ego_status,
+                                          const torch::Tensor& target) {
+  const int64_t b = ego_status.size(0), k = config_.plan_modes;
+  auto status = config_.ego_status ? ego_status : torch::zeros_like(ego_status);
+  // Mode m is the command m's trajectory; under navigation "target" every mode is "straight".
+  auto command = usesCommand(config_) ? torch::arange(k, torch::kLong).repeat({b})
+                                      : torch::full({b * k}, int64_t(2), torch::kLong);
+  auto rep = [&](const torch::Tensor& t) { return t.repeat_interleave(k, 0); };
+  auto out =
+      prior(rep(status), command.to(ego_status.device()), target.defined() ? rep(target) : target);
+  return out.view({b, k, config_.plan_points, 2});
 }
 
 torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status,
@@ -85,8 +106,9 @@ torch::Tensor PlanningHeadImpl::forward(const torch::Tensor& ego_status,
                                         const torch::Tensor& agent_centres01,
                                         const torch::Tensor& map_features,
                                         const torch::Tensor& map_centres01) {
-  return decode(queries(ego_status, target), agent_features, agent_centres01, map_features,
-                map_centres01);
+  auto plan = decode(queries(ego_status, target), agent_features, agent_centres01, map_features,
+                     map_centres01);
+  return prior.is_empty() ? plan : plan + priorPlan(ego_status, target);
 }
 
 }  // namespace invd

@@ -2,12 +2,14 @@
 // from a learned ego query, the ego status, the navigation target point and mode/point
 // embeddings (status and target each switchable); per layer: ego-agent
 // cross-attention, ego-map cross-attention, intra-instance self-attention per mode
-// (switchable), FFN. Head: per-step displacements summed to positions.
+// (switchable), FFN. Head: per-step displacements summed to positions, added to an ego-MLP
+// prior per mode when plan_prior is on.
 #pragma once
 
 #include <torch/torch.h>
 
 #include "planner/invdriver/config.h"
+#include "planner/invdriver/ego_mlp.h"
 #include "planner/invdriver/layers.h"
 
 namespace invd {
@@ -45,6 +47,9 @@ class PlanningHeadImpl : public torch::nn::Module {
                        const torch::Tensor& agent_centres01, const torch::Tensor& map_features,
                        const torch::Tensor& map_centres01);
 
+  // The prior's trajectory per mode (B, K_I, K_P, 2); plan_prior only.
+  torch::Tensor priorPlan(const torch::Tensor& ego_status, const torch::Tensor& target);
+
   torch::Tensor ego_query, mode_embed, point_embed;  // (1, d), (K_I, d), (K_P, d)
   Mlp status_mlp{nullptr};                           // null when ego_status is off
   Mlp target_mlp{nullptr};                           // null unless navigation uses the target point
@@ -52,10 +57,14 @@ class PlanningHeadImpl : public torch::nn::Module {
   PositionEncoder ego_pos{nullptr}, agent_pos{nullptr}, map_pos{nullptr};
   torch::nn::ModuleList layers{nullptr};
   Mlp head{nullptr};
+  EgoMlp prior{nullptr};  // null unless plan_prior
 
  private:
   InvDriverConfig config_;
 };
 TORCH_MODULE(PlanningHead);
+
+// The ego-MLP architecture of the plan prior for a config.
+EgoMlpConfig planPriorConfig(const InvDriverConfig& config);
 
 }  // namespace invd

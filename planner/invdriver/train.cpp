@@ -19,6 +19,7 @@
 
 #include "planner/invdriver/batch.h"
 #include "planner/invdriver/dataset_index.h"
+#include "planner/invdriver/losses.h"
 #include "planner/invdriver/model.h"
 #include "planner/invdriver/runtime.h"
 #include "sim/world/atomic_file.h"
@@ -62,6 +63,10 @@ class Trainee {
     load(path);
     return {};
   }
+  // Loads a trained ego-MLP into the model's plan prior (InVDriver with plan_prior only).
+  virtual void initPrior(const std::string&) {
+    throw std::runtime_error("only an InVDriver with plan_prior has a plan prior");
+  }
   virtual json config() const = 0;
   // Empty if a sidecar with this config can be resumed; otherwise why not.
   virtual std::string incompatibility(const json& config) const = 0;
@@ -96,6 +101,7 @@ class InvDriverTrainee : public Trainee {
   std::vector<std::string> initFrom(const std::string& path) override {
     return initFromCheckpoint(path, model_);
   }
+  void initPrior(const std::string& path) override { initPlanPrior(path, model_); }
   json config() const override { return toJson(model_->config()); }
   std::string incompatibility(const json& config) const override {
     std::string why;
@@ -116,7 +122,8 @@ class EgoMlpTrainee : public Trainee {
   std::vector<std::string> terms() const override { return {"plan_l1"}; }
   bool needsImages() const override { return false; }
   LossTerms losses(const Batch& b, bool) override {
-    return egoMlpLoss(model_->forward(b.input.ego_status, b.input.command), b.targets);
+    return egoMlpLoss(model_->forward(b.input.ego_status, b.input.command, b.input.target),
+                      b.targets);
   }
   void save(const std::string& path) override { saveEgoMlp(path, model_); }
   void load(const std::string& path) override {
@@ -301,6 +308,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
                 {"train_seconds", train_seconds},
                 {"config_path", o.config_path},
                 {"init_from", o.init_from},
+                {"prior_from", o.prior_from},
                 {"config", trainee->config()}};
   };
 
@@ -356,6 +364,14 @@ int train(const TrainOptions& o, TrainSummary* summary) {
         std::cerr << "\n";
       }
     }
+  }
+  if (step == 0 && !o.prior_from.empty()) {
+    try {
+      trainee->initPrior(o.prior_from);
+    } catch (const std::exception& e) {
+      return fail("cannot load the plan prior from " + o.prior_from + ": " + e.what());
+    }
+    if (!o.quiet) std::cerr << "train: plan prior from " << o.prior_from << "\n";
   }
   sum.start_step = step;
   sum.step = step;

@@ -28,6 +28,9 @@ struct TrainOptions {
   // A fresh run starts from this checkpoint's weights (same architecture), not from the seed's
   // initialisation: DAgger's fine-tuning. The optimizer and schedule start afresh.
   std::string init_from;
+  // A fresh run of a plan_prior model loads this ego-MLP checkpoint into the prior (after
+  // init_from) and zeroes the decoder head's output layer (initPlanPrior).
+  std::string prior_from;
 
   int batch_size = 2;
   int steps = 20000;
@@ -40,18 +43,18 @@ struct TrainOptions {
   int stage1_steps = 0;  // steps with planning losses off (VAD's perception/prediction stage)
 
   double checkpoint_minutes = 5;
-  int eval_every = 500;   // validation every N steps and at the end; <= 0: only at the end
-  int eval_samples = 64;  // fixed subset of the validation split
-  int log_every = 10;     // progress line every N steps
+  int eval_every = 500;            // validation every N steps and at the end; <= 0: only at the end
+  int eval_samples = 64;           // fixed subset of the validation split
+  int log_every = 10;              // progress line every N steps
   double time_budget_minutes = 0;  // > 0: stop cleanly (checkpoint) once reached
   int stop_after_steps = -1;       // >= 0: stop cleanly after this global step (a cut-off run)
   bool quiet = false;              // no progress lines
 };
 
 struct TrainSummary {
-  int start_step = 0;  // where this invocation began (> 0 when resumed)
-  int step = 0;        // optimizer steps done in total
-  bool finished = false;  // reached opts.steps
+  int start_step = 0;                  // where this invocation began (> 0 when resumed)
+  int step = 0;                        // optimizer steps done in total
+  bool finished = false;               // reached opts.steps
   std::map<std::string, double> last;  // loss terms of the last step ("total" included)
   double val_total = -1;               // last validation loss (-1: none)
   double samples_per_s = 0;            // training throughput of this invocation

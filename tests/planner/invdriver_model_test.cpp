@@ -3,9 +3,11 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "invdriver_synthetic.h"
+#include "planner/invdriver/ego_mlp.h"
 #include "planner/invdriver/model.h"
 #include "sim/world/camera_rig.h"
 
@@ -205,6 +207,51 @@ TEST(InvDriverModel, NavigationAndEgoStatusInputs) {
   InvDriverModel w(wider);
   EXPECT_THROW(initFromCheckpoint(path, w), std::runtime_error);
   std::remove(path.c_str());
+}
+
+// The plan prior: started from a command-only checkpoint and a trained ego-MLP, the plan of every
+// mode is the ego-MLP's for that mode's command (the decoder's head starts at zero); an ego-MLP
+// with other inputs, or a model without the prior, is refused.
+TEST(InvDriverModel, PlanPriorStartsAsTheEgoMlp) {
+  const InvDriverConfig c = tiny();
+  torch::manual_seed(7);
+  InvDriverModel base(c);
+  const std::string ckpt = std::string(INVD_BINARY_DIR) + "/invdriver_prior_test.ckpt";
+  const std::string mlp_path = std::string(INVD_BINARY_DIR) + "/invdriver_prior_test.mlp";
+  saveCheckpoint(ckpt, base);
+  InvDriverConfig pc = c;
+  pc.navigation = "both";
+  pc.plan_prior = true;
+  InvDriverModel m(pc);
+  const auto fresh = initFromCheckpoint(ckpt, m);
+  EXPECT_TRUE(std::any_of(fresh.begin(), fresh.end(),
+                          [](const std::string& n) { return n.find("prior") != n.npos; }));
+  EgoMlp mlp(planPriorConfig(pc));
+  saveEgoMlp(mlp_path, mlp);
+  initPlanPrior(mlp_path, m);
+  m->eval();
+  mlp->eval();
+  torch::NoGradGuard no_grad;
+  torch::manual_seed(8);
+  ModelInput in = randomInput(c, 2);
+  in.ego_status = torch::tensor({{8.0f, 0.5f, 0.1f}, {2.0f, -1.0f, -0.2f}});
+  in.target = torch::tensor({{30.0f, 0.0f}, {12.0f, 20.0f}});
+  const auto plan = m(in).plan;
+  for (int64_t k = 0; k < 3; ++k) {
+    const auto want = mlp->forward(in.ego_status, torch::full({2}, k, torch::kLong), in.target);
+    EXPECT_TRUE(torch::allclose(plan.select(1, k), want, 1e-5, 1e-5)) << "mode " << k;
+  }
+  // Once the decoder's head is non-zero the scene changes the plan around the prior.
+  for (auto& p : m->planning_head->head->fc2->parameters()) p.normal_(0, 0.5);
+  EXPECT_FALSE(torch::allclose(
+      m(in).plan.select(1, 0),
+      mlp->forward(in.ego_status, torch::zeros({2}, torch::kLong), in.target), 1e-3, 1e-3));
+  EgoMlp no_target;  // reads no target point: not this model's prior
+  saveEgoMlp(mlp_path, no_target);
+  EXPECT_THROW(initPlanPrior(mlp_path, m), std::runtime_error);
+  EXPECT_THROW(initPlanPrior(mlp_path, base), std::runtime_error);
+  std::remove(ckpt.c_str());
+  std::remove(mlp_path.c_str());
 }
 
 }  // namespace

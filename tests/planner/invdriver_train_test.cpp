@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 
 #include "invdriver_synthetic.h"
@@ -145,8 +146,7 @@ TEST_F(InvDriverTrain, ResumeContinuesBitForBit) {
   loadCheckpoint(cut.out, mb);
   const auto pa = ma->named_parameters(), pb = mb->named_parameters();
   ASSERT_EQ(pa.size(), pb.size());
-  for (const auto& item : pa)
-    EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
+  for (const auto& item : pa) EXPECT_TRUE(torch::equal(item.value(), pb[item.key()])) << item.key();
 
   // Stage one logs no planning constraints; stage two does.
   const size_t coll = column(a, "plan_collision");
@@ -203,6 +203,34 @@ TEST_F(InvDriverTrain, EgoMlpLearnsAndLoads) {
   const auto plan = m->forward(torch::tensor({{6.0f, 0.0f, 0.0f}}), torch::tensor({int64_t(2)}));
   EXPECT_EQ(plan.sizes().vec(), (std::vector<int64_t>{1, 6, 2}));
   EXPECT_THROW(loadEgoMlp(*dir_ + "/falls/model.pt"), std::exception);
+}
+
+// The navigation target point as a further ego-MLP input: read only when configured, required
+// then, and kept through the checkpoint's config.
+TEST(EgoMlpTarget, MovesThePlanOnlyWhenConfigured) {
+  torch::manual_seed(3);
+  torch::NoGradGuard no_grad;
+  const auto status = torch::tensor({{6.0f, 0.0f, 0.0f}});
+  const auto cmd = torch::tensor({int64_t(1)});
+  const auto left = torch::tensor({{25.0f, 15.0f}}), ahead = torch::tensor({{30.0f, 0.0f}});
+  EgoMlp plain;
+  EXPECT_TRUE(torch::equal(plain->forward(status, cmd, left), plain->forward(status, cmd, ahead)));
+  EgoMlpConfig c;
+  c.target = true;
+  EgoMlp nav(c);
+  EXPECT_GT((nav->forward(status, cmd, left) - nav->forward(status, cmd, ahead))
+                .abs()
+                .max()
+                .item<float>(),
+            1e-4);
+  EXPECT_THROW(nav->forward(status, cmd), std::exception);
+  const std::string path = tempDir("egomlp-target") + "/m.pt";
+  saveEgoMlp(path, nav);
+  EXPECT_TRUE(readEgoMlpConfig(path).target);
+  EgoMlp back = loadEgoMlp(path);
+  EXPECT_TRUE(torch::equal(back->forward(status, cmd, left), nav->forward(status, cmd, left)));
+  EXPECT_THROW(egoMlpConfigFromJson(nlohmann::json{{"target", true}, {"targte", 1}}),
+               std::invalid_argument);
 }
 
 TEST(InvDriverTrainPlot, WritesAPng) {

@@ -5,7 +5,7 @@ find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 
 invd_library(invd_render
   SOURCES gl_api.cpp gl_context.cpp mesh.cpp static_scene.cpp dynamic_scene.cpp
-          scene_renderer.cpp bev_canvas.cpp video_writer.cpp memory.cpp
+          scene_renderer.cpp bev_canvas.cpp video_writer.cpp memory.cpp path_thumbnail.cpp
   DEPS invd_world opencv_core opencv_imgproc opencv_imgcodecs opencv_videoio ${CMAKE_DL_LIBS})
 target_include_directories(invd_render PRIVATE ${OSMESA_INCLUDE})
 target_include_directories(invd_render SYSTEM PUBLIC ${OpenCV_INCLUDE_DIRS})

@@ -9,8 +9,10 @@
 #include <thread>
 
 #include "planner/baselines.h"
+#include "sim/loop/html_report.h"
 #include "sim/loop/provenance.h"
 #include "sim/loop/results.h"
+#include "sim/loop/run_trace.h"
 #include "sim/loop/shards.h"
 #include "sim/loop/video_observer.h"
 #include "sim/metrics/compare.h"
@@ -87,6 +89,35 @@ std::vector<SuiteJob> selectShard(const std::vector<SuiteJob>& jobs, const std::
   return mine;
 }
 
+namespace {
+
+// The files report.html shows of each run (traces, thumbnails, videos), from shard folders;
+// videos are hard-linked where the file system allows it.
+void copyReportFiles(const std::vector<std::string>& dirs, const std::string& out) {
+  for (const char* sub : {"traces", "report_files", "videos"})
+    for (const auto& dir : dirs) {
+      if (!fs::is_directory(dir + "/" + sub)) continue;
+      fs::create_directories(out + "/" + sub);
+      for (const auto& f : fs::directory_iterator(dir + "/" + sub)) {
+        const fs::path to = fs::path(out) / sub / f.path().filename();
+        std::error_code ec;
+        fs::remove(to, ec);
+        if (std::string(sub) == "videos") fs::create_hard_link(f.path(), to, ec);
+        if (std::string(sub) != "videos" || ec) fs::copy_file(f.path(), to);
+      }
+    }
+}
+
+}  // namespace
+
+void logRunPage(const std::string& dir) {
+  try {
+    spdlog::info("page: {}", writeRunPage(dir));
+  } catch (const std::exception& e) {
+    spdlog::error("report.html: {}", e.what());
+  }
+}
+
 int cmdMerge(const std::vector<std::string>& dirs, const std::string& out) {
   try {
     const bool dataset = fs::exists(dirs.front() + "/index.json");
@@ -98,6 +129,7 @@ int cmdMerge(const std::vector<std::string>& dirs, const std::string& out) {
       for (const auto& f : fs::directory_iterator(dir + "/" + files))
         fs::copy_file(f.path(), fs::path(out) / files / f.path().filename(),
                       fs::copy_options::overwrite_existing);
+    if (!dataset) copyReportFiles(dirs, out);
     if (dataset) {
       nlohmann::json index = m.first;
       long samples = 0;
@@ -111,6 +143,7 @@ int cmdMerge(const std::vector<std::string>& dirs, const std::string& out) {
           {m.first.value("suite", std::string()), m.first.value("planner", std::string()),
            w.is_string() ? w.get<std::string>() : std::string(), m.runs},
           out);
+      logRunPage(out);
     }
     spdlog::info("merge: {} runs from {} shard folders -> {}", m.runs.size(), dirs.size(), out);
     return 0;
@@ -188,6 +221,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   int errors = 0;
   for (const auto& r : report.scenarios) errors += r["status"] != "ok";
   spdlog::info("report: {}/report.md ({} ok, {} failed)", a.out, jobs.size() - errors, errors);
+  logRunPage(a.out);
   return suiteExitCode(report.scenarios);
 }
 
@@ -269,6 +303,15 @@ int cmdRunOne(const RunArgs& a) {
     spdlog::info("video: {} frames ({})", video->frames(), video->codec());
   }
   const nlohmann::json result = scenarioResult(spec.name, seed, run);
+  if (!a.out.empty() && !run.record.ticks.empty()) {  // before the result, which says "done"
+    try {
+      const Polyline route =
+          layOutRoute(*net, spec.ego.route.edges, spec.ego.depart_lane).path.points;
+      writeTraceFiles(out_root.empty() ? "." : out_root.string(), stem, run.record, map, route);
+    } catch (const std::exception& e) {
+      spdlog::warn("trace: {}", e.what());
+    }
+  }
   if (!a.out.empty()) {
     if (fs::path(a.out).has_parent_path()) fs::create_directories(fs::path(a.out).parent_path());
     writeFileAtomically(a.out, result.dump(2) + "\n");
@@ -361,6 +404,11 @@ int cmdCompare(const std::string& a, const std::string& b, const std::string& ou
     fs::create_directories(out);
     writeFileAtomically(out + "/compare.json", cmp.dump(2) + "\n");
     writeFileAtomically(out + "/compare.md", md);
+    try {
+      spdlog::info("page: {}", writeComparePage(cmp, a, b, out));
+    } catch (const std::exception& e) {
+      spdlog::error("report.html: {}", e.what());
+    }
   }
   return 0;
 }

@@ -34,6 +34,7 @@ struct RunArgs {
 struct TrainArgs {
   std::string config = "planner/configs/cpu.yaml", data, eval, out;
   std::string init;  // start from these weights (fine-tuning)
+  std::string prior_from;  // ego-MLP checkpoint for a plan_prior model's prior
   bool resume = false, ego_mlp = false;
   int threads = 2, seed = 0, batch = 2, steps = 3000, warmup = 200, stage1_steps = 0;
   int eval_every = 500;
@@ -95,6 +96,8 @@ int cmdRunOne(const RunArgs& args);
 // A Markdown table of the suite aggregates of several results.json files, one row each.
 int cmdTable(const std::vector<std::string>& results);
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out);
+// Writes dir/report.html (sim/loop/html_report.h) and logs its path; a failure is logged only.
+void logRunPage(const std::string& dir);
 // Merges the outputs of `run --shard` (or `dataset --shard`) into one suite result (dataset) in
 // out: 0, or 2 naming what is missing, duplicated or of another run.
 int cmdMerge(const std::vector<std::string>& dirs, const std::string& out);

@@ -7,6 +7,8 @@ invd_test(test_closed_loop closed_loop_test.cpp invd_loop)
 invd_test(test_generated_networks generated_networks_test.cpp invd_loop)
 invd_test(test_dataset_recorder dataset_recorder_test.cpp invd_loop)
 invd_test(test_suites suites_test.cpp invd_loop)
+invd_test(test_run_trace run_trace_test.cpp invd_loop)
+invd_test(test_html_report html_report_test.cpp invd_loop)
 # The in-process fuzz cases run in both builds; model configs and the `invdrive check` cases
 # need the full one.
 if(TARGET invdrive)
@@ -18,6 +20,15 @@ if(TARGET invdrive)
   add_executable(throwing_planner_child throwing_planner_child.cpp)
   target_link_libraries(throwing_planner_child PRIVATE invd_loop)
   add_dependencies(test_suite_runner throwing_planner_child)
+  # report.html in headless Chromium; a test that cannot get the browser is reported as skipped.
+  add_executable(test_report_browser report_browser_test.cpp)
+  target_link_libraries(test_report_browser PRIVATE nlohmann_json::nlohmann_json GTest::gtest
+                                                    GTest::gtest_main)
+  target_compile_definitions(test_report_browser PRIVATE INVD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+                                                         INVD_BINARY_DIR="${PROJECT_BINARY_DIR}")
+  add_dependencies(test_report_browser invdrive)
+  gtest_discover_tests(test_report_browser DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RUN_SERIAL
+                       TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 else()
   invd_test(test_fuzz_inputs fuzz_inputs_test.cpp invd_loop)
 endif()

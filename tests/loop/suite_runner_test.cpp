@@ -52,6 +52,12 @@ TEST(SuiteRunner, SmokeSuiteWithTwoWorkersWritesEveryOutput) {
   for (const auto& s : j["scenarios"]) EXPECT_EQ(s["status"], "ok") << s.dump();
   EXPECT_TRUE(fs::exists(out / "results.csv"));
   EXPECT_TRUE(fs::exists(out / "report.md"));
+  EXPECT_TRUE(fs::exists(out / "report.html"));
+  for (const auto& s : j["scenarios"]) {  // what report.html shows of each run
+    const std::string stem = s["name"].get<std::string>() + "__s0";
+    EXPECT_TRUE(fs::exists(out / "traces" / (stem + ".json"))) << stem;
+    EXPECT_TRUE(fs::exists(out / "report_files" / (stem + ".bev.png"))) << stem;
+  }
   EXPECT_EQ(j["aggregate"]["scenarios_ok"], 3);
 
   // `table` names a run with weights after them (ablations stay apart), a baseline plainly.
@@ -259,6 +265,14 @@ TEST(SuiteRunner, MergedShardsEqualAOneMachineRun) {
   ASSERT_EQ(merged["scenarios"].size(), 3u);
   EXPECT_EQ(withoutTimings(merged), withoutTimings(whole));
   EXPECT_TRUE(fs::exists(dir / "merged/scenarios/smoke-arterial-straight__s0.json"));
+  // The page of the merged run, with every run's trace and thumbnail, equal to the whole run's.
+  EXPECT_TRUE(fs::exists(dir / "merged/report.html"));
+  for (const auto& s : whole["scenarios"]) {
+    const std::string trace = "traces/" + s["name"].get<std::string>() + "__s0.json";
+    EXPECT_EQ(readJson(dir / "merged" / trace), readJson(dir / "whole" / trace)) << trace;
+    EXPECT_TRUE(
+        fs::exists(dir / "merged/report_files" / (s["name"].get<std::string>() + "__s0.bev.png")));
+  }
   // A shard missing, or given twice: refused, by name.
   EXPECT_EQ(
       sh(kInvdrive + " merge " + (dir / "shard0").string() + " --out " + (dir / "bad").string()),

@@ -40,6 +40,15 @@ find_package(benchmark REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_library(SUMO_LIB sumocpp REQUIRED)
 find_path(SUMO_INCLUDE libsumo/libsumo.h REQUIRED)
+# Optional: the Python module and python: planners (sim/python/), here so every folder sees them.
+if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python of the invdrive module")
+endif()
+find_package(Python 3 COMPONENTS Interpreter Development)
+set(PYBIND11_FINDPYTHON ON)
+if(Python_FOUND)
+  find_package(pybind11 CONFIG QUIET)
+endif()
 
 # Every library includes from the repository root: #include "sim/world/types.h".
 function(invd_library name)
@@ -56,7 +65,11 @@ add_subdirectory(sim/metrics)
 add_subdirectory(render)
 add_subdirectory(planner)
 add_subdirectory(sim/loop)
+# The Python module (sim/python/) links the simulator libraries into a shared object.
+set_target_properties(invd_world invd_traffic invd_collision invd_metrics invd_render invd_planner
+                      invd_loop PROPERTIES POSITION_INDEPENDENT_CODE ON)
 if(NOT INVD_SIM_ONLY)
+  add_subdirectory(sim/python)
   add_subdirectory(tools)
 endif()
 

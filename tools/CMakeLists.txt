@@ -2,3 +2,10 @@ add_executable(invdrive main.cpp commands.cpp dataset_commands.cpp learn_command
   dagger_command.cpp bench.cpp)
 target_link_libraries(invdrive PRIVATE invd_loop invd_invdriver CLI11::CLI11 spdlog::spdlog benchmark::benchmark)
 target_include_directories(invdrive PRIVATE ${PROJECT_SOURCE_DIR})
+# --planner python:MODULE:CALLABLE embeds Python where pybind11 was found (sim/python/).
+if(TARGET invd_python)
+  target_sources(invdrive PRIVATE python_planner.cpp)
+  target_link_libraries(invdrive PRIVATE invd_python pybind11::embed)
+else()
+  target_sources(invdrive PRIVATE python_planner_stub.cpp)
+endif()

@@ -12,59 +12,17 @@
 #include "sim/loop/html_report.h"
 #include "sim/loop/provenance.h"
 #include "sim/loop/results.h"
+#include "sim/loop/run_one.h"
 #include "sim/loop/run_trace.h"
 #include "sim/loop/shards.h"
 #include "sim/loop/video_observer.h"
 #include "sim/metrics/compare.h"
 #include "sim/traffic/map_extraction.h"
 #include "sim/traffic/route_path.h"
+#include "tools/python_planner.h"
 
 namespace invd {
 namespace fs = std::filesystem;
-
-std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite) {
-  std::vector<std::string> files;
-  std::vector<int> seeds;
-  if (isSuiteFile(target)) {
-    const SuiteSpec s = loadSuite(target);
-    files = s.scenario_files;
-    seeds = s.seeds;
-    if (suite) *suite = s.name;
-  } else {
-    files = {target};
-  }
-  if (seed_override >= 0) seeds = {seed_override};
-  std::map<std::string, std::unique_ptr<RoadNetwork>> nets;
-  std::vector<SuiteJob> jobs;
-  std::map<std::string, std::string> names;
-  for (const auto& f : files) {
-    ScenarioSpec spec = loadScenario(f);
-    if (names.count(spec.name))
-      throw ConfigError(f + ": name: '" + spec.name + "' is also the name of " + names[spec.name]);
-    names[spec.name] = f;
-    auto& net = nets[spec.map_path];
-    if (!net) net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
-    resolveAndCheck(spec, *net);
-    layOutRoute(*net, spec.ego.route.edges, spec.ego.depart_lane);
-    for (int seed : seeds.empty() ? std::vector<int>{spec.seed} : seeds)
-      jobs.push_back({f, spec.name, seed, spec.duration});
-  }
-  if (suite && suite->empty()) *suite = jobs.empty() ? "" : jobs.front().name;
-  return jobs;
-}
-
-std::function<nlohmann::json(const SuiteJob&)> jobStamp(const nlohmann::json& run) {
-  auto stamps = std::make_shared<std::map<std::string, nlohmann::json>>();  // per scenario file
-  return [run, stamps](const SuiteJob& job) {
-    auto it = stamps->find(job.scenario_file);
-    if (it == stamps->end())
-      it = stamps
-               ->emplace(job.scenario_file, jobProvenance(run, job.scenario_file,
-                                                          loadScenario(job.scenario_file).map_path))
-               .first;
-    return it->second;
-  };
-}
 
 LoopConfig loopConfigFrom(const std::string& path) {
   return path.empty() ? LoopConfig{} : loadLoopConfig(path);
@@ -177,11 +135,14 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   try {
     if ((a.planner == "invdriver" || a.planner == "ego-mlp") && a.weights.empty())
       throw ConfigError("--planner " + a.planner + " needs --weights CHECKPOINT");
-    if (!a.weights.empty() && a.planner != "invdriver" && a.planner != "ego-mlp")
+    const bool python = isPythonPlanner(a.planner);
+    if (!a.weights.empty() && a.planner != "invdriver" && a.planner != "ego-mlp" && !python)
       throw ConfigError("--planner " + a.planner + " takes no --weights");
     if (!a.weights.empty() && !fs::exists(a.weights))
       throw ConfigError(a.weights + ": no such checkpoint");
-    if (!a.weights.empty())
+    if (python)  // imported once here, so that a bad module is refused before the suite starts
+      makePythonPlanner(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height));
+    else if (!a.weights.empty())
       checkWeights(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height));
     loop = loopConfigFrom(a.loop_config);
     jobs = planJobs(a.target, a.seed, &suite);
@@ -213,7 +174,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
                          std::to_string(a.width), "--height", std::to_string(a.height)});
   spdlog::info("{}: {} runs with {} on {} worker(s) -> {}", suite, jobs.size(), a.planner,
                a.workers, a.out);
-  if (a.planner == "invdriver" && !a.video)
+  if ((a.planner == "invdriver" || isPythonPlanner(a.planner)) && !a.video)
     o.child_args.insert(o.child_args.end(),
                         {"--width", std::to_string(a.width), "--height", std::to_string(a.height)});
   SuiteReport report{suite, a.planner, a.weights, runSuiteJobs(jobs, o)};
@@ -225,40 +186,17 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   return suiteExitCode(report.scenarios);
 }
 
-namespace {
-
-void writeLogLine(std::ofstream& log, const Scene& s, const Plan* plan, const TickRecord& t) {
-  nlohmann::json j;
-  j["t"] = std::round(s.time * 1000) / 1000;
-  j["ego"] = {s.ego.pose.x, s.ego.pose.y, s.ego.pose.yaw, s.ego.speed};
-  j["progress"] = t.route_progress;
-  j["off_road"] = t.off_road;
-  j["wrong_way"] = t.wrong_way;
-  j["in_corridor"] = t.in_corridor;
-  nlohmann::json agents = nlohmann::json::array();
-  for (const auto& a : s.agents)
-    agents.push_back(
-        {a.id, toString(a.cls), a.box.x, a.box.y, a.box.yaw, a.box.length, a.box.width, a.speed});
-  j["agents"] = agents;
-  j["command"] = toString(s.command);
-  if (plan && !plan->modes.empty())
-    for (const auto& p : plan->best().points) j["plan"].push_back({p.x(), p.y()});
-  for (const auto& c : t.new_collisions)
-    j["collisions"].push_back({c.agent_id, c.at_fault, c.kind});
-  log << j.dump() << "\n";
-}
-
-}  // namespace
-
 int cmdRunOne(const RunArgs& a) {
   ScenarioSpec spec;
   std::unique_ptr<RoadNetwork> net;
   std::unique_ptr<Planner> planner;
-  LoopConfig loop;
+  RunOneOptions o;
   try {
-    planner = makePlanner(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height),
-                          a.threads > 0 ? a.threads : 2);
-    loop = loopConfigFrom(a.loop_config);
+    const CameraRig rig = CameraRig::nuscenes(a.width, a.height);
+    planner = isPythonPlanner(a.planner)
+                  ? makePythonPlanner(a.planner, a.weights, rig)
+                  : makePlanner(a.planner, a.weights, rig, a.threads > 0 ? a.threads : 2);
+    o.loop = loopConfigFrom(a.loop_config);
     spec = loadScenario(a.target);
     net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
     resolveAndCheck(spec, *net);
@@ -266,60 +204,14 @@ int cmdRunOne(const RunArgs& a) {
     spdlog::error("{}", e.what());
     return 2;
   }
-  const int seed = a.seed >= 0 ? a.seed : spec.seed;
-  const ExtractedMap map = extractMap(*net);
-  RunContext ctx{spec, *net, map, seed, loop, a.video};
-  const std::string stem = spec.name + "__s" + std::to_string(seed);
-  const fs::path out_root =
-      a.out.empty() ? fs::path("out") : fs::path(a.out).parent_path().parent_path();
-  std::ofstream log;
-  if (a.log) {
-    fs::create_directories(out_root / "logs");
-    log.open(out_root / "logs" / (stem + ".jsonl"));
-  }
-  std::unique_ptr<SceneRenderer> renderer;
-  std::unique_ptr<VideoObserver> video;
-  if (a.video || planner->needsImages()) {
-    try {
-      renderer = std::make_unique<SceneRenderer>(renderConfigFor(spec, a.width, a.height));
-    } catch (const std::exception& e) {
-      spdlog::error("{}", e.what());
-      return 2;
-    }
-    renderer->setStaticMap(map.elements, map.drivable);
-    const CameraRig rig = renderer->config().rig();
-    ctx.cameras = [&renderer, rig](const Scene& s) { return renderer->render(s, rig); };
-    if (a.video)
-      video = std::make_unique<VideoObserver>((out_root / "videos" / (stem + ".mp4")).string(),
-                                              *renderer, rig, a.video_every);
-  }
-  const TickObserver observer = [&](const TickView& v) {
-    if (log.is_open()) writeLogLine(log, v.scene, v.plan, v.record);
-    if (video) (*video)(v);
-  };
-  const ScenarioRun run = runScenario(ctx, *planner, observer);
-  if (video) {
-    video->close();
-    spdlog::info("video: {} frames ({})", video->frames(), video->codec());
-  }
-  const nlohmann::json result = scenarioResult(spec.name, seed, run);
-  if (!a.out.empty() && !run.record.ticks.empty()) {  // before the result, which says "done"
-    try {
-      const Polyline route =
-          layOutRoute(*net, spec.ego.route.edges, spec.ego.depart_lane).path.points;
-      writeTraceFiles(out_root.empty() ? "." : out_root.string(), stem, run.record, map, route);
-    } catch (const std::exception& e) {
-      spdlog::warn("trace: {}", e.what());
-    }
-  }
-  if (!a.out.empty()) {
-    if (fs::path(a.out).has_parent_path()) fs::create_directories(fs::path(a.out).parent_path());
-    writeFileAtomically(a.out, result.dump(2) + "\n");
-  } else {
-    std::printf("%s\n", result.dump(2).c_str());
-  }
-  if (run.status != "ok") spdlog::error("{}: {}", spec.name, run.error);
-  return run.status == "ok" ? 0 : 1;
+  o.out = a.out;
+  o.seed = a.seed;
+  o.log = a.log;
+  o.video = a.video;
+  o.video_every = a.video_every;
+  o.width = a.width;
+  o.height = a.height;
+  return runOne(spec, *net, *planner, o);
 }
 
 int cmdTable(const std::vector<std::string>& results) {

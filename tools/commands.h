@@ -10,6 +10,8 @@
 #include "planner/planner.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/config.h"
+#include "sim/loop/run_one.h"
+#include "sim/loop/suite_jobs.h"
 #include "sim/loop/suite_runner.h"
 
 namespace invd {
@@ -33,7 +35,7 @@ struct RunArgs {
 
 struct TrainArgs {
   std::string config = "planner/configs/cpu.yaml", data, eval, out;
-  std::string init;  // start from these weights (fine-tuning)
+  std::string init;        // start from these weights (fine-tuning)
   std::string prior_from;  // ego-MLP checkpoint for a plan_prior model's prior
   bool resume = false, ego_mlp = false;
   int threads = 2, seed = 0, batch = 2, steps = 3000, warmup = 200, stage1_steps = 0;
@@ -73,15 +75,6 @@ struct DatasetArgs {
   std::string shard;  // "I/N": collect the I-th of N slices of the suite
 };
 
-// The renderer settings of a scenario's render block at a resolution.
-RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height);
-
-// Loads and checks every scenario of a scenario or suite file against its network: the jobs.
-// Throws ConfigError / std::runtime_error on bad input.
-// The provenance stamp of a suite's jobs (sim/loop/provenance.h), each scenario hashed once.
-// `run` is runProvenance(planner, weights, loop config), computed once by the caller.
-std::function<nlohmann::json(const SuiteJob&)> jobStamp(const nlohmann::json& run);
-std::vector<SuiteJob> planJobs(const std::string& target, int seed_override, std::string* suite);
 LoopConfig loopConfigFrom(const std::string& path);
 
 // Loads and checks a scenario or suite (networks, routes, lanes, events) and the configs

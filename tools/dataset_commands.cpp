@@ -11,23 +11,13 @@
 #include "render/bev_canvas.h"
 #include "render/video_writer.h"
 #include "sim/loop/dataset_recorder.h"
+#include "sim/loop/loop_stepper.h"
 #include "sim/loop/provenance.h"
 #include "sim/world/frames.h"
 #include "tools/commands.h"
 
 namespace invd {
 namespace fs = std::filesystem;
-
-RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height) {
-  RenderConfig rc;
-  rc.width = width;
-  rc.height = height;
-  rc.sun_elevation = spec.render.sun_elevation;
-  rc.sun_azimuth = spec.render.sun_azimuth;
-  rc.fog = spec.render.fog;
-  rc.brightness = spec.render.brightness;
-  return rc;
-}
 
 namespace {
 
@@ -375,8 +365,15 @@ int cmdRender(const std::string& scenario, double at, int seed, int width, int h
     }
     cv::imwrite(out + "/BEV.png", drawBev(v.scene, nullptr));
   };
-  SumoExpertPlanner expert;
-  runClosedLoop({until, *net, map, seed >= 0 ? seed : spec.seed, loop, true}, expert, observe);
+  const RunContext ctx{until, *net, map, seed >= 0 ? seed : spec.seed, loop, true};
+  if (at < 1e-9) {  // the scene before the first step (what a Simulator's reset() shows)
+    RunRecord rec;
+    LoopStepper start(ctx, true, rec);
+    observe({start.scene(), nullptr, nullptr, 0.0, TickRecord{}});
+  } else {
+    SumoExpertPlanner expert;
+    runClosedLoop(ctx, expert, observe);
+  }
   if (!done) {
     spdlog::error("{}: the rollout ended before t = {}", scenario, at);
     return 1;

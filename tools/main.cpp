@@ -3,10 +3,12 @@
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
 #include <climits>
 
 #include "planner/baselines.h"
 #include "tools/commands.h"
+#include "tools/python_planner.h"
 
 namespace {
 
@@ -17,8 +19,17 @@ std::string selfPath() {
 }
 
 void addRunOptions(CLI::App* cmd, invd::RunArgs& a) {
-  cmd->add_option("--planner", a.planner, "sumo-expert, idm, constant-velocity, invdriver")
-      ->check(CLI::IsMember(invd::plannerNames()));
+  const auto names = invd::plannerNames();
+  cmd->add_option("--planner", a.planner,
+                  "sumo-expert, idm, constant-velocity, invdriver, ego-mlp or "
+                  "python:MODULE:CALLABLE")
+      ->check(CLI::Validator(
+          [names](std::string& p) {
+            if (invd::isPythonPlanner(p) || std::find(names.begin(), names.end(), p) != names.end())
+              return std::string();
+            return p + " is not a planner (" + CLI::detail::join(names) + ", python:M:F)";
+          },
+          "PLANNER"));
   cmd->add_option("--weights", a.weights, "checkpoint of a learned planner")
       ->check(CLI::ExistingFile);
   cmd->add_option("--threads", a.threads, "threads of a learned planner (default: cores / workers)")

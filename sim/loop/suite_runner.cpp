@@ -53,7 +53,9 @@ pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
                                 jobResultPath(o.out_dir, job)};
   args.insert(args.end(), o.child_args.begin(), o.child_args.end());
   const std::string log = logPath(o.out_dir, job);
-  const pid_t pid = fork();
+  std::fflush(stdout);
+  std::fflush(stderr);
+  const pid_t pid = o.fork_process ? pid_t(o.fork_process()) : fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
@@ -61,6 +63,19 @@ pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
       dup2(fd, 1);
       dup2(fd, 2);
       close(fd);
+    }
+    if (o.child_main) {
+      int rc = 1;
+      try {
+        rc = o.child_main(job, jobResultPath(o.out_dir, job));
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "%s\n", e.what());
+      } catch (...) {
+        std::fprintf(stderr, "a non-standard exception\n");
+      }
+      std::fflush(stdout);
+      std::fflush(stderr);
+      _exit(rc);
     }
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());

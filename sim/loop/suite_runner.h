@@ -29,6 +29,11 @@ struct SuiteRunOptions {
   // When set: stamped as "provenance" on every result, and --resume reuses a result only when
   // it is well formed and its stamp equals this one (provenance.h).
   std::function<nlohmann::json(const SuiteJob&)> provenance;
+  // When set, the forked child runs this in place of exec'ing `program child_command` (stdout
+  // and stderr already go to the job's log) and exits with what it returns (an exception: 1).
+  std::function<int(const SuiteJob&, const std::string& result_path)> child_main;
+  // Forks (default fork(2)); for callers whose runtime must be told about it (Python).
+  std::function<int()> fork_process;
 };
 
 // Empty when a stored result of `job` can be reused as it is; otherwise why it must rerun.

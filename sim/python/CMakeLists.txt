@@ -1,0 +1,19 @@
+# The Python module `invdrive` (build/python/invdrive*.so) and invd_python, the conversions it
+# shares with the interpreter that `--planner python:...` embeds in the invdrive binary.
+# Without pybind11 (pybind11-dev, python3-dev) neither is built and their tests are skipped.
+if(NOT pybind11_FOUND)
+  message(STATUS "pybind11 not found: the Python module invdrive is not built "
+                 "(apt-get install pybind11-dev python3-dev python3-numpy)")
+  return()
+endif()
+
+add_library(invd_python STATIC convert.cpp py_planner.cpp)
+set_target_properties(invd_python PROPERTIES POSITION_INDEPENDENT_CODE ON CXX_VISIBILITY_PRESET hidden)
+target_include_directories(invd_python PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(invd_python PUBLIC invd_loop pybind11::headers Python::Module)
+
+pybind11_add_module(invdrive_python module.cpp bind_scenarios.cpp bind_sim.cpp bind_suite.cpp
+                    bind_dataset.cpp)
+target_link_libraries(invdrive_python PRIVATE invd_python)
+set_target_properties(invdrive_python PROPERTIES OUTPUT_NAME invdrive
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)

@@ -1,0 +1,104 @@
+// invdrive.run_suite: any callable planner(obs) -> plan over a suite, each (scenario, seed) in a
+// forked worker (libsumo holds one simulation per process), with run's outputs and resume.
+#include <pybind11/stl.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <optional>
+
+#include "sim/python/bindings.h"
+#include "sim/python/convert.h"
+#include "sim/python/py_planner.h"
+#include "sim/loop/html_report.h"
+#include "sim/loop/provenance.h"
+#include "sim/loop/results.h"
+#include "sim/loop/run_one.h"
+#include "sim/loop/simulator.h"
+#include "sim/loop/suite_jobs.h"
+
+namespace invd::py {
+namespace pb = pybind11;
+
+namespace {
+
+// fork(2) with the interpreter told before and after (import lock, threads, at-fork hooks).
+int forkPython() {
+  flushStreams();
+  PyOS_BeforeFork();
+  const pid_t pid = fork();
+  if (pid == 0)
+    PyOS_AfterFork_Child();
+  else
+    PyOS_AfterFork_Parent();
+  return int(pid);
+}
+
+std::string pathOf(pb::handle suite) {
+  if (pb::isinstance<pb::str>(suite)) return suite.cast<std::string>();
+  return pb::getattr(suite, "path").cast<std::string>();
+}
+
+}  // namespace
+
+void bindSuite(pb::module_& m) {
+  m.def(
+      "run_suite",
+      [](pb::handle suite, pb::object planner, const std::string& out, int workers, bool resume,
+         std::optional<bool> cameras, std::optional<std::string> name, const std::string& weights,
+         std::optional<int> seed, const std::string& loop_config, bool log, bool video,
+         int video_every, int width, int height) {
+        if (!PyCallable_Check(planner.ptr()))
+          throw pb::type_error("planner must be a callable planner(obs) -> plan");
+        std::string suite_name;
+        const std::vector<SuiteJob> jobs = planJobs(pathOf(suite), seed.value_or(-1), &suite_name);
+        const LoopConfig loop = loop_config.empty() ? LoopConfig{} : loadLoopConfig(loop_config);
+        const std::string pname = name ? *name : describe(planner);
+        const bool images = cameras ? *cameras : wantsImages(planner);
+        validateResolution(width, height);
+        SuiteRunOptions o;
+        o.out_dir = out;
+        o.workers = workers;
+        o.resume = resume;
+        o.timeout_factor = loop.timeout_factor;
+        o.min_timeout = loop.min_timeout;
+        o.provenance = jobStamp(runProvenance(pname, weights, loop_config));
+        o.fork_process = forkPython;
+        o.child_main = [&](const SuiteJob& job, const std::string& result) {
+          const LoadedScenario s = LoadedScenario::load(job.scenario_file);
+          PythonPlanner p(planner, pname, images, CameraRig::nuscenes(width, height));
+          RunOneOptions r;
+          r.out = result;
+          r.loop = loop;
+          r.seed = job.seed;
+          r.log = log;
+          r.video = video;
+          r.video_every = video_every;
+          r.width = width;
+          r.height = height;
+          const int rc = runOne(s.spec, *s.net, p, r);
+          flushStreams();
+          return rc;
+        };
+        std::fprintf(stderr, "%s: %zu runs with %s on %d worker(s) -> %s\n", suite_name.c_str(),
+                     jobs.size(), pname.c_str(), workers, out.c_str());
+        const SuiteReport report{suite_name, pname, weights, runSuiteJobs(jobs, o)};
+        writeSuiteOutputs(report, out);
+        try {
+          writeRunPage(out);
+        } catch (const std::exception& e) {
+          std::fprintf(stderr, "report.html: %s\n", e.what());
+        }
+        std::ifstream in(out + "/results.json");
+        return fromJson(nlohmann::json::parse(in));
+      },
+      pb::arg("suite"), pb::arg("planner"), pb::kw_only(), pb::arg("out"), pb::arg("workers") = 1,
+      pb::arg("resume") = false, pb::arg("cameras") = pb::none(), pb::arg("name") = pb::none(),
+      pb::arg("weights") = "", pb::arg("seed") = pb::none(), pb::arg("loop_config") = "",
+      pb::arg("log") = false, pb::arg("video") = false, pb::arg("video_every") = 1,
+      pb::arg("width") = 176, pb::arg("height") = 99,
+      "runs planner(obs) -> plan on every (scenario, seed) of a suite or scenario file, each in "
+      "a forked worker; writes results.json, report.md, report.html (and videos) into out and "
+      "returns results.json");
+}
+
+}  // namespace invd::py

@@ -5,8 +5,8 @@
 
 #include <filesystem>
 
-#include "sim/python/py_planner.h"
 #include "sim/loop/config.h"
+#include "sim/python/py_planner.h"
 
 namespace invd {
 namespace pb = pybind11;

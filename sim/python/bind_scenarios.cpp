@@ -1,10 +1,10 @@
 // Scenario.load and Suite.load: files loaded and checked as `invdrive check` does.
 #include <pybind11/stl.h>
 
-#include "sim/python/bindings.h"
 #include "sim/loop/config.h"
 #include "sim/loop/simulator.h"
 #include "sim/loop/suite_jobs.h"
+#include "sim/python/bindings.h"
 
 namespace invd::py {
 namespace pb = pybind11;

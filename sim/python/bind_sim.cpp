@@ -3,10 +3,10 @@
 
 #include <optional>
 
-#include "sim/python/bindings.h"
-#include "sim/python/convert.h"
 #include "sim/loop/config.h"
 #include "sim/loop/simulator.h"
+#include "sim/python/bindings.h"
+#include "sim/python/convert.h"
 
 namespace invd::py {
 namespace pb = pybind11;

@@ -6,15 +6,15 @@
 #include <fstream>
 #include <optional>
 
-#include "sim/python/bindings.h"
-#include "sim/python/convert.h"
-#include "sim/python/py_planner.h"
 #include "sim/loop/html_report.h"
 #include "sim/loop/provenance.h"
 #include "sim/loop/results.h"
 #include "sim/loop/run_one.h"
 #include "sim/loop/simulator.h"
 #include "sim/loop/suite_jobs.h"
+#include "sim/python/bindings.h"
+#include "sim/python/convert.h"
+#include "sim/python/py_planner.h"
 
 namespace invd::py {
 namespace pb = pybind11;

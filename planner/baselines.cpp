@@ -12,7 +12,8 @@ namespace {
 
 constexpr int kSteps = 6;
 
-// Something the ego must stay behind, at arc length `s` (its rear) moving at `speed` along the path.
+// Something the ego must stay behind, at arc length `s` (its rear) moving at `speed` along the
+// path.
 struct Obstacle {
   double s;
   double speed;
@@ -22,9 +23,9 @@ double idmAccel(const IdmConfig& c, double v, double v0, double gap, double lead
   const double free = 1.0 - std::pow(v / std::max(v0, 0.1), 4);
   if (gap >= 1e8) return c.max_accel * free;
   const double dv = v - lead_speed;
-  const double desired = c.min_gap + std::max(0.0, v * c.time_headway +
-                                                       v * dv / (2 * std::sqrt(c.max_accel *
-                                                                               c.comfort_decel)));
+  const double desired =
+      c.min_gap +
+      std::max(0.0, v * c.time_headway + v * dv / (2 * std::sqrt(c.max_accel * c.comfort_decel)));
   return c.max_accel * (free - std::pow(desired / std::max(gap, 0.1), 2));
 }
 
@@ -98,7 +99,7 @@ Trajectory alongPath(const Scene& scene, const std::vector<double>& future_s) {
 
 }  // namespace
 
-Plan ConstantVelocityPlanner::plan(const Observation& obs, const Scene&) {
+Plan ConstantVelocityPlanner::plan(const Observation& obs) {
   Trajectory t;
   for (int k = 1; k <= kSteps; ++k) t.points.emplace_back(obs.speed * 0.5 * k, 0.0);
   t.score = 1;
@@ -107,7 +108,7 @@ Plan ConstantVelocityPlanner::plan(const Observation& obs, const Scene&) {
   return p;
 }
 
-Plan IdmPlanner::plan(const Observation&, const Scene& scene) {
+Plan IdmPlanner::planWithScene(const Observation&, const Scene& scene) {
   if (!scene.route) throw std::logic_error("idm needs the route (privileged)");
   const RoutePath& path = *scene.route;
   const double offset = scene.ego_geometry.frontOffset();
@@ -140,17 +141,6 @@ Plan IdmPlanner::plan(const Observation&, const Scene& scene) {
   p.dt = config_.dt;
   p.modes.push_back(alongPath(scene, future));
   return p;
-}
-
-std::unique_ptr<Planner> makeBaselinePlanner(const std::string& name) {
-  if (name == "sumo-expert") return std::make_unique<SumoExpertPlanner>();
-  if (name == "idm") return std::make_unique<IdmPlanner>();
-  if (name == "constant-velocity") return std::make_unique<ConstantVelocityPlanner>();
-  throw std::invalid_argument("unknown planner '" + name + "'");
-}
-
-std::vector<std::string> baselinePlannerNames() {
-  return {"sumo-expert", "idm", "constant-velocity"};
 }
 
 }  // namespace invd

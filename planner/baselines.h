@@ -1,5 +1,6 @@
 // Rule-based planners: sumo-expert (SUMO drives), idm (privileged lane following with IDM,
-// signals and pedestrians; PDM-Closed-like) and constant-velocity (naive), and the factory.
+// signals and pedestrians; PDM-Closed-like) and constant-velocity (naive). The factory
+// (planner/planner_factory.h) builds them by name.
 #pragma once
 
 #include "planner/planner.h"
@@ -7,42 +8,40 @@
 namespace invd {
 
 struct IdmConfig {
-  double max_accel = 1.5;        // m/s^2
-  double comfort_decel = 2.5;    // m/s^2
-  double time_headway = 1.2;     // s
-  double min_gap = 3.0;          // m, bumper to bumper
+  double max_accel = 1.5;          // m/s^2
+  double comfort_decel = 2.5;      // m/s^2
+  double time_headway = 1.2;       // s
+  double min_gap = 3.0;            // m, bumper to bumper
   double max_lateral_accel = 2.0;  // m/s^2, curve speed limit
-  double horizon = 3.0;          // s
-  double dt = 0.5;               // s between plan points
+  double horizon = 3.0;            // s
+  double dt = 0.5;                 // s between plan points
 };
 
-class SumoExpertPlanner : public Planner {
+class SumoExpertPlanner : public PrivilegedPlanner {
  public:
   std::string name() const override { return "sumo-expert"; }
-  bool privileged() const override { return true; }
   bool sumoDrivesEgo() const override { return true; }
-  Plan plan(const Observation&, const Scene&) override { return {}; }
+
+ protected:
+  Plan planWithScene(const Observation&, const Scene&) override { return {}; }
 };
 
 class ConstantVelocityPlanner : public Planner {
  public:
   std::string name() const override { return "constant-velocity"; }
-  Plan plan(const Observation& obs, const Scene& scene) override;
+  Plan plan(const Observation& obs) override;
 };
 
-class IdmPlanner : public Planner {
+class IdmPlanner : public PrivilegedPlanner {
  public:
   explicit IdmPlanner(const IdmConfig& config = {}) : config_(config) {}
   std::string name() const override { return "idm"; }
-  bool privileged() const override { return true; }
-  Plan plan(const Observation& obs, const Scene& scene) override;
+
+ protected:
+  Plan planWithScene(const Observation& obs, const Scene& scene) override;
 
  private:
   IdmConfig config_;
 };
-
-// Names: sumo-expert, idm, constant-velocity. Throws std::invalid_argument for others.
-std::unique_ptr<Planner> makeBaselinePlanner(const std::string& name);
-std::vector<std::string> baselinePlannerNames();
 
 }  // namespace invd

@@ -8,13 +8,13 @@ namespace invd {
 MixturePlanner::MixturePlanner(std::unique_ptr<Planner> learner, std::unique_ptr<Planner> teacher,
                                const MixtureOptions& options)
     : learner_(std::move(learner)),
-      teacher_(std::move(teacher)),
       options_(options),
       rng_(options.seed * 0x9E3779B97F4A7C15ull + 1) {
-  if (!learner_ || !teacher_) throw std::invalid_argument("mixture: learner and teacher needed");
-  if (!teacher_->privileged() || teacher_->sumoDrivesEgo())
-    throw std::invalid_argument("mixture: the teacher '" + teacher_->name() +
+  if (!learner_ || !teacher) throw std::invalid_argument("mixture: learner and teacher needed");
+  if (!teacher->privileged() || teacher->sumoDrivesEgo())
+    throw std::invalid_argument("mixture: the teacher '" + teacher->name() +
                                 "' must be a privileged planner that plans (e.g. idm)");
+  teacher_.reset(static_cast<PrivilegedPlanner*>(teacher.release()));
   if (!(options_.beta >= 0 && options_.beta <= 1))
     throw std::invalid_argument("mixture: beta must lie in [0, 1]");
 }
@@ -44,7 +44,7 @@ Plan MixturePlanner::perturb(const Plan& plan, double elapsed) const {
   return offsetPlan(plan, fade * perturb_lateral_, fade * perturb_heading_);
 }
 
-Plan MixturePlanner::plan(const Observation& obs, const Scene& scene) {
+Plan MixturePlanner::planWithScene(const Observation& obs, const Scene& scene) {
   ++calls_;
   const Plan teacher = teacher_->plan(obs, scene);
   // Draw in a fixed order every call so that beta does not change the perturbation schedule.
@@ -61,7 +61,7 @@ Plan MixturePlanner::plan(const Observation& obs, const Scene& scene) {
     perturb_heading_ = (2 * heading - 1) * options_.perturb_heading;
   }
   const bool perturbed = perturb_start_ >= 0;
-  Plan executed = teacher_drives ? teacher : learner_->plan(obs, scene);
+  Plan executed = teacher_drives ? teacher : planFrom(*learner_, obs, scene);
   if (perturbed) executed = perturb(executed, obs.time - perturb_start_);
   teacher_calls_ += teacher_drives;
   perturbed_calls_ += perturbed;

@@ -33,25 +33,28 @@ struct MixtureCall {
   bool perturbed;
 };
 
-class MixturePlanner : public Planner {
+// Privileged, since the teacher is; the learner is handed the Scene only if it is privileged.
+class MixturePlanner : public PrivilegedPlanner {
  public:
   MixturePlanner(std::unique_ptr<Planner> learner, std::unique_ptr<Planner> teacher,
                  const MixtureOptions& options);
   std::string name() const override;
-  bool privileged() const override { return true; }
   bool needsImages() const override { return learner_->needsImages(); }
-  Plan plan(const Observation& obs, const Scene& scene) override;
 
   std::function<void(const MixtureCall&)> on_plan;
   int calls() const { return calls_; }
   int teacherCalls() const { return teacher_calls_; }
   int perturbedCalls() const { return perturbed_calls_; }
 
+ protected:
+  Plan planWithScene(const Observation& obs, const Scene& scene) override;
+
  private:
   double uniform();  // [0, 1), the same on every platform
   Plan perturb(const Plan& plan, double elapsed) const;
 
-  std::unique_ptr<Planner> learner_, teacher_;
+  std::unique_ptr<Planner> learner_;
+  std::unique_ptr<PrivilegedPlanner> teacher_;
   MixtureOptions options_;
   std::mt19937_64 rng_;
   int calls_ = 0, teacher_calls_ = 0, perturbed_calls_ = 0;

@@ -1,21 +1,18 @@
-// The Planner interface every driving policy implements, with the Observation it reads and the
-// Plan it returns (ego frame: x forward, y left, origin at the rear axle).
+// The Planner interface every driving policy implements, with the Observation it reads. A
+// planner sees the world only through the Observation; only a PrivilegedPlanner is handed the
+// ground-truth Scene (planFrom), so a learned planner cannot read it by construction.
 #pragma once
 
-#include <cstdint>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "sim/world/camera_image.h"
+#include "sim/world/plan.h"
 #include "sim/world/types.h"
 
 namespace invd {
-
-struct CameraImage {
-  std::string camera;  // CAM_FRONT, ...
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgb;  // height * width * 3, row-major
-};
 
 struct Observation {
   double time = 0;
@@ -25,37 +22,42 @@ struct Observation {
   Vec2 target{0, 0};  // navigation target point, ego frame (the route point 30 m ahead)
 };
 
-// One planned mode: future rear-axle positions at dt, 2 dt, ... in the ego frame at plan time.
-struct Trajectory {
-  std::vector<Vec2> points;
-  double score = 0;
-};
-
-// What a learned planner perceived, for drawing (ego frame).
-struct PlanDebug {
-  std::vector<MapElement> map;
-  std::vector<Agent> agents;
-  std::vector<std::vector<Polyline>> agent_futures;  // per agent, per mode
-};
-
-struct Plan {
-  std::vector<Trajectory> modes;
-  int chosen = 0;
-  double dt = 0.5;
-  PlanDebug debug;
-  const Trajectory& best() const { return modes.at(size_t(chosen)); }
-};
-
 class Planner {
  public:
   virtual ~Planner() = default;
   virtual std::string name() const = 0;
-  // Privileged planners read the ground-truth Scene; others must use only the Observation.
-  virtual bool privileged() const { return false; }
+  // Whether it is a PrivilegedPlanner: only those read the ground-truth Scene.
+  bool privileged() const;
   // sumo-expert: SUMO drives the ego; plan() is not called.
   virtual bool sumoDrivesEgo() const { return false; }
   virtual bool needsImages() const { return false; }
-  virtual Plan plan(const Observation& obs, const Scene& scene) = 0;
+  virtual Plan plan(const Observation& obs) = 0;
 };
+
+// A planner that reads the ground truth (IDM, the expert, a teacher): the loop hands it the
+// Scene. It implements planWithScene; plan(obs) alone throws std::logic_error.
+class PrivilegedPlanner : public Planner {
+ public:
+  Plan plan(const Observation& obs) final;
+  Plan plan(const Observation& obs, const Scene& scene) { return planWithScene(obs, scene); }
+
+ protected:
+  virtual Plan planWithScene(const Observation& obs, const Scene& scene) = 0;
+};
+
+inline bool Planner::privileged() const {
+  return dynamic_cast<const PrivilegedPlanner*>(this) != nullptr;
+}
+
+inline Plan PrivilegedPlanner::plan(const Observation&) {
+  throw std::logic_error(name() + " is privileged: it plans from the ground-truth Scene");
+}
+
+// The one way the loop calls a planner: the Scene goes to a PrivilegedPlanner only, every
+// other planner gets the Observation alone.
+inline Plan planFrom(Planner& planner, const Observation& obs, const Scene& scene) {
+  if (auto* p = dynamic_cast<PrivilegedPlanner*>(&planner)) return p->plan(obs, scene);
+  return planner.plan(obs);
+}
 
 }  // namespace invd

@@ -5,7 +5,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
-#include "planner/planner.h"
+#include "sim/world/plan.h"
 #include "sim/world/types.h"
 
 namespace invd {

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "planner/planner.h"
 #include "render/mesh.h"
+#include "sim/world/camera_image.h"
 #include "sim/world/camera_rig.h"
 #include "sim/world/types.h"
 

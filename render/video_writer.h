@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/planner.h"
+#include "sim/world/camera_image.h"
 
 namespace invd {
 

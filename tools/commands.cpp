@@ -16,7 +16,6 @@
 #include "sim/loop/run_trace.h"
 #include "sim/loop/shards.h"
 #include "sim/loop/video_observer.h"
-#include "sim/metrics/compare.h"
 #include "sim/traffic/map_extraction.h"
 #include "sim/traffic/route_path.h"
 #include "tools/python_planner.h"
@@ -260,48 +259,6 @@ int cmdTable(const std::vector<std::string>& results) {
     md += std::string(buf) + "\n";
   }
   std::printf("%s", md.c_str());
-  return 0;
-}
-
-int cmdCompare(const std::string& a, const std::string& b, const std::string& out) {
-  auto parse = [](const std::string& path) {
-    std::ifstream in(path);
-    if (!in) throw ConfigError(path + ": no such file");
-    try {
-      return nlohmann::json::parse(in);
-    } catch (const std::exception& e) {
-      throw ConfigError(path + ": not JSON: " + e.what());
-    }
-  };
-  auto entries = [](const std::string& path, const nlohmann::json& j) {
-    try {
-      return compareEntries(j);
-    } catch (const std::exception& e) {
-      throw ConfigError(path + ": not a results.json: " + e.what());
-    }
-  };
-  nlohmann::json cmp;
-  try {
-    const nlohmann::json ja = parse(a), jb = parse(b);
-    cmp = compareRuns(entries(a, ja), entries(b, jb));
-    cmp["warnings"] = provenanceWarnings(ja, jb);
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 2;
-  }
-  for (const auto& w : cmp["warnings"]) spdlog::warn("{}", w.get<std::string>());
-  const std::string md = compareMarkdown(cmp);
-  std::printf("%s", md.c_str());
-  if (!out.empty()) {
-    fs::create_directories(out);
-    writeFileAtomically(out + "/compare.json", cmp.dump(2) + "\n");
-    writeFileAtomically(out + "/compare.md", md);
-    try {
-      spdlog::info("page: {}", writeComparePage(cmp, a, b, out));
-    } catch (const std::exception& e) {
-      spdlog::error("report.html: {}", e.what());
-    }
-  }
   return 0;
 }
 

@@ -7,12 +7,16 @@
 
 #include "planner/invdriver/config.h"
 #include "planner/mixture.h"
-#include "planner/planner.h"
+#include "planner/planner_factory.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/config.h"
 #include "sim/loop/run_one.h"
 #include "sim/loop/suite_jobs.h"
 #include "sim/loop/suite_runner.h"
+
+namespace CLI {
+class App;
+}
 
 namespace invd {
 
@@ -39,6 +43,7 @@ struct TrainArgs {
   std::string prior_from;  // ego-MLP checkpoint for a plan_prior model's prior
   bool resume = false, ego_mlp = false;
   int threads = 2, seed = 0, batch = 2, steps = 3000, warmup = 200, stage1_steps = 0;
+  int oversample_turns = 1, oversample_braking = 1;  // copies per epoch of rare samples
   int eval_every = 500;
   double lr = 2e-4, time_budget = 0, checkpoint_minutes = 5;
 };
@@ -48,8 +53,8 @@ struct EvalArgs {
   int threads = 2, max_samples = -1;
 };
 
-// Planner names the command line knows, and the factory (InVDriver from a checkpoint).
-std::vector<std::string> plannerNames();
+// The planner factory (planner/planner_factory.h) with this program's learned planners and
+// Python planners (python:MODULE:CALLABLE); plannerNames() there lists the built-in names.
 std::unique_ptr<Planner> makePlanner(const std::string& name, const std::string& weights,
                                      const CameraRig& rig, int threads);
 // Loads the planner's weights once, before a suite starts: throws ConfigError with one line
@@ -89,6 +94,27 @@ int cmdRunOne(const RunArgs& args);
 // A Markdown table of the suite aggregates of several results.json files, one row each.
 int cmdTable(const std::vector<std::string>& results);
 int cmdCompare(const std::string& a, const std::string& b, const std::string& out);
+
+// compare (tools/compare_command.cpp): two results.json files, or SUITE --a X --b Y, where a
+// side is a planner name or a checkpoint (W.pt, invdriver:W, ego-mlp:W); both run into OUT/a
+// and OUT/b (resumed), then compared into OUT.
+struct CompareArgs {
+  std::vector<std::string> inputs;  // A/results.json B/results.json, or one SUITE
+  std::string a, b, out, loop_config;
+  int workers = 1, threads = 0;
+  int width = 176, height = 99;
+  bool video = false;
+};
+struct CompareSide {
+  std::string planner, weights, label;
+};
+CLI::App* addCompareCommand(CLI::App& app, CompareArgs& args);
+int cmdCompare(const CompareArgs& args, const std::string& program);
+// Every row x training seed of an ablation file (tools/ablate_config.h): train, open loop,
+// closed loop, each resumable; OUT/table2.{md,json,png} and OUT/report.html. dry_run: check
+// the file, rows and suite, and list each step as done or to do, running nothing.
+int cmdAblate(const std::string& file, const std::string& out, const std::string& program,
+              bool dry_run = false);
 // Writes dir/report.html (sim/loop/html_report.h) and logs its path; a failure is logged only.
 void logRunPage(const std::string& dir);
 // Merges the outputs of `run --shard` (or `dataset --shard`) into one suite result (dataset) in

@@ -2,13 +2,12 @@
 // (kept in this one file so the other tools compile without its headers).
 #include <spdlog/spdlog.h>
 
-#include "planner/baselines.h"
-#include "planner/invdriver/ego_mlp_planner.h"
-#include "planner/invdriver/inference.h"
+#include "planner/invdriver/learned_planners.h"
 #include "planner/invdriver/open_loop.h"
 #include "planner/invdriver/train.h"
 #include "sim/loop/config.h"
 #include "tools/commands.h"
+#include "tools/python_planner.h"
 
 namespace invd {
 
@@ -24,24 +23,15 @@ InvDriverConfig loadInvDriverConfig(const std::string& path) {
   }
 }
 
-std::vector<std::string> plannerNames() {
-  auto names = baselinePlannerNames();
-  names.push_back("invdriver");
-  names.push_back("ego-mlp");
-  return names;
-}
-
 std::unique_ptr<Planner> makePlanner(const std::string& name, const std::string& weights,
                                      const CameraRig& rig, int threads) {
-  if (name == "ego-mlp") {
-    if (weights.empty()) throw ConfigError("--planner ego-mlp needs --weights CHECKPOINT");
-    return std::make_unique<EgoMlpPlanner>(weights);
-  }
-  if (name != "invdriver") return makeBaselinePlanner(name);
-  if (weights.empty()) throw ConfigError("--planner invdriver needs --weights CHECKPOINT");
-  InvDriverPlannerOptions o;
+  PlannerOptions o;
+  o.weights = weights;
+  o.rig = rig;
   o.threads = threads;
-  return InvDriverPlanner::fromCheckpoint(weights, rig, o);
+  o.learned = makeLearnedPlanner;
+  o.extension = makePythonPlannerByName;
+  return makePlanner(name, o);
 }
 
 void checkWeights(const std::string& planner, const std::string& weights, const CameraRig& rig) {
@@ -95,6 +85,8 @@ int cmdTrain(const TrainArgs& a) {
   o.lr = a.lr;
   o.warmup_steps = a.warmup;
   o.stage1_steps = a.stage1_steps;
+  o.oversampling.turns = a.oversample_turns;
+  o.oversampling.braking = a.oversample_braking;
   o.eval_every = a.eval_every;
   o.time_budget_minutes = a.time_budget;
   o.checkpoint_minutes = a.checkpoint_minutes;

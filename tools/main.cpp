@@ -88,11 +88,19 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   merge_cmd->add_option("--out", merge_out, "merged output folder")->required();
 
-  std::string cmp_a, cmp_b, cmp_out;
-  auto* cmp_cmd = app.add_subcommand("compare", "paired comparison of two results.json files");
-  cmp_cmd->add_option("a", cmp_a, "baseline results.json")->required()->check(CLI::ExistingFile);
-  cmp_cmd->add_option("b", cmp_b, "other results.json")->required()->check(CLI::ExistingFile);
-  cmp_cmd->add_option("--out", cmp_out, "folder for compare.json and compare.md");
+  invd::CompareArgs cmp;
+  auto* cmp_cmd = invd::addCompareCommand(app, cmp);
+
+  std::string ablate_file, ablate_out;
+  auto* ablate_cmd = app.add_subcommand(
+      "ablate", "an ablation table: train every row and seed, open and closed loop (resumable)");
+  ablate_cmd->add_option("ablation", ablate_file, "ablation YAML (planner/configs/table2/)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  ablate_cmd->add_option("--out", ablate_out, "output folder (resumed per row and seed)")
+      ->required();
+  bool ablate_dry = false;
+  ablate_cmd->add_flag("--dry-run", ablate_dry, "check, list the steps done and to do; run none");
 
   std::vector<std::string> table_files;
   auto* table_cmd = app.add_subcommand("table", "Markdown table of suite aggregates");
@@ -197,6 +205,14 @@ int main(int argc, char** argv) {
       ->add_option("--stage1-steps", tr.stage1_steps,
                    "steps with planning losses off (VAD's first stage)")
       ->check(CLI::NonNegativeNumber);
+  train_cmd
+      ->add_option("--oversample-turns", tr.oversample_turns,
+                   "copies per epoch of left/right samples")
+      ->check(CLI::Range(1, 100));
+  train_cmd
+      ->add_option("--oversample-braking", tr.oversample_braking,
+                   "copies per epoch of samples whose label slows by >= 3 m/s")
+      ->check(CLI::Range(1, 100));
   train_cmd->add_option("--lr", tr.lr, "peak learning rate")->check(CLI::PositiveNumber);
   train_cmd->add_option("--eval-every", tr.eval_every, "validation every N steps");
   train_cmd->add_option("--time-budget", tr.time_budget, "minutes; stop cleanly when reached")
@@ -254,7 +270,8 @@ int main(int argc, char** argv) {
     if (*dagger_cmd) return invd::cmdDagger(dagger_config, dagger_rounds, dagger_out, selfPath());
     if (*eval_cmd) return invd::cmdEval(ev);
     if (*table_cmd) return invd::cmdTable(table_files);
-    if (*cmp_cmd) return invd::cmdCompare(cmp_a, cmp_b, cmp_out);
+    if (*cmp_cmd) return invd::cmdCompare(cmp, selfPath());
+    if (*ablate_cmd) return invd::cmdAblate(ablate_file, ablate_out, selfPath(), ablate_dry);
     if (*merge_cmd) return invd::cmdMerge(merge_dirs, merge_out);
     if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);
   } catch (const CLI::Error& e) {

@@ -5,7 +5,7 @@
 #include <memory>
 #include <string>
 
-#include "planner/planner.h"
+#include "planner/planner_factory.h"
 #include "sim/world/camera_rig.h"
 
 namespace invd {
@@ -17,5 +17,11 @@ inline bool isPythonPlanner(const std::string& name) { return name.rfind("python
 // once and what it returns plans. Throws ConfigError naming what failed (exit 2).
 std::unique_ptr<Planner> makePythonPlanner(const std::string& spec, const std::string& weights,
                                            const CameraRig& rig);
+
+// PlannerOptions::extension of the planner factory: python:... names, nullptr for others.
+inline std::unique_ptr<Planner> makePythonPlannerByName(const std::string& name,
+                                                        const PlannerOptions& options) {
+  return isPythonPlanner(name) ? makePythonPlanner(name, options.weights, options.rig) : nullptr;
+}
 
 }  // namespace invd

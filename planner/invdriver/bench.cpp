@@ -84,12 +84,11 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, 
     for (auto& v : img.rgb) v = uint8_t(byte(rng));
     obs.images.push_back(std::move(img));
   }
-  const Scene scene;
-  for (int i = 0; i < warmup; ++i) planner.plan(obs, scene);
+  for (int i = 0; i < warmup; ++i) planner.plan(obs);
   std::vector<double> total, model, pre;
   for (int i = 0; i < iterations; ++i) {
     const auto t0 = Clock::now();
-    planner.plan(obs, scene);
+    planner.plan(obs);
     total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     model.push_back(planner.lastTiming().model_ms);
     pre.push_back(planner.lastTiming().preprocess_ms);

@@ -15,7 +15,7 @@ EgoMlpPlanner::EgoMlpPlanner(const std::string& checkpoint) : impl_(new Impl) {
 
 EgoMlpPlanner::~EgoMlpPlanner() = default;
 
-Plan EgoMlpPlanner::plan(const Observation& obs, const Scene&) {
+Plan EgoMlpPlanner::plan(const Observation& obs) {
   torch::NoGradGuard no_grad;
   const auto status =
       torch::tensor({obs.speed, obs.accel, obs.yaw_rate}, torch::kFloat).view({1, 3});

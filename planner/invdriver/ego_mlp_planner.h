@@ -15,7 +15,7 @@ class EgoMlpPlanner : public Planner {
   explicit EgoMlpPlanner(const std::string& checkpoint);
   ~EgoMlpPlanner() override;
   std::string name() const override { return "ego-mlp"; }
-  Plan plan(const Observation& obs, const Scene& scene) override;
+  Plan plan(const Observation& obs) override;
 
  private:
   struct Impl;

@@ -37,11 +37,12 @@ class InvDriverPlanner : public Planner {
 
   std::string name() const override { return "invdriver"; }
   bool needsImages() const override { return true; }
-  // All K_I modes (scores: 1 for the command's mode, 0 for the others; the command selects the
-  // mode), chosen = the command's mode, debug: map elements and agents with their futures (ego
-  // frame) above the score thresholds. Throws std::invalid_argument if a camera image is missing
+  // All K_I modes, each scored by planModeScores (decode.h: 1 minus the largest risk of a
+  // predicted agent in its way), chosen = the command's mode (the command selects the mode, not
+  // the score), debug: map elements and agents with their futures, most likely first (ego
+  // frame), above the score thresholds. Throws std::invalid_argument if a camera image is missing
   // or its size differs from the rig's.
-  Plan plan(const Observation& obs, const Scene& scene) override;
+  Plan plan(const Observation& obs) override;
 
   const InvDriverConfig& config() const;
   int64_t parameterCount() const;

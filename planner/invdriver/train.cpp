@@ -21,6 +21,7 @@
 #include "planner/invdriver/dataset_index.h"
 #include "planner/invdriver/losses.h"
 #include "planner/invdriver/model.h"
+#include "planner/invdriver/oversampling.h"
 #include "planner/invdriver/runtime.h"
 #include "sim/world/atomic_file.h"
 
@@ -283,6 +284,15 @@ int train(const TrainOptions& o, TrainSummary* summary) {
 
   ShardDataset data(o.data_dir, o.preload);
   if (data.size() == 0) return fail("no samples under " + o.data_dir + "/shards");
+  if (o.oversampling.active() && !o.preload) return fail("oversampling needs preloaded shards");
+  const SamplePool pool =
+      o.oversampling.active() ? oversampledPool(data, o.oversampling) : SamplePool{};
+  const size_t epoch_size = o.oversampling.active() ? pool.indices.size() : data.size();
+  if (o.oversampling.active() && !o.quiet)
+    std::cerr << "train: oversampling " << pool.turn_samples << " turn samples x"
+              << o.oversampling.turns << ", " << pool.braking_samples << " braking samples x"
+              << o.oversampling.braking << ": " << epoch_size << " draws per epoch from "
+              << data.size() << " samples\n";
   std::vector<std::shared_ptr<Shard>> val;
   try {
     val = validationSamples(o.eval_dir, size_t(std::max(0, o.eval_samples)));
@@ -303,6 +313,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
                 {"seed", o.seed},
                 {"batch_size", o.batch_size},
                 {"train_samples", data.size()},
+                {"epoch_size", epoch_size},
                 {"lr", o.lr},
                 {"stage1_steps", o.stage1_steps},
                 {"train_seconds", train_seconds},
@@ -328,7 +339,8 @@ int train(const TrainOptions& o, TrainSummary* summary) {
       const std::string why = trainee->incompatibility(st.at("config"));
       if (!why.empty()) return fail(sidecar + " was trained with another architecture:" + why);
       if (st.at("seed") != o.seed || st.at("batch_size") != o.batch_size ||
-          st.at("train_samples") != data.size())
+          st.at("train_samples") != data.size() ||
+          st.value("epoch_size", data.size()) != epoch_size)
         return fail(sidecar + " was trained with another seed, batch size or training set (" +
                     st.dump() + "); resuming would not continue the same run");
       if (st.at("steps") != o.steps)
@@ -415,13 +427,16 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   // The epoch orders in use (a batch may straddle two epochs).
   std::unordered_map<uint64_t, std::vector<size_t>> orders;
   auto sampleAt = [&](uint64_t k) {
-    const uint64_t epoch = k / data.size();
+    const uint64_t epoch = k / epoch_size;
     auto it = orders.find(epoch);
     if (it == orders.end()) {
       if (orders.size() >= 2) orders.clear();
-      it = orders.emplace(epoch, data.epochOrder(o.seed, epoch)).first;
+      it = orders
+               .emplace(epoch, o.oversampling.active() ? shuffledPool(pool.indices, o.seed, epoch)
+                                                       : data.epochOrder(o.seed, epoch))
+               .first;
     }
-    return data.get(it->second[size_t(k % data.size())]);
+    return data.get(it->second[size_t(k % epoch_size)]);
   };
 
   const auto loop_start = Clock::now();

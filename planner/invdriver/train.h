@@ -8,6 +8,7 @@
 
 #include "planner/invdriver/config.h"
 #include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/oversampling.h"
 
 namespace invd {
 
@@ -31,6 +32,8 @@ struct TrainOptions {
   // A fresh run of a plan_prior model loads this ego-MLP checkpoint into the prior (after
   // init_from) and zeroes the decoder head's output layer (initPlanPrior).
   std::string prior_from;
+
+  Oversampling oversampling;  // rare cases repeated per epoch (needs preload)
 
   int batch_size = 2;
   int steps = 20000;

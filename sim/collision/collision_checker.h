@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sim/collision/box_overlap.h"
-#include "sim/metrics/records.h"
+#include "sim/world/tick_record.h"
 #include "sim/world/types.h"
 
 namespace invd {

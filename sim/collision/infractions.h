@@ -9,7 +9,7 @@
 #include "sim/collision/drivable_area.h"
 #include "sim/collision/red_light.h"
 #include "sim/collision/ttc.h"
-#include "sim/metrics/records.h"
+#include "sim/world/tick_record.h"
 
 namespace invd {
 

@@ -1,7 +1,9 @@
 invd_library(invd_loop
-  SOURCES vehicle_model.cpp plan_check.cpp provenance.cpp config.cpp scenario_runner.cpp
+  SOURCES vehicle_model.cpp plan_check.cpp provenance.cpp yaml_reader.cpp scenario_config.cpp
+          suite_config.cpp loop_config.cpp dagger_config.cpp yaml_json.cpp scenario_runner.cpp
           results.cpp suite_runner.cpp shards.cpp dataset_recorder.cpp video_observer.cpp
           run_trace.cpp svg_plot.cpp html_common.cpp run_page.cpp compare_page.cpp
+          ablate_page.cpp
           loop_stepper.cpp run_one.cpp suite_jobs.cpp simulator.cpp
   DEPS invd_traffic invd_collision invd_metrics invd_planner invd_render yaml-cpp nlohmann_json::nlohmann_json
        spdlog::spdlog)

@@ -105,6 +105,14 @@ std::string writeComparePage(const nlohmann::json& c, const std::string& a_resul
     << htmlEscape(lb) << "'s wins, losses and ties; ↓ lower is better.</p>\n";
   for (const auto& w : c.value("warnings", nlohmann::json::array()))
     h << "<p class=\"error\">warning: " << htmlEscape(scrubPaths(w.get<std::string>())) << "</p>\n";
+  // The chart and the side-by-side video of `invdrive compare` (written before the page).
+  if (fs::exists(fs::path(out) / "compare.png"))
+    h << "<figure><img src=\"compare.png\" alt=\"B - A with intervals\"><figcaption>"
+      << htmlEscape(lb) << " − " << htmlEscape(la) << " per figure with its " << pct
+      << " % interval</figcaption></figure>\n";
+  if (fs::exists(fs::path(out) / "compare.mp4"))
+    h << "<h2>Where they differ most</h2>\n<video controls preload=\"metadata\" "
+         "src=\"compare.mp4\"></video>\n";
 
   h << "<h2>Figures</h2>\n<table id=\"figures\" class=\"sortable\"><thead><tr>"
        "<th class=\"text\">figure</th><th data-type=\"num\">n</th><th data-type=\"num\">"

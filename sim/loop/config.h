@@ -1,5 +1,7 @@
-// Every YAML file InvDrive reads is loaded here, into plain structs with defaults: scenarios,
-// suites and the closed-loop settings. Errors name the file, line and key (ConfigError).
+// Every YAML file InvDrive reads is loaded through here, into plain structs with defaults:
+// scenarios, suites, the closed-loop settings and the DAgger recipe (one loader per file:
+// scenario_config.cpp, suite_config.cpp, loop_config.cpp, dagger_config.cpp, yaml_json.cpp, on
+// yaml_reader.h). Errors name the file, line and key (ConfigError).
 #pragma once
 
 #include <nlohmann/json.hpp>

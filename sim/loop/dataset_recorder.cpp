@@ -3,7 +3,7 @@
 #include <map>
 #include <random>
 
-#include "planner/baselines.h"
+#include "planner/planner_factory.h"
 #include "sim/world/frames.h"
 #include "sim/world/polyline.h"
 
@@ -124,8 +124,8 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
     shard.samples.push_back(std::move(s));
     keyframes.push_back({tick, scene.ego.pose});
   };
-  SumoExpertPlanner expert;
-  runClosedLoop(ctx, expert, observe);
+  const auto expert = makePlanner("sumo-expert");
+  runClosedLoop(ctx, *expert, observe);
   for (size_t i = 0; i < shard.samples.size(); ++i)
     fillFutures(shard.samples[i], history, keyframes[i].first, options.keyframe_ticks,
                 keyframes[i].second);

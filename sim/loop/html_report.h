@@ -20,4 +20,8 @@ std::string writeRunPage(const std::string& dir);
 std::string writeComparePage(const nlohmann::json& comparison, const std::string& a_results,
                              const std::string& b_results, const std::string& out);
 
+// OUT/report.html of `invdrive ablate` from its table (tools/ablate.h ablationTable), with the
+// chart OUT/table2.png. Returns the page's path.
+std::string writeAblatePage(const nlohmann::json& table, const std::string& out);
+
 }  // namespace invd

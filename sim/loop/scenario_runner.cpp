@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-#include "planner/baselines.h"
+#include "planner/planner_factory.h"
 #include "sim/loop/loop_stepper.h"
 #include "sim/metrics/scenario_metrics.h"
 
@@ -12,7 +12,7 @@ namespace {
 // The planner's plan, with anything it throws turned into a PlannerError.
 Plan callPlanner(Planner& planner, const Observation& obs, const Scene& scene) {
   try {
-    return planner.plan(obs, scene);
+    return planFrom(planner, obs, scene);
   } catch (const std::exception& e) {
     throw PlannerError(planner.name() + " threw: " + e.what());
   } catch (...) {
@@ -62,8 +62,8 @@ ScenarioRun runScenario(const RunContext& ctx, Planner& planner, const TickObser
   try {
     double expert_progress = -1;
     if (!planner.sumoDrivesEgo()) {
-      SumoExpertPlanner expert;
-      const RunRecord ref = runClosedLoop(ctx, expert);
+      const auto expert = makePlanner("sumo-expert");
+      const RunRecord ref = runClosedLoop(ctx, *expert);
       expert_progress = computeMetrics(ref).progress_m;
     }
     runClosedLoop(ctx, planner, run.record, observer);

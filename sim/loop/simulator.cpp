@@ -1,6 +1,6 @@
 #include "sim/loop/simulator.h"
 
-#include "planner/baselines.h"
+#include "planner/planner_factory.h"
 #include "sim/loop/loop_stepper.h"
 #include "sim/loop/results.h"
 #include "sim/loop/run_one.h"
@@ -56,8 +56,8 @@ Observation Simulator::reset() {
   ended_ = false;
   try {
     if (!expert_done_) {
-      SumoExpertPlanner expert;
-      expert_progress_ = computeMetrics(runClosedLoop(*ctx_, expert)).progress_m;
+      const auto expert = makePlanner("sumo-expert");
+      expert_progress_ = computeMetrics(runClosedLoop(*ctx_, *expert)).progress_m;
       expert_done_ = true;
     }
     stepper_ = std::make_unique<LoopStepper>(*ctx_, false, run_.record);

@@ -20,7 +20,7 @@ PythonPlanner::~PythonPlanner() {
   }
 }
 
-Plan PythonPlanner::plan(const Observation& obs, const Scene&) {
+Plan PythonPlanner::plan(const Observation& obs) {
   try {
     return py::plan(callable_(observation(obs, rig_)));
   } catch (const pb::error_already_set& e) {

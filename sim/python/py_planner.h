@@ -1,5 +1,6 @@
 // A Python callable planner(obs) -> plan as a C++ Planner: the run-one child's embedded
 // interpreter and run_suite's workers drive it through the same loop as the built-in planners.
+// Not privileged: it gets the observation dict only, never the Scene.
 #pragma once
 
 #include <pybind11/pybind11.h>
@@ -20,7 +21,7 @@ class __attribute__((visibility("hidden"))) PythonPlanner : public Planner {
   bool needsImages() const override { return images_; }
   // What the callable raises, or a plan that cannot be read, is thrown as std::runtime_error
   // with Python's message: the loop counts it as a planner fault.
-  Plan plan(const Observation& obs, const Scene& scene) override;
+  Plan plan(const Observation& obs) override;
 
  private:
   pybind11::object callable_;

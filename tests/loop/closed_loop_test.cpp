@@ -5,6 +5,7 @@
 #include <fstream>
 
 #include "planner/baselines.h"
+#include "planner/planner_factory.h"
 #include "sim/loop/results.h"
 #include "sim/loop/scenario_runner.h"
 #include "sim/metrics/scenario_metrics.h"
@@ -30,7 +31,7 @@ struct Loaded {
 ScenarioRun run(const std::string& file, const std::string& planner, int seed = 0,
                 const LoopConfig& loop = {}) {
   Loaded l(file);
-  auto p = makeBaselinePlanner(planner);
+  auto p = makePlanner(planner);
   return runScenario({l.spec, l.net, l.map, seed, loop, false}, *p);
 }
 
@@ -43,14 +44,15 @@ std::string writeScenario(const std::string& name, const std::string& body) {
 
 // Drives along a world polyline at a fixed speed, wherever the route goes (privileged: it
 // reads the ego pose from the scene).
-class PolylinePlanner : public Planner {
+class PolylinePlanner : public PrivilegedPlanner {
  public:
   PolylinePlanner(Polyline line, double speed) : line_(std::move(line)), speed_(speed) {
     s_ = arcLengths(line_);
   }
   std::string name() const override { return "polyline"; }
-  bool privileged() const override { return true; }
-  Plan plan(const Observation&, const Scene& scene) override {
+
+ protected:
+  Plan planWithScene(const Observation&, const Scene& scene) override {
     const double s0 = project(line_, s_, scene.ego.pose.position()).s;
     Trajectory t;
     for (int k = 1; k <= 6; ++k)
@@ -103,8 +105,8 @@ TEST(ClosedLoop, ConstantVelocityHitsTheBrakingLeadOnceAtFault) {
 class FaultyPlanner : public ConstantVelocityPlanner {
  public:
   std::string name() const override { return "faulty"; }
-  Plan plan(const Observation& obs, const Scene& scene) override {
-    Plan p = ConstantVelocityPlanner::plan(obs, scene);
+  Plan plan(const Observation& obs) override {
+    Plan p = ConstantVelocityPlanner::plan(obs);
     if (obs.time < 1.0) return p;
     switch (calls_++ % 4) {
       case 0:

@@ -72,7 +72,8 @@ TEST(DatasetRecorder, VariationIsSeededAndBounded) {
   ScenarioSpec spec;
   spec.name = "x";
   spec.traffic.vehicles_per_hour = 1000;
-  const ScenarioSpec a = varyScenario(spec, 1), b = varyScenario(spec, 1), c = varyScenario(spec, 2);
+  const ScenarioSpec a = varyScenario(spec, 1), b = varyScenario(spec, 1),
+                     c = varyScenario(spec, 2);
   EXPECT_EQ(a.traffic.vehicles_per_hour, b.traffic.vehicles_per_hour);
   EXPECT_EQ(a.render.sun_elevation, b.render.sun_elevation);
   EXPECT_NE(a.traffic.vehicles_per_hour, c.traffic.vehicles_per_hour);
@@ -104,8 +105,10 @@ const std::string kLeadBrake =
 class RecordingIdm : public IdmPlanner {
  public:
   explicit RecordingIdm(std::vector<Plan>* plans) : plans_(plans) {}
-  Plan plan(const Observation& obs, const Scene& scene) override {
-    plans_->push_back(IdmPlanner::plan(obs, scene));
+
+ protected:
+  Plan planWithScene(const Observation& obs, const Scene& scene) override {
+    plans_->push_back(IdmPlanner::planWithScene(obs, scene));
     return plans_->back();
   }
 
@@ -158,7 +161,8 @@ TEST(OnPolicy, EveryLabelIsTheTeachersPlanFromThatState) {
       EXPECT_EQ(s.ego_future_valid[size_t(k)], 1);
     }
     // Constant velocity would reach speed * 3 s; the teacher stops behind the lead.
-    if (s.ego_future.back().x() < 0.5 * s.speed * 3.0) teacher_brakes_where_the_learner_does_not = true;
+    if (s.ego_future.back().x() < 0.5 * s.speed * 3.0)
+      teacher_brakes_where_the_learner_does_not = true;
   }
   EXPECT_TRUE(teacher_brakes_where_the_learner_does_not);
   // Agent futures still come from the rollout: the lead is labelled with a future.
@@ -169,12 +173,13 @@ TEST(OnPolicy, EveryLabelIsTheTeachersPlanFromThatState) {
 }
 
 // Drives the teacher's plans pushed off the lane for the first 2 s, then the teacher alone.
-class PushedOff : public Planner {
+class PushedOff : public PrivilegedPlanner {
  public:
   PushedOff(double lateral, double heading) : lateral_(lateral), heading_(heading) {}
   std::string name() const override { return "pushed-off"; }
-  bool privileged() const override { return true; }
-  Plan plan(const Observation& obs, const Scene& scene) override {
+
+ protected:
+  Plan planWithScene(const Observation& obs, const Scene& scene) override {
     const Plan p = idm_.plan(obs, scene);
     return obs.time < 2.0 ? offsetPlan(p, lateral_, heading_) : p;
   }

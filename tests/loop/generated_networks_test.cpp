@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <fstream>
 
-#include "planner/baselines.h"
+#include "planner/planner_factory.h"
 #include "sim/loop/scenario_runner.h"
 #include "sim/metrics/scenario_metrics.h"
 
@@ -60,7 +60,7 @@ void runOn(const std::string& name, const std::string& tool) {
   EXPECT_FALSE(map.elements.empty());
   const LoopConfig loop;
   for (const std::string planner : {"sumo-expert", "idm"}) {
-    auto p = makeBaselinePlanner(planner);
+    auto p = makePlanner(planner);
     const ScenarioRun run = runScenario({spec, net, map, 0, loop, false}, *p);
     ASSERT_EQ(run.status, "ok") << name << " " << planner << ": " << run.error;
     const ScenarioMetrics m = computeMetrics(run.record);
@@ -73,10 +73,13 @@ TEST(GeneratedNetworks, Grid) {
   runOn("grid", kNetgenerate + "--grid --grid.number 3 --grid.length 150 -L 2 -o");
 }
 TEST(GeneratedNetworks, Spider) {
-  runOn("spider", kNetgenerate + "--spider --spider.arm-number 5 --spider.circle-number 3 "
-                  "--spider.space-radius 80 -o");
+  runOn("spider", kNetgenerate +
+                      "--spider --spider.arm-number 5 --spider.circle-number 3 "
+                      "--spider.space-radius 80 -o");
 }
-TEST(GeneratedNetworks, Random) { runOn("random", kNetgenerate + "--rand --rand.iterations 60 -o"); }
+TEST(GeneratedNetworks, Random) {
+  runOn("random", kNetgenerate + "--rand --rand.iterations 60 -o");
+}
 
 // An OpenStreetMap extract (written here: a residential cross and a primary road) imported
 // with netconvert's OSM reader, as a user would import a real one.

@@ -37,7 +37,7 @@ TEST(Simulator, StepwiseConstantVelocityEqualsTheLoop) {
   int steps = 0;
   StepOutcome out;
   do {
-    out = sim.step(cv.plan(obs, Scene{}));
+    out = sim.step(cv.plan(obs));
     obs = out.obs;
     ++steps;
     EXPECT_TRUE(out.planner_fault.empty());

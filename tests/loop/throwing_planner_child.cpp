@@ -16,11 +16,11 @@ namespace {
 class ThrowingPlanner : public invd::ConstantVelocityPlanner {
  public:
   explicit ThrowingPlanner(const std::string& name) : name_(name) {}
-  invd::Plan plan(const invd::Observation& obs, const invd::Scene& scene) override {
+  invd::Plan plan(const invd::Observation& obs) override {
     if (obs.time >= 1.0 && name_.find("throw") != std::string::npos)
       throw std::runtime_error("injected planner failure");
     if (obs.time >= 1.0 && name_.find("crash") != std::string::npos) std::abort();
-    return ConstantVelocityPlanner::plan(obs, scene);
+    return ConstantVelocityPlanner::plan(obs);
   }
 
  private:

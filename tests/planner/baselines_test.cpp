@@ -60,7 +60,8 @@ TEST(Idm, KeepsBehindAStoppedCarAndAPedestrianOnThePath) {
     Agent a;
     a.id = "x";
     a.cls = cls;
-    a.box = {25.0, 0.3, 0.0, cls == AgentClass::car ? 4.5 : 0.5, cls == AgentClass::car ? 1.8 : 0.6};
+    a.box = {25.0, 0.3, 0.0, cls == AgentClass::car ? 4.5 : 0.5,
+             cls == AgentClass::car ? 1.8 : 0.6};
     r.scene.agents.push_back(a);
     IdmPlanner idm;
     const Plan p = idm.plan(r.obs(), r.scene);
@@ -84,16 +85,10 @@ TEST(ConstantVelocity, DrivesStraightAtTheCurrentSpeed) {
   ConstantVelocityPlanner cv;
   Observation o;
   o.speed = 4;
-  const Plan p = cv.plan(o, Scene{});
+  const Plan p = cv.plan(o);
   ASSERT_EQ(p.best().points.size(), 6u);
   EXPECT_NEAR(p.best().points[5].x(), 12.0, 1e-12);
   EXPECT_NEAR(p.best().points[5].y(), 0.0, 1e-12);
-}
-
-TEST(Factory, KnowsTheBaselines) {
-  for (const auto& n : baselinePlannerNames()) EXPECT_EQ(makeBaselinePlanner(n)->name(), n);
-  EXPECT_THROW(makeBaselinePlanner("nope"), std::invalid_argument);
-  EXPECT_TRUE(makeBaselinePlanner("sumo-expert")->sumoDrivesEgo());
 }
 
 }  // namespace

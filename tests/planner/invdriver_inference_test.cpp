@@ -1,5 +1,5 @@
-// InvDriverPlanner: a plan from six images, debug output in world types, checkpoints, errors;
-// the public header stays torch-free.
+// InvDriverPlanner: a plan from six images, mode scores from the shared decoding, debug output
+// in world types, checkpoints, errors; the public header stays torch-free.
 #include "planner/invdriver/inference.h"
 #ifdef TORCH_CHECK
 #error "planner/invdriver/inference.h must not include torch"
@@ -9,7 +9,9 @@
 #include <cstdio>
 
 #include "invdriver_synthetic.h"
+#include "planner/invdriver/batch.h"
 #include "planner/invdriver/bench.h"
+#include "planner/invdriver/decode.h"
 #include "planner/invdriver/model.h"  // checkpoints for the tests below
 
 namespace invd {
@@ -48,12 +50,14 @@ TEST(InvDriverPlanner, PlansAllModesAndTheCommandChoosesOne) {
   InvDriverPlanner planner(c, rig, o);
   EXPECT_TRUE(planner.needsImages());
   EXPECT_GT(planner.parameterCount(), 0);
-  const Scene scene;
-  const Plan plan = planner.plan(observation(rig, Command::left), scene);
+  const Plan plan = planner.plan(observation(rig, Command::left));
   ASSERT_EQ(plan.modes.size(), 3u);
   for (const auto& m : plan.modes) EXPECT_EQ(m.points.size(), 6u);
   EXPECT_EQ(plan.chosen, int(Command::left));
-  EXPECT_EQ(plan.best().score, 1.0);
+  for (const auto& m : plan.modes) {  // planModeScores: checked in OpenLoop.PlanModeScores*
+    EXPECT_GE(m.score, 0.0);
+    EXPECT_LE(m.score, 1.0);
+  }
   EXPECT_DOUBLE_EQ(plan.dt, 0.5);
   ASSERT_EQ(plan.debug.map.size(), size_t(c.map_instances));
   EXPECT_EQ(plan.debug.map[0].points.size(), size_t(c.map_points));
@@ -72,7 +76,7 @@ TEST(InvDriverPlanner, PlansAllModesAndTheCommandChoosesOne) {
   EXPECT_GT(planner.lastTiming().model_ms, 0.0);
   // Default thresholds hide the (untrained, low-prior) detections.
   InvDriverPlanner quiet(c, rig, InvDriverPlannerOptions{});
-  EXPECT_TRUE(quiet.plan(observation(rig, Command::straight), scene).debug.map.empty());
+  EXPECT_TRUE(quiet.plan(observation(rig, Command::straight)).debug.map.empty());
 }
 
 TEST(InvDriverPlanner, RejectsMissingOrMisSizedImages) {
@@ -81,10 +85,10 @@ TEST(InvDriverPlanner, RejectsMissingOrMisSizedImages) {
   InvDriverPlanner planner(c, rig, {});
   Observation obs = observation(rig, Command::straight);
   obs.images.pop_back();
-  EXPECT_THROW(planner.plan(obs, Scene{}), std::invalid_argument);
+  EXPECT_THROW(planner.plan(obs), std::invalid_argument);
   obs = observation(rig, Command::straight);
   obs.images[2].width = 32;
-  EXPECT_THROW(planner.plan(obs, Scene{}), std::invalid_argument);
+  EXPECT_THROW(planner.plan(obs), std::invalid_argument);
 }
 
 TEST(InvDriverPlanner, LoadsCheckpointsWithTheirConfig) {
@@ -100,7 +104,7 @@ TEST(InvDriverPlanner, LoadsCheckpointsWithTheirConfig) {
   saveCheckpoint(path, model);
   auto loaded = InvDriverPlanner::fromCheckpoint(path, rig, {});
   const Observation obs = observation(rig, Command::right);
-  const Plan a = reference.plan(obs, Scene{}), b = loaded->plan(obs, Scene{});
+  const Plan a = reference.plan(obs), b = loaded->plan(obs);
   for (size_t m = 0; m < a.modes.size(); ++m)
     for (size_t p = 0; p < a.modes[m].points.size(); ++p)
       EXPECT_NEAR((a.modes[m].points[p] - b.modes[m].points[p]).norm(), 0.0, 1e-5);
@@ -112,11 +116,37 @@ TEST(InvDriverPlanner, LoadsCheckpointsWithTheirConfig) {
   std::remove(path.c_str());
 }
 
-TEST(InvDriverBench, GroupedAttentionMatchesDenseAndIsFaster) {
+// The modes' scores are the decoded output's planModeScores (not a fixed 1 for the command's
+// mode and 0 for the others), the points and the chosen mode those of the shared decoding.
+TEST(InvDriverPlanner, ScoresEachModeFromTheDecodedOutput) {
+  const InvDriverConfig c = tiny();
+  const CameraRig rig = CameraRig::nuscenes(64, 36);
+  InvDriverPlannerOptions o;
+  o.seed = 7;
+  o.threads = 1;
+  InvDriverPlanner planner(c, rig, o);
+  torch::manual_seed(7);
+  InvDriverModel model(c);  // the same weights
+  model->eval();
+  const Observation obs = observation(rig, Command::right);
+  const Plan plan = planner.plan(obs);
+  torch::NoGradGuard no_grad;
+  const ModelInput in = observationInput(obs, rig, c);
+  const OpenLoopPrediction want = decodePredictions(model(in), in.command, c).at(0);
+  ASSERT_EQ(plan.modes.size(), want.plan_scores.size());
+  EXPECT_EQ(plan.chosen, want.chosen);
+  for (size_t k = 0; k < plan.modes.size(); ++k) {
+    EXPECT_NEAR(plan.modes[k].score, want.plan_scores[k], 1e-5) << "mode " << k;
+    EXPECT_GT(plan.modes[k].score, 0.5) << "mode " << k;  // untrained: no confident agent
+    for (size_t p = 0; p < plan.modes[k].points.size(); ++p)
+      EXPECT_NEAR((plan.modes[k].points[p] - want.plan_modes[k][p]).norm(), 0.0, 1e-5);
+  }
+}
+
+// Equivalence only: the speed of the two lives in `invdrive bench planner` (tools/bench.cpp).
+TEST(InvDriverBench, GroupedAttentionMatchesDense) {
   const auto r = benchIntraAttention(20, 20, 32, 4, 1, 3);
   EXPECT_LT(r.max_abs_diff, 1e-4);
-  EXPECT_GT(r.grouped_ms, 0.0);
-  EXPECT_GT(r.dense_masked_ms, 0.0);
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 // Open-loop metrics on hand-made cases (L2, collisions with the expert exclusion, Chamfer, map
-// and detection AP, motion, smoothness), the model output decoding and evaluate() end to end.
+// and detection AP, motion, smoothness), the model output decoding, the image-swap probe on
+// models with a known answer and evaluate() end to end.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -8,6 +9,7 @@
 
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/image_swap_probe.h"
 #include "planner/invdriver/model.h"
 #include "planner/invdriver/open_loop.h"
 
@@ -47,7 +49,8 @@ TEST(OpenLoop, L2OfTheExpertIsZeroAndOfAnOffsetPlanOne) {
   for (const char* k : {"l2_1s", "l2_2s", "l2_3s", "l2_avg", "col_avg"}) {
     EXPECT_DOUBLE_EQ(a[k].get<double>(), 0.0) << k;
   }
-  for (const char* k : {"l2_1s", "l2_2s", "l2_3s", "l2_avg"}) EXPECT_NEAR(b[k].get<double>(), 1.0, 1e-12) << k;
+  for (const char* k : {"l2_1s", "l2_2s", "l2_3s", "l2_avg"})
+    EXPECT_NEAR(b[k].get<double>(), 1.0, 1e-12) << k;
   EXPECT_EQ(a["plan_samples"], 1);
   // Without perception those figures are null.
   EXPECT_TRUE(a["map_map"].is_null());
@@ -88,8 +91,8 @@ TEST(OpenLoop, CollisionWithAGroundTruthAgent) {
   // Ego box centre = rear axle + 1.3 m: at x 4, ..., 12 (heading 0) the box spans
   // [x - 0.74, x + 3.34]; the agent spans [6.75, 11.25]: steps 2 (x 4), 3, 4, 5 (x 10) overlap;
   // 6 (x 12: from 11.26) does not, nor step 1 (x 2, heading 51 deg from the origin).
-  EXPECT_DOUBLE_EQ(r["col_1s"].get<double>(), 0.5);        // steps 1, 2
-  EXPECT_DOUBLE_EQ(r["col_2s"].get<double>(), 0.75);       // steps 1..4
+  EXPECT_DOUBLE_EQ(r["col_1s"].get<double>(), 0.5);   // steps 1, 2
+  EXPECT_DOUBLE_EQ(r["col_2s"].get<double>(), 0.75);  // steps 1..4
   EXPECT_NEAR(r["col_3s"].get<double>(), 4.0 / 6.0, 1e-12);
   OpenLoopEvaluator expert;
   OpenLoopPrediction e;
@@ -119,7 +122,9 @@ TEST(OpenLoop, CollisionWithAGroundTruthAgent) {
 TEST(OpenLoop, GeometryPieces) {
   EXPECT_TRUE(boxesIntersect({0, 0, 0, 4, 2}, {3.9, 0, 0, 4, 2}));
   EXPECT_FALSE(boxesIntersect({0, 0, 0, 4, 2}, {4.1, 0, 0, 4, 2}));
-  EXPECT_TRUE(boxesIntersect({0, 0, 0, 4, 2}, {0, 2.3, 0.785, 2, 2}));   // rotated corner reaches
+  EXPECT_TRUE(boxesIntersect({0, 0, 0, 4, 2}, {4, 0, 0, 4, 2}));           // touching counts
+  EXPECT_TRUE(boxesIntersect({0, 0, 0, 4, 2}, {0.5, 0, 0, 1, 1}));         // one inside the other
+  EXPECT_TRUE(boxesIntersect({0, 0, 0, 4, 2}, {0, 2.3, 0.785, 2, 2}));     // rotated corner reaches
   EXPECT_FALSE(boxesIntersect({0, 0, 0, 4, 2}, {2.9, 2.1, 0.785, 1, 1}));  // diagonal gap
   const auto boxes = egoBoxesAlong({{0, 2}, {0, 4}}, EgoGeometry{});
   EXPECT_NEAR(boxes[0].yaw, M_PI / 2, 1e-12);
@@ -216,12 +221,13 @@ TEST(OpenLoop, PerfectPerceptionScoresOne) {
   d.map_scores.push_back(0.95);  // ranks first: TP, then its original FP, the other TP
   dup.add(s, d);
   EXPECT_NEAR(dup.result()["map_ap_divider"].get<double>(), 0.5 + 0.5 * 2 / 3, 1e-12);
-  d.map_scores.back() = 0.1;     // ranks last: precision drops only after full recall
+  d.map_scores.back() = 0.1;  // ranks last: precision drops only after full recall
   OpenLoopEvaluator dup2;
   dup2.add(s, d);
   EXPECT_DOUBLE_EQ(dup2.result()["map_ap_divider"].get<double>(), 1.0);
 
-  const std::string md = OpenLoopEvaluator::markdown({{"perfect", r}, {"const", OpenLoopEvaluator().result()}});
+  const std::string md =
+      openLoopMarkdown({{"perfect", r}, {"const", OpenLoopEvaluator().result()}});
   EXPECT_NE(md.find("| perfect |"), std::string::npos);
   EXPECT_NE(md.find("map_map"), std::string::npos);
   EXPECT_NE(md.find("–"), std::string::npos);
@@ -251,10 +257,19 @@ TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
   ASSERT_EQ(preds[1].futures[0].size(), size_t(c.motion_modes));
   EXPECT_EQ(preds[1].chosen, 2);
   EXPECT_NEAR(preds[1].plan[3].x(), out.plan[1][2][3][0].item<float>(), 1e-6);
-  EXPECT_NEAR(preds[0].map[4].points[2].x(), -30 + 60 * out.map_points[0][4][2][0].item<float>(), 1e-4);
-  EXPECT_NEAR(preds[0].agents[3].box.length, std::exp(out.agent_boxes[0][3][2].item<float>()), 1e-4);
+  EXPECT_NEAR(preds[0].map[4].points[2].x(), -30 + 60 * out.map_points[0][4][2][0].item<float>(),
+              1e-4);
+  EXPECT_NEAR(preds[0].agents[3].box.length, std::exp(out.agent_boxes[0][3][2].item<float>()),
+              1e-4);
   EXPECT_NEAR(preds[0].futures[3][1][2].y(),
-              out.agent_boxes[0][3][1].item<float>() + out.motion[0][3][1][2][1].item<float>(), 1e-4);
+              out.agent_boxes[0][3][1].item<float>() + out.motion[0][3][1][2][1].item<float>(),
+              1e-4);
+  // Mode probabilities: the softmax of the mode logits; one score per planned mode.
+  ASSERT_EQ(preds[0].future_scores[3].size(), size_t(c.motion_modes));
+  EXPECT_NEAR(preds[0].future_scores[3][1],
+              torch::softmax(out.motion_logits[0][3], -1)[1].item<float>(), 1e-6);
+  EXPECT_EQ(preds[0].plan_scores, planModeScores(preds[0]));
+  ASSERT_EQ(preds[0].plan_scores.size(), 3u);
 
   EvalOptions o;
   o.weights = dir + "/model.pt";
@@ -273,16 +288,125 @@ TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
   // Constant velocity on a straight road at constant speed is the expert for k = 0 (straight).
   EXPECT_TRUE(j["planners"]["constant-velocity"]["l2_3s"].is_number());
   // The image-swap probe: the synthetic samples' images differ, so even an untrained model's
-  // map points move when it is given its neighbour's images.
+  // map points move when it is given its neighbour's images (its figures: ImageSwap tests).
   const auto& swap = j["invdriver_image_swap"];
   ASSERT_TRUE(swap.is_object());
   EXPECT_GT(swap["map_m"].get<double>(), 0.0);
-  EXPECT_GE(swap["plan_m"].get<double>(), 0.0);
-  EXPECT_GE(swap["plan_share"].get<double>(), 0.0);
+  EXPECT_GT(swap["plan_m"].get<double>(), 0.0);
   EXPECT_TRUE(fs::exists(dir + "/eval/open_loop.md"));
   EXPECT_TRUE(fs::exists(dir + "/eval/bev_00.png"));
   EXPECT_TRUE(fs::exists(dir + "/eval/bev_01.png"));
   fs::remove_all(dir);
+}
+
+// A hand-made output (batch 1): a confident agent (class logit 5) parked 9 m ahead on the
+// straight plan of mode 0 with two equally likely futures, one staying, one leaving to the right;
+// an even-odds agent (logit 0) parked beside mode 2's plan, which heads left. Mode 1 stays put.
+ModelOutput twoAgentsOutput() {
+  ModelOutput o;
+  o.map_points = torch::zeros({1, 1, 2, 2});
+  o.map_logits = torch::zeros({1, 1, 3});
+  o.agent_logits = torch::full({1, 2, 6}, -10.0);
+  o.agent_logits[0][0][0] = 5.0;
+  o.agent_logits[0][1][0] = 0.0;
+  o.agent_boxes = torch::zeros({1, 2, 8});
+  const float box[2][2] = {{9, 0}, {1, 6}};
+  for (int a = 0; a < 2; ++a) {
+    o.agent_boxes[0][a][0] = box[a][0];
+    o.agent_boxes[0][a][1] = box[a][1];
+    o.agent_boxes[0][a][2] = std::log(4.5);
+    o.agent_boxes[0][a][3] = std::log(1.8);
+    o.agent_boxes[0][a][5] = 1.0;  // cos yaw
+  }
+  o.motion = torch::zeros({1, 2, 2, 6, 2});
+  for (int t = 0; t < 6; ++t) o.motion[0][0][1][t][1] = -4.0 * (t + 1);  // leaves to the right
+  o.motion_logits = torch::zeros({1, 2, 2});
+  o.plan = torch::zeros({1, 3, 6, 2});
+  for (int t = 0; t < 6; ++t) {
+    o.plan[0][0][t][0] = 2.0 * (t + 1);  // mode 0 straight ahead
+    o.plan[0][2][t][1] = 1.0 * (t + 1);  // mode 2 to the left
+  }
+  return o;
+}
+
+TEST(OpenLoop, PlanModeScoresFollowThePredictedAgents) {
+  const InvDriverConfig c = tinyConfig();
+  const auto p = decodePredictions(twoAgentsOutput(), torch::tensor({0}, torch::kLong), c).at(0);
+  const double sure = 1 / (1 + std::exp(-5.0));
+  ASSERT_EQ(p.plan_scores.size(), 3u);
+  // Mode 0 meets the confident agent in one of its two futures; mode 1 meets nobody; mode 2
+  // meets the even-odds agent in both of its futures.
+  EXPECT_NEAR(p.plan_scores[0], 1 - 0.5 * sure, 1e-6);
+  EXPECT_DOUBLE_EQ(p.plan_scores[1], 1.0);
+  EXPECT_NEAR(p.plan_scores[2], 0.5, 1e-6);
+  EXPECT_EQ(p.chosen, 0);  // the command chooses, whatever the scores
+  // A future that leaves too never meets the plan: the agent's risk vanishes.
+  OpenLoopPrediction q = p;
+  q.futures[0][0] = q.futures[0][1];
+  EXPECT_NEAR(planModeScores(q)[0], 1.0, 1e-12);
+  // The Plan carries them, and its debug output keeps the agents above the threshold, their
+  // futures most likely first.
+  q.future_scores[0] = {0.2, 0.8};
+  const Plan plan = planFromPrediction(q, 0.5, 0.5, 0.9);
+  ASSERT_EQ(plan.modes.size(), 3u);
+  EXPECT_EQ(plan.best().score, p.plan_scores[0]);
+  EXPECT_EQ(plan.modes[2].score, p.plan_scores[2]);
+  ASSERT_EQ(plan.debug.agents.size(), 1u);
+  EXPECT_EQ(plan.debug.agents[0].id, "det0");
+  EXPECT_EQ(plan.debug.agent_futures[0][0], q.futures[0][1]);
+}
+
+// A model whose plan ignores the images: the ego-MLP prior with the decoder's head zeroed.
+InvDriverModel imageBlindPlanner(const InvDriverConfig& c) {
+  InvDriverConfig pc = c;
+  pc.plan_prior = true;
+  torch::manual_seed(4);
+  InvDriverModel m(pc);
+  torch::NoGradGuard no_grad;
+  for (auto& p : m->planning_head->head->fc2->parameters()) p.zero_();
+  m->eval();
+  return m;
+}
+
+TEST(ImageSwap, AKnownAnswerPerModel) {
+  torch::set_num_threads(1);
+  torch::NoGradGuard no_grad;
+  const InvDriverConfig c = tinyConfig();
+  torch::manual_seed(2);
+  ModelInput in = randomInput(c, 3);  // images differ, the rest is the same in every sample
+
+  // Nothing but the images differs: swapping them moves the plan exactly as far as the other
+  // sample's plan is, a share of 1.
+  torch::manual_seed(0);
+  InvDriverModel model(c);
+  model->eval();
+  ImageSwapProbe all;
+  all.add(model->forward(in), model, in, c);
+  const auto a = all.result();
+  EXPECT_GT(a["plan_m"].get<double>(), 1e-4);
+  EXPECT_NEAR(a["plan_share"].get<double>(), 1.0, 1e-4);
+  EXPECT_GT(a["map_m"].get<double>(), 1e-4);
+  EXPECT_GT(a["agent_m"].get<double>(), 1e-4);
+
+  // Every sample with the same images: nothing moves.
+  ModelInput same = in;
+  same.images = in.images.narrow(0, 0, 1).expand_as(in.images).contiguous();
+  ImageSwapProbe none;
+  none.add(model->forward(same), model, same, c);
+  for (const char* k : {"plan_m", "map_m", "agent_m"})
+    EXPECT_LT(none.result()[k].get<double>(), 1e-5) << k;
+
+  // A plan that ignores the images does not move, though the perception does; with another
+  // ego status per sample its share is ~0.
+  in.ego_status = torch::tensor({{2.0f, 0.0f, 0.0f}, {6.0f, 0.5f, 0.1f}, {10.0f, -1.0f, 0.0f}});
+  InvDriverModel blind = imageBlindPlanner(c);
+  ImageSwapProbe probe;
+  probe.add(blind->forward(in), blind, in, c);
+  const auto b = probe.result();
+  EXPECT_LT(b["plan_m"].get<double>(), 1e-5);
+  EXPECT_LT(b["plan_share"].get<double>(), 1e-4);
+  EXPECT_GT(b["map_m"].get<double>(), 1e-4);
+  EXPECT_TRUE(ImageSwapProbe().result().is_null());
 }
 
 }  // namespace

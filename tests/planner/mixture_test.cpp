@@ -9,23 +9,41 @@
 namespace invd {
 namespace {
 
-// Plans straight ahead with a lateral offset that names it, so a test sees whose plan ran.
+// Straight ahead with a lateral offset that names the planner, so a test sees whose plan ran.
+Plan markedPlan(double y) {
+  Trajectory t;
+  for (int k = 1; k <= 6; ++k) t.points.emplace_back(5.0 * k, y);
+  Plan p;
+  p.modes = {t};
+  return p;
+}
+
+// A learner: it gets the Observation only.
 class Marked : public Planner {
  public:
-  explicit Marked(double y, bool privileged) : y_(y), privileged_(privileged) {}
+  explicit Marked(double y) : y_(y) {}
   std::string name() const override { return "marked"; }
-  bool privileged() const override { return privileged_; }
-  Plan plan(const Observation&, const Scene&) override {
-    Trajectory t;
-    for (int k = 1; k <= 6; ++k) t.points.emplace_back(5.0 * k, y_);
-    Plan p;
-    p.modes = {t};
-    return p;
+  Plan plan(const Observation&) override { return markedPlan(y_); }
+
+ private:
+  double y_;
+};
+
+// A teacher: privileged, so the mixture hands it the Scene (it counts the calls).
+class MarkedTeacher : public PrivilegedPlanner {
+ public:
+  explicit MarkedTeacher(double y, int* scene_calls = nullptr) : y_(y), calls_(scene_calls) {}
+  std::string name() const override { return "marked-teacher"; }
+
+ protected:
+  Plan planWithScene(const Observation&, const Scene&) override {
+    if (calls_) ++*calls_;
+    return markedPlan(y_);
   }
 
  private:
   double y_;
-  bool privileged_;
+  int* calls_;
 };
 
 MixturePlanner mixture(double beta, double perturb = 0, uint64_t seed = 1) {
@@ -33,8 +51,7 @@ MixturePlanner mixture(double beta, double perturb = 0, uint64_t seed = 1) {
   o.beta = beta;
   o.perturb_probability = perturb;
   o.seed = seed;
-  return MixturePlanner(std::make_unique<Marked>(-1.0, false), std::make_unique<Marked>(1.0, true),
-                        o);
+  return MixturePlanner(std::make_unique<Marked>(-1.0), std::make_unique<MarkedTeacher>(1.0), o);
 }
 
 // The final lateral offset of the plans executed over n calls, 0.5 s apart.
@@ -98,16 +115,25 @@ TEST(Mixture, OffsetPlanShiftsAndTurns) {
 
 TEST(Mixture, RefusesATeacherThatCannotLabel) {
   MixtureOptions o;
-  EXPECT_THROW(MixturePlanner(std::make_unique<Marked>(0, false),
-                              std::make_unique<ConstantVelocityPlanner>(), o),
-               std::invalid_argument);  // not privileged
-  EXPECT_THROW(MixturePlanner(std::make_unique<Marked>(0, false),
-                              std::make_unique<SumoExpertPlanner>(), o),
-               std::invalid_argument);  // does not plan
+  EXPECT_THROW(
+      MixturePlanner(std::make_unique<Marked>(0), std::make_unique<ConstantVelocityPlanner>(), o),
+      std::invalid_argument);  // not privileged
+  EXPECT_THROW(
+      MixturePlanner(std::make_unique<Marked>(0), std::make_unique<SumoExpertPlanner>(), o),
+      std::invalid_argument);  // does not plan
   o.beta = 1.5;
-  EXPECT_THROW(MixturePlanner(std::make_unique<Marked>(0, false),
-                              std::make_unique<Marked>(0, true), o),
+  EXPECT_THROW(MixturePlanner(std::make_unique<Marked>(0), std::make_unique<MarkedTeacher>(0), o),
                std::invalid_argument);
+}
+
+TEST(Mixture, IsPrivilegedAndHandsTheSceneToTheTeacherOnly) {
+  int teacher_scenes = 0;
+  MixturePlanner m(std::make_unique<Marked>(-1.0),
+                   std::make_unique<MarkedTeacher>(1.0, &teacher_scenes), MixtureOptions{});
+  EXPECT_TRUE(m.privileged());
+  EXPECT_THROW(m.plan(Observation{}), std::logic_error);  // a privileged planner needs the Scene
+  EXPECT_EQ(executed(m, 4).size(), 4u);
+  EXPECT_EQ(teacher_scenes, 4);  // the teacher labels every call from the Scene
 }
 
 }  // namespace

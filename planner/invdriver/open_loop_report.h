@@ -1,0 +1,34 @@
+// The files of an open-loop evaluation: open_loop.json (every figure per planner and per
+// navigation command) and open_loop.md (the same as tables, and the image-swap probe).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace invd {
+
+// A row per planner: its name and OpenLoopEvaluator::result().
+using OpenLoopRows = std::vector<std::pair<std::string, nlohmann::json>>;
+
+// The figures of the tables, by their METRICS.md names.
+const std::vector<std::string>& openLoopFigureNames();
+// One Markdown table: a row per planner, a column per figure (– where null; smoothness with
+// the ground truth's in brackets).
+std::string openLoopMarkdown(const OpenLoopRows& rows);
+
+struct OpenLoopReport {
+  std::string split, weights, ego_mlp_weights;
+  size_t samples = 0;
+  OpenLoopRows planners, by_command;
+  bool invdriver = false;     // InVDriver was evaluated: its timing and probe are written
+  double model_seconds = 0;   // InVDriver forward passes in all
+  nlohmann::json image_swap;  // ImageSwapProbe::result()
+  double seconds = 0;         // the whole evaluation
+};
+
+// Writes DIR/open_loop.json and DIR/open_loop.md.
+void writeOpenLoopReport(const OpenLoopReport& report, const std::string& dir);
+
+}  // namespace invd

@@ -1,0 +1,165 @@
+// invdrive ablate end to end on a tiny recipe (synthetic shards, the tiny model, one 3 s
+// scenario): the table, and that a resumed half-finished table redoes only what is unfinished.
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "planner/invdriver/config.h"
+#include "tests/planner/invdriver_synthetic.h"
+#include "tools/ablate_config.h"
+
+namespace invd {
+namespace {
+namespace fs = std::filesystem;
+
+const std::string kSource = INVD_SOURCE_DIR;
+const std::string kInvdrive = std::string(INVD_BINARY_DIR) + "/tools/invdrive";
+
+std::string read(const fs::path& p) {
+  std::ifstream in(p);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void write(const fs::path& p, const std::string& text) {
+  fs::create_directories(p.parent_path());
+  std::ofstream(p) << text;
+}
+
+int invdrive(const std::string& args, const fs::path& log) {
+  const int rc = std::system((kInvdrive + " " + args + " >" + log.string() + " 2>&1").c_str());
+  return WIFEXITED(rc) ? WEXITSTATUS(rc) : -1;
+}
+
+// The tiny model's keys that differ from the cpu profile: the recipe's overrides.
+std::string tinyOverrides() {
+  const nlohmann::json tiny = toJson(synthetic::tinyConfig()), cpu = toJson(cpuProfile());
+  nlohmann::json o = nlohmann::json::object();
+  for (const auto& [k, v] : tiny.items())
+    if (cpu.at(k) != v) o[k] = v;
+  return o.dump();  // JSON flow style is YAML
+}
+
+struct Tiny {
+  fs::path dir, file, out;
+};
+
+Tiny makeTiny(const std::string& name, int steps = 2) {
+  Tiny t;
+  t.dir = synthetic::tempDir(name);
+  synthetic::writeSyntheticShard((t.dir / "train").string(), "a", 0, 6);
+  synthetic::writeSyntheticShard((t.dir / "eval").string(), "b", 10, 4);
+  write(t.dir / "scenario.yaml",
+        "name: tiny-straight\nmap: " + kSource +
+            "/maps/arterial.net.xml\nduration: 3\nseed: 1\nego:\n  route: [eb1]\n"
+            "  depart_pos: 130\n  depart_lane: 0\n  depart_speed: 10\n");
+  write(t.dir / "suite.yaml", "name: tiny\nscenarios: [scenario.yaml]\nseeds: [0]\n");
+  write(t.dir / "no-intra.yaml",
+        "profile: cpu\nperception_intra: false\nprediction_intra: false\nplanning_intra: false\n");
+  write(t.dir / "masked.yaml", "profile: cpu\n");
+  t.file = t.dir / "ablation.yaml";
+  write(t.file,
+        "name: tiny\nrows:\n  - {name: vad, config: no-intra.yaml}\n"
+        "  - {name: full, label: masked, config: masked.yaml}\nseeds: [0]\n"
+        "recipe: {data: train, steps: " +
+            std::to_string(steps) +
+            ", batch: 1, warmup: 0, stage1_steps: 0, eval_every: 0, threads: 1, "
+            "overrides: " +
+            tinyOverrides() +
+            "}\nopen_loop: {data: eval, max_samples: 2, threads: 1}\n"
+            "closed_loop: {suite: suite.yaml, workers: 1, threads: 1, width: 64, "
+            "height: 36, min_seeds: 1}\nbootstrap: {resamples: 200}\n");
+  t.out = t.dir / "out";
+  return t;
+}
+
+fs::file_time_type mtime(const fs::path& p) { return fs::last_write_time(p); }
+
+TEST(Ablate, DefaultTable2FileHasTheSixRows) {
+  const AblationConfig c = loadAblation(kSource + "/planner/configs/table2/table2.yaml");
+  ASSERT_EQ(c.rows.size(), 6u);
+  EXPECT_EQ(fs::path(c.rows.front().config).filename(), "1-vad.yaml");
+  EXPECT_EQ(c.full, "invdriver");
+  EXPECT_EQ(fs::path(c.rows.back().config).filename(), "6-invdriver.yaml");
+  EXPECT_GE(c.seeds.size(), 2u);
+  EXPECT_GE(c.closed_loop.min_seeds, 3);
+  EXPECT_EQ(fs::path(c.closed_loop.suite).filename(), "closed-eval.yaml");
+}
+
+TEST(Ablate, BadFileNamesTheKey) {
+  const Tiny t = makeTiny("ablate_bad");
+  write(t.dir / "bad.yaml", read(t.file) + "surprise: 1\n");
+  try {
+    loadAblation((t.dir / "bad.yaml").string());
+    FAIL() << "an unknown key was accepted";
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("surprise: unknown key"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("bad.yaml:"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(invdrive("ablate " + (t.dir / "bad.yaml").string() + " --out " + t.out.string(),
+                     t.dir / "bad.log"),
+            2);
+  fs::remove_all(t.dir);
+}
+
+TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
+  const Tiny t = makeTiny("ablate_resume");
+  ASSERT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "1.log"), 0)
+      << read(t.dir / "1.log");
+  for (const char* f : {"table2.md", "table2.json", "table2.png", "report.html"})
+    EXPECT_TRUE(fs::exists(t.out / f)) << f;
+  nlohmann::json table = nlohmann::json::parse(read(t.out / "table2.json"));
+  ASSERT_EQ(table["rows"].size(), 2u);
+  const auto& vad = table["rows"][0];
+  EXPECT_EQ(vad["seeds_done"]["closed_loop"], 1);
+  EXPECT_TRUE(vad["open_loop"]["l2_avg"].is_number());
+  EXPECT_TRUE(vad["closed_loop"]["driving_score"].is_number());
+  EXPECT_EQ(vad["diff"]["driving_score"]["pairs"], 1);
+  EXPECT_GT(vad["time_s"]["train"].get<double>(), 0.0);
+  EXPECT_TRUE(table["rows"][1]["full"].get<bool>());
+  EXPECT_NE(read(t.out / "table2.md").find("| masked |"), std::string::npos);
+
+  // Half finished: the vad row lost its closed-loop result; the full row is complete.
+  const fs::path vad_dir = t.out / "rows/vad/seed-0", full_dir = t.out / "rows/full/seed-0";
+  fs::remove(vad_dir / "closed_loop.done.json");
+  fs::remove_all(vad_dir / "closed_loop");
+  const std::vector<fs::path> kept = {full_dir / "invdriver.pt",
+                                      full_dir / "train.done.json",
+                                      full_dir / "open_loop/open_loop.json",
+                                      full_dir / "closed_loop/results.json",
+                                      vad_dir / "invdriver.pt",
+                                      vad_dir / "open_loop/open_loop.json"};
+  std::vector<fs::file_time_type> before;
+  for (const auto& p : kept) before.push_back(mtime(p));
+  const std::string log_before = read(t.out / "ablate.log");
+  ASSERT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "2.log"), 0)
+      << read(t.dir / "2.log");
+  for (size_t i = 0; i < kept.size(); ++i)
+    EXPECT_EQ(mtime(kept[i]), before[i]) << kept[i] << " was rewritten";
+  const std::string second = read(t.out / "ablate.log").substr(log_before.size());
+  for (const char* line :
+       {"full seed 0 train: done before, skipped", "full seed 0 open-loop: done before, skipped",
+        "full seed 0 closed-loop: done before, skipped", "vad seed 0 train: done before, skipped",
+        "vad seed 0 open-loop: done before, skipped", "vad seed 0 closed-loop: running"})
+    EXPECT_NE(second.find(line), std::string::npos) << line << " not in:\n" << second;
+  EXPECT_EQ(second.find("full seed 0 train: running"), std::string::npos);
+  EXPECT_TRUE(fs::exists(vad_dir / "closed_loop.done.json"));
+  table = nlohmann::json::parse(read(t.out / "table2.json"));
+  EXPECT_EQ(table["rows"][0]["seeds_done"]["closed_loop"], 1);
+
+  // A changed recipe in the same folder is refused, not mixed into the table.
+  const Tiny other = makeTiny("ablate_resume_other", 3);
+  EXPECT_EQ(invdrive("ablate " + other.file.string() + " --out " + t.out.string(), t.dir / "3.log"),
+            2);
+  EXPECT_NE(read(t.dir / "3.log").find("another config or recipe"), std::string::npos);
+  fs::remove_all(t.dir);
+  fs::remove_all(other.dir);
+}
+
+}  // namespace
+}  // namespace invd

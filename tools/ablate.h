@@ -1,0 +1,31 @@
+// `invdrive ablate`: the folder layout of one ablation table, and the table built from whatever
+// (row, training seed) steps are finished in it (table2.json, table2.md, table2.png).
+#pragma once
+
+#include <nlohmann/json.hpp>
+#include <string>
+
+#include "tools/ablate_config.h"
+
+namespace invd {
+
+// DIR/rows/ROW/seed-S/: the weights, and per step (train, open loop, closed loop) its output
+// and a done marker (JSON with the step's wall seconds) written only when the step finished.
+struct AblationPaths {
+  std::string dir;  // DIR/rows/ROW/seed-S
+  std::string weights, train_log, train_done;
+  std::string open_loop, open_loop_log, open_loop_done;        // open_loop: eval's --out folder
+  std::string closed_loop, closed_loop_log, closed_loop_done;  // closed_loop: run's --out folder
+};
+AblationPaths ablationPaths(const std::string& out, const std::string& row, int seed);
+
+// The table of every finished step: per row the open-loop figures (mean over its seeds and per
+// seed), the closed-loop figures, the difference from the full row with a hierarchical
+// bootstrap interval (sim/metrics/hierarchical_bootstrap.h) and the wall time per phase.
+nlohmann::json ablationTable(const AblationConfig& config, const std::string& out);
+
+// OUT/table2.json, table2.md, table2.png and report.html (file names from config.name).
+void writeAblationOutputs(const nlohmann::json& table, const std::string& out);
+std::string ablationMarkdown(const nlohmann::json& table);
+
+}  // namespace invd

@@ -1,0 +1,286 @@
+// ablationTable / writeAblationOutputs (tools/ablate.h): the table of an `invdrive ablate`
+// folder from its finished steps.
+#include <spdlog/spdlog.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <limits>
+
+#include "sim/loop/html_report.h"
+#include "sim/loop/results.h"
+#include "sim/metrics/hierarchical_bootstrap.h"
+#include "sim/world/atomic_file.h"
+#include "tools/ablate.h"
+#include "tools/interval_chart.h"
+
+namespace invd {
+namespace fs = std::filesystem;
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+const char* const kOpenLoop[] = {"l2_1s",   "l2_2s",  "l2_3s",       "l2_avg",
+                                 "col_1s",  "col_2s", "col_3s",      "col_avg",
+                                 "map_map", "det_ap", "smooth_plan", "smooth_map"};
+const char* const kClosedLoop[] = {"driving_score",     "success_rate",        "route_completion",
+                                   "collisions_per_km", "at_fault_collisions", "off_road"};
+// Per-scenario figure -> the row's figure it is the difference of.
+const std::pair<const char*, const char*> kDiffs[] = {{"driving_score", "driving_score"},
+                                                      {"success", "success_rate"},
+                                                      {"route_completion", "route_completion"},
+                                                      {"collisions_per_km", "collisions_per_km"}};
+
+nlohmann::json readJson(const std::string& path) {
+  std::ifstream in(path);
+  return nlohmann::json::parse(in);
+}
+
+nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
+double val(const nlohmann::json& j, const std::string& k) {
+  const auto it = j.find(k);
+  return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
+}
+double seconds(const std::string& marker) {
+  return fs::exists(marker) ? val(readJson(marker), "seconds") : kNaN;
+}
+
+// Mean of the seeds' values of key in section (those known).
+nlohmann::json meanOver(const nlohmann::json& seeds, const char* section, const std::string& key) {
+  double s = 0;
+  int n = 0;
+  for (const auto& sd : seeds) {
+    const double v = val(sd.value(section, nlohmann::json::object()), key);
+    if (std::isfinite(v)) s += v, ++n;
+  }
+  return n ? nlohmann::json(s / n) : nlohmann::json();
+}
+
+struct RowRuns {
+  nlohmann::json json;
+  std::vector<std::vector<RunEntry>> runs;  // per seed with a finished closed loop
+};
+
+RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::string& out) {
+  RowRuns r;
+  nlohmann::json seeds = nlohmann::json::array();
+  double t_train = 0, t_ol = 0, t_cl = 0;
+  int n_train = 0, n_ol = 0, n_cl = 0;
+  for (int seed : c.seeds) {
+    const AblationPaths p = ablationPaths(out, row.name, seed);
+    nlohmann::json s{{"seed", seed}};
+    const double tt = seconds(p.train_done), to = seconds(p.open_loop_done),
+                 tc = seconds(p.closed_loop_done);
+    s["train_s"] = num(tt), s["open_loop_s"] = num(to), s["closed_loop_s"] = num(tc);
+    if (std::isfinite(tt)) t_train += tt, ++n_train;
+    if (std::isfinite(to)) {
+      t_ol += to, ++n_ol;
+      const auto ol = readJson(p.open_loop + "/open_loop.json");
+      const auto inv = ol.value("planners", nlohmann::json::object())
+                           .value("invdriver", nlohmann::json::object());
+      nlohmann::json f;
+      for (const char* k : kOpenLoop) f[k] = inv.value(k, nlohmann::json());
+      f["smooth_plan_gt"] = inv.value("smooth_plan_gt", nlohmann::json());
+      f["samples"] = ol.value("samples", nlohmann::json());
+      f["ms_per_sample"] = ol.value("invdriver_ms_per_sample", nlohmann::json());
+      s["open_loop"] = f;
+    }
+    if (std::isfinite(tc)) {
+      t_cl += tc, ++n_cl;
+      const auto res = readJson(p.closed_loop + "/results.json");
+      const auto agg = res.value("aggregate", nlohmann::json::object());
+      nlohmann::json f;
+      for (const char* k : kClosedLoop) f[k] = agg.value(k, nlohmann::json());
+      f["runs"] = res.value("scenarios", nlohmann::json::array()).size();
+      f["failed"] = agg.value("scenarios_error", nlohmann::json());
+      f["planner_ms"] =
+          res.value("timing", nlohmann::json::object()).value("planner_ms_mean", nlohmann::json());
+      s["closed_loop"] = f;
+      r.runs.push_back(compareEntries(res));
+    }
+    seeds.push_back(s);
+  }
+  nlohmann::json ol, cl;
+  for (const char* k : kOpenLoop) ol[k] = meanOver(seeds, "open_loop", k);
+  for (const char* k : kClosedLoop) cl[k] = meanOver(seeds, "closed_loop", k);
+  cl["planner_ms"] = meanOver(seeds, "closed_loop", "planner_ms");
+  nlohmann::json switches;
+  const std::string spec = (fs::path(out) / "rows" / row.name / "spec.json").string();
+  if (fs::exists(spec)) {
+    const auto m = readJson(spec).value("model", nlohmann::json::object());
+    for (const char* k :
+         {"attention_mode", "perception_intra", "prediction_intra", "planning_intra"})
+      switches[k] = m.value(k, nlohmann::json());
+  }
+  r.json = {{"name", row.name},
+            {"label", row.label},
+            {"config", fs::path(row.config).filename().string()},
+            {"full", row.name == c.full},
+            {"switches", switches},
+            {"seeds_done", {{"train", n_train}, {"open_loop", n_ol}, {"closed_loop", n_cl}}},
+            {"open_loop", ol},
+            {"closed_loop", cl},
+            {"time_s",
+             {{"train", t_train},
+              {"open_loop", t_ol},
+              {"closed_loop", t_cl},
+              {"total", t_train + t_ol + t_cl}}},
+            {"per_seed", seeds}};
+  return r;
+}
+
+std::string cell(const nlohmann::json& v, const char* f = "%.3f") {
+  if (!v.is_number()) return "–";
+  char b[48];
+  std::snprintf(b, sizeof b, f, v.get<double>());
+  return b;
+}
+
+std::string diffCell(const nlohmann::json& d) {
+  if (!d.is_object() || !d.value("diff", nlohmann::json()).is_number()) return "–";
+  return cell(d["diff"], "%+.3f") + " [" + cell(d.value("ci_low", nlohmann::json()), "%+.3f") +
+         ", " + cell(d.value("ci_high", nlohmann::json()), "%+.3f") + "]";
+}
+
+}  // namespace
+
+nlohmann::json ablationTable(const AblationConfig& c, const std::string& out) {
+  std::vector<RowRuns> rows;
+  for (const AblationRow& row : c.rows) rows.push_back(rowTable(c, row, out));
+  size_t full = 0;
+  for (size_t i = 0; i < c.rows.size(); ++i)
+    if (c.rows[i].name == c.full) full = i;
+  HierarchicalOptions o;
+  o.resamples = c.bootstrap.resamples;
+  o.seed = std::uint64_t(c.bootstrap.seed);
+  o.confidence = c.bootstrap.confidence;
+  nlohmann::json out_rows = nlohmann::json::array();
+  for (size_t i = 0; i < rows.size(); ++i) {
+    nlohmann::json& row = rows[i].json;
+    nlohmann::json diff = nlohmann::json::object(), ol_diff = nlohmann::json::object();
+    if (i != full && !rows[i].runs.empty() && !rows[full].runs.empty())
+      for (const auto& [figure, name] : kDiffs) {
+        const AlignedRuns al = alignRuns(rows[full].runs, rows[i].runs, figure);
+        const HierarchicalResult h = hierarchicalBootstrapDiff(al.a, al.b, o);
+        diff[name] = {{"diff", num(h.diff)}, {"ci_low", num(h.ci_low)}, {"ci_high", num(h.ci_high)},
+                      {"pairs", h.pairs},    {"seeds_row", h.seeds_b},  {"seeds_full", h.seeds_a}};
+      }
+    if (i != full)
+      for (const char* k : kOpenLoop) {
+        const double a = val(rows[full].json["open_loop"], k), b = val(row["open_loop"], k);
+        ol_diff[k] = num(b - a);
+      }
+    row["diff"] = diff;               // row - full, closed loop, hierarchical bootstrap interval
+    row["open_loop_diff"] = ol_diff;  // row - full of the seed means (no interval)
+    out_rows.push_back(row);
+  }
+  return {{"name", c.name},
+          {"full", c.full},
+          {"seeds", c.seeds},
+          {"suite", fs::path(c.closed_loop.suite).filename().string()},
+          {"open_loop_data", c.open_loop.data},
+          {"bootstrap",
+           {{"resamples", o.resamples},
+            {"seed", c.bootstrap.seed},
+            {"confidence", o.confidence},
+            {"method",
+             "hierarchical: training seeds of each side, then (scenario, seed) pairs shared by "
+             "both sides; percentile interval of row - full"}}},
+          {"recipe", toJson(c)["recipe"]},
+          {"rows", out_rows}};
+}
+
+std::string ablationMarkdown(const nlohmann::json& t) {
+  const int pct = int(std::lround(100 * t["bootstrap"].value("confidence", 0.95)));
+  std::string full_label = t.value("full", std::string());
+  for (const auto& r : t["rows"])
+    if (r.value("full", false)) full_label = r.value("label", full_label);
+  std::string md = "# " + t.value("name", std::string("table2")) +
+                   "\n\nMeans over training seeds. Open loop on " +
+                   fs::path(t.value("open_loop_data", std::string())).filename().string() +
+                   ", closed loop on " + t.value("suite", std::string()) +
+                   ". Collision rates are fractions; smoothness in rad per segment.\n\n";
+  md +=
+      "| row | seeds (train/OL/CL) | L2 1s | L2 2s | L2 3s | L2 avg | col 1s | col 2s | col 3s | "
+      "col avg | map mAP | smooth plan | DS | success | col/km | planner ms |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+  for (const auto& r : t["rows"]) {
+    const auto& ol = r["open_loop"];
+    const auto& cl = r["closed_loop"];
+    const auto& n = r["seeds_done"];
+    md += "| " + r.value("label", std::string()) + " | " + std::to_string(n.value("train", 0)) +
+          "/" + std::to_string(n.value("open_loop", 0)) + "/" +
+          std::to_string(n.value("closed_loop", 0)) + " |";
+    for (const char* k : {"l2_1s", "l2_2s", "l2_3s", "l2_avg"}) md += " " + cell(ol[k]) + " |";
+    for (const char* k : {"col_1s", "col_2s", "col_3s", "col_avg"})
+      md += " " + cell(ol[k], "%.4f") + " |";
+    md += " " + cell(ol["map_map"]) + " | " + cell(ol["smooth_plan"]) + " |";
+    for (const char* k : {"driving_score", "success_rate", "collisions_per_km"})
+      md += " " + cell(cl[k]) + " |";
+    md += " " + cell(cl["planner_ms"], "%.1f") + " |\n";
+  }
+  md += "\nDifference from " + full_label + " (row − full). Closed loop with a " +
+        std::to_string(pct) +
+        " % interval from a hierarchical bootstrap (training seeds, then (scenario, seed) "
+        "pairs); open loop as the difference of the seed means.\n\n"
+        "| row | Δ DS | Δ success | Δ route completion | Δ col/km | Δ L2 avg | Δ col avg | "
+        "Δ map mAP |\n|---|---|---|---|---|---:|---:|---:|\n";
+  for (const auto& r : t["rows"]) {
+    if (r.value("full", false)) continue;
+    const auto& d = r["diff"];
+    md += "| " + r.value("label", std::string()) + " |";
+    for (const char* k : {"driving_score", "success_rate", "route_completion", "collisions_per_km"})
+      md += " " + diffCell(d.value(k, nlohmann::json())) + " |";
+    const auto& od = r["open_loop_diff"];
+    md += " " + cell(od.value("l2_avg", nlohmann::json()), "%+.3f") + " | " +
+          cell(od.value("col_avg", nlohmann::json()), "%+.4f") + " | " +
+          cell(od.value("map_map", nlohmann::json()), "%+.3f") + " |\n";
+  }
+  md +=
+      "\nWall time per row, s (sum over its training seeds).\n\n"
+      "| row | training | open loop | closed loop | total |\n|---|---:|---:|---:|---:|\n";
+  for (const auto& r : t["rows"]) {
+    const auto& s = r["time_s"];
+    md += "| " + r.value("label", std::string()) + " | " + cell(s["train"], "%.0f") + " | " +
+          cell(s["open_loop"], "%.0f") + " | " + cell(s["closed_loop"], "%.0f") + " | " +
+          cell(s["total"], "%.0f") + " |\n";
+  }
+  return md;
+}
+
+void writeAblationOutputs(const nlohmann::json& t, const std::string& out) {
+  writeFileAtomically(out + "/table2.json", t.dump(2) + "\n");
+  writeFileAtomically(out + "/table2.md", ablationMarkdown(t));
+  std::vector<ChartItem> ds, diff, l2;
+  for (const auto& r : t["rows"]) {
+    const std::string label = r.value("label", std::string());
+    const bool full = r.value("full", false);
+    ChartItem a{label, val(r["closed_loop"], "driving_score"), kNaN, kNaN, {}, full};
+    ChartItem b{label, val(r["open_loop"], "l2_avg"), kNaN, kNaN, {}, full};
+    for (const auto& s : r["per_seed"]) {
+      a.dots.push_back(val(s.value("closed_loop", nlohmann::json::object()), "driving_score"));
+      b.dots.push_back(val(s.value("open_loop", nlohmann::json::object()), "l2_avg"));
+    }
+    ds.push_back(a), l2.push_back(b);
+    const auto d = r["diff"].value("driving_score", nlohmann::json::object());
+    diff.push_back({label,
+                    full ? 0.0 : val(d, "diff"),
+                    full ? kNaN : val(d, "ci_low"),
+                    full ? kNaN : val(d, "ci_high"),
+                    {},
+                    full});
+  }
+  const int pct = int(std::lround(100 * t["bootstrap"].value("confidence", 0.95)));
+  if (!writePanels(
+          {intervalPanel("closed-loop driving score (dots: seeds)", ds, false),
+           intervalPanel("driving score - full, " + std::to_string(pct) + " % CI", diff, true),
+           intervalPanel("open-loop L2 avg, m (dots: seeds)", l2, false)},
+          out + "/table2.png"))
+    spdlog::warn("{}/table2.png: not written", out);
+  try {
+    writeAblatePage(t, out);
+  } catch (const std::exception& e) {
+    spdlog::error("report.html: {}", e.what());
+  }
+}
+
+}  // namespace invd

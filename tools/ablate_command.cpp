@@ -160,6 +160,17 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
   try {
     c = loadAblation(file);
     checkSuite(c.closed_loop);
+    const std::pair<const char*, std::string> folders[] = {
+        {"recipe.data", c.recipe.data},
+        {"recipe.validation", c.recipe.validation},
+        {"open_loop.data", c.open_loop.data}};
+    for (const auto& [key, dir] : folders)
+      if (!dir.empty() && !fs::is_directory(dir)) {
+        const std::string why = file + ": " + key + ": no such folder: " + dir +
+                                " (build the split first, e.g. `invdrive dataset`)";
+        if (!dry_run) throw ConfigError(why);
+        spdlog::warn("{}", why);
+      }
     for (const AblationRow& row : c.rows) {
       const nlohmann::json model = rowModel(row, c.recipe.overrides);
       const fs::path dir = fs::path(out) / "rows" / row.name;

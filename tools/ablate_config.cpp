@@ -53,13 +53,14 @@ class Map {
            "must be in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]");
     return v;
   }
-  // A path relative to the file's folder; "" stays "".
-  std::string path(const std::string& k, bool required, bool directory) {
+  // A path relative to the file's folder; "" stays "". Data folders (`must_exist` false) may
+  // be made after the file is written; cmdAblate checks them before it runs.
+  std::string path(const std::string& k, bool required, bool directory, bool must_exist = true) {
     const std::string v = value<std::string>(k, "", required);
     if (v.empty()) return v;
     const std::string p =
         fs::absolute(fs::path(file_).parent_path() / v).lexically_normal().string();
-    if (directory ? !fs::is_directory(p) : !fs::is_regular_file(p))
+    if (must_exist && (directory ? !fs::is_directory(p) : !fs::is_regular_file(p)))
       fail(file_, get(k), key(k),
            std::string("no such ") + (directory ? "folder" : "file") + ": " + p);
     return p;
@@ -148,8 +149,8 @@ AblationConfig loadAblation(const std::string& path) {
 
   Map rec(top.get("recipe"), path, "recipe");
   AblationRecipe& t = c.recipe;
-  t.data = rec.path("data", true, true);
-  t.validation = rec.path("validation", false, true);
+  t.data = rec.path("data", true, true, false);
+  t.validation = rec.path("validation", false, true, false);
   t.init = rec.path("init", false, false);
   t.prior_from = rec.path("prior_from", false, false);
   t.steps = int(rec.number("steps", t.steps, 1, 1e7));
@@ -170,7 +171,7 @@ AblationConfig loadAblation(const std::string& path) {
   rec.finish();
 
   Map ol(top.get("open_loop"), path, "open_loop");
-  c.open_loop.data = ol.path("data", true, true);
+  c.open_loop.data = ol.path("data", true, true, false);
   c.open_loop.max_samples = int(ol.number("max_samples", c.open_loop.max_samples, -1, 1e9));
   c.open_loop.threads = int(ol.number("threads", c.open_loop.threads, 1, 64));
   ol.finish();

@@ -107,6 +107,21 @@ TEST(Ablate, BadFileNamesTheKey) {
   fs::remove_all(t.dir);
 }
 
+TEST(Ablate, AMissingSplitIsRefusedBeforeAnythingRuns) {
+  const Tiny t = makeTiny("ablate_nodata");
+  fs::remove_all(t.dir / "train");
+  // The file loads (splits may be built after it is written); running it is refused.
+  EXPECT_NO_THROW(loadAblation(t.file.string()));
+  EXPECT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "n.log"), 2);
+  EXPECT_NE(read(t.dir / "n.log").find("recipe.data: no such folder"), std::string::npos)
+      << read(t.dir / "n.log");
+  EXPECT_FALSE(fs::exists(t.out / "rows"));
+  EXPECT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string() + " --dry-run",
+                     t.dir / "d.log"),
+            0);
+  fs::remove_all(t.dir);
+}
+
 TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   const Tiny t = makeTiny("ablate_resume");
   ASSERT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "1.log"), 0)

@@ -9,6 +9,7 @@
 #include <map>
 
 #include "sim/loop/config.h"
+#include "sim/loop/results.h"
 #include "sim/world/atomic_file.h"
 #include "tools/ablate.h"
 #include "tools/child_process.h"
@@ -17,11 +18,6 @@
 namespace invd {
 namespace fs = std::filesystem;
 namespace {
-
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
 
 // The row's model config: its YAML with the recipe's overrides on top, checked.
 nlohmann::json rowModel(const AblationRow& row, const nlohmann::json& overrides) {
@@ -177,7 +173,7 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
       // What the row was trained with: a changed config or recipe is refused, not mixed in.
       const nlohmann::json spec{{"model", model}, {"recipe", toJson(c)["recipe"]}};
       const std::string spec_path = (dir / "spec.json").string();
-      if (fs::exists(spec_path) && readJson(spec_path) != spec)
+      if (fs::exists(spec_path) && readJsonFile(spec_path) != spec)
         throw ConfigError(out + ": row " + row.name +
                           " was started with another config or "
                           "recipe (" +

@@ -30,18 +30,13 @@ const std::pair<const char*, const char*> kDiffs[] = {{"driving_score", "driving
                                                       {"route_completion", "route_completion"},
                                                       {"collisions_per_km", "collisions_per_km"}};
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  return nlohmann::json::parse(in);
-}
-
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 double val(const nlohmann::json& j, const std::string& k) {
   const auto it = j.find(k);
   return it != j.end() && it->is_number() ? it->get<double>() : kNaN;
 }
 double seconds(const std::string& marker) {
-  return fs::exists(marker) ? val(readJson(marker), "seconds") : kNaN;
+  return fs::exists(marker) ? val(readJsonFile(marker), "seconds") : kNaN;
 }
 
 // Mean of the seeds' values of key in section (those known).
@@ -74,7 +69,7 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
     if (std::isfinite(tt)) t_train += tt, ++n_train;
     if (std::isfinite(to)) {
       t_ol += to, ++n_ol;
-      const auto ol = readJson(p.open_loop + "/open_loop.json");
+      const auto ol = readJsonFile(p.open_loop + "/open_loop.json");
       const auto inv = ol.value("planners", nlohmann::json::object())
                            .value("invdriver", nlohmann::json::object());
       nlohmann::json f;
@@ -86,7 +81,7 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
     }
     if (std::isfinite(tc)) {
       t_cl += tc, ++n_cl;
-      const auto res = readJson(p.closed_loop + "/results.json");
+      const auto res = readJsonFile(p.closed_loop + "/results.json");
       const auto agg = res.value("aggregate", nlohmann::json::object());
       nlohmann::json f;
       for (const char* k : kClosedLoop) f[k] = agg.value(k, nlohmann::json());
@@ -106,7 +101,7 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
   nlohmann::json switches;
   const std::string spec = (fs::path(out) / "rows" / row.name / "spec.json").string();
   if (fs::exists(spec)) {
-    const auto m = readJson(spec).value("model", nlohmann::json::object());
+    const auto m = readJsonFile(spec).value("model", nlohmann::json::object());
     for (const char* k :
          {"attention_mode", "perception_intra", "prediction_intra", "planning_intra"})
       switches[k] = m.value(k, nlohmann::json());

@@ -17,11 +17,6 @@ namespace invd {
 namespace fs = std::filesystem;
 namespace {
 
-nlohmann::json readJsonFile(const fs::path& p) {
-  std::ifstream in(p);
-  return nlohmann::json::parse(in);
-}
-
 // DIR/shards of the round: links to the expert shards and to every round's so far.
 void aggregate(const DaggerConfig& c, const fs::path& out, int round, const fs::path& dir) {
   fs::remove_all(dir);

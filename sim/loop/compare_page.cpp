@@ -18,12 +18,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": no such file");
-  return nlohmann::json::parse(in);
-}
-
 struct Side {
   nlohmann::json results;
   fs::path dir;                                                      // the results file's folder
@@ -33,7 +27,7 @@ struct Side {
 
 Side loadSide(const std::string& path) {
   Side s;
-  s.results = readJson(path);
+  s.results = readJsonFile(path);
   s.dir = fs::path(path).parent_path();
   if (s.dir.empty()) s.dir = ".";
   for (const auto& r : s.results.value("scenarios", nlohmann::json::array()))

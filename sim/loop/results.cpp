@@ -31,6 +31,16 @@ nlohmann::json eventsJson(const std::vector<EventOutcome>& events) {
 
 }  // namespace
 
+nlohmann::json readJsonFile(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path + ": no such file");
+  try {
+    return nlohmann::json::parse(in);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(path + ": not JSON: " + e.what());
+  }
+}
+
 nlohmann::json scenarioResult(const std::string& name, int seed, const ScenarioRun& run) {
   const ScenarioMetrics m = computeMetrics(run.record);
   const bool ok = run.status == "ok";

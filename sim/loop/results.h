@@ -25,6 +25,9 @@ nlohmann::json errorResult(const std::string& name, int seed, const std::string&
 std::vector<SuiteEntry> suiteEntries(const std::vector<nlohmann::json>& scenarios);
 // Every scenario of a results.json for compareRuns, failed runs included (scored 0).
 std::vector<RunEntry> compareEntries(const nlohmann::json& results);
+// A JSON file (results.json, a done marker, open_loop.json). Throws std::runtime_error naming
+// the file when it is missing or not JSON.
+nlohmann::json readJsonFile(const std::string& path);
 // invdrive run's exit code once the suite finished: 0 when every run is ok, else 1.
 int suiteExitCode(const std::vector<nlohmann::json>& scenarios);
 

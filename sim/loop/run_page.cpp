@@ -7,6 +7,7 @@
 
 #include "sim/loop/html_common.h"
 #include "sim/loop/html_report.h"
+#include "sim/loop/results.h"
 #include "sim/loop/run_trace.h"
 #include "sim/world/atomic_file.h"
 
@@ -24,16 +25,6 @@ const std::vector<std::string> kCards{"driving_score", "route_completion",  "suc
                                       "cls",           "collisions_per_km", "off_road",
                                       "red_light",     "wrong_way",         "progress_ratio",
                                       "comfort",       "planner_fault_rate"};
-
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": no such file");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const std::exception& e) {
-    throw std::runtime_error(path + ": not JSON: " + e.what());
-  }
-}
 
 std::string stemOf(const nlohmann::json& s) {
   return s.value("name", std::string("?")) + "__s" + std::to_string(s.value("seed", 0LL));
@@ -143,7 +134,7 @@ std::string runSection(const std::string& dir, const nlohmann::json& s) {
   const std::string trace_file = tracePath(dir, stem);
   if (fs::exists(trace_file)) {
     try {
-      tr = traceFromJson(readJson(trace_file));
+      tr = traceFromJson(readJsonFile(trace_file));
     } catch (const std::exception& e) {
       trace_note = "trace unreadable: " + scrubPaths(e.what());
     }
@@ -184,7 +175,7 @@ std::string runSection(const std::string& dir, const nlohmann::json& s) {
 }  // namespace
 
 std::string writeRunPage(const std::string& dir) {
-  const nlohmann::json results = readJson(dir + "/results.json");
+  const nlohmann::json results = readJsonFile(dir + "/results.json");
   const auto scenarios =
       results.value("scenarios", nlohmann::json::array()).get<std::vector<nlohmann::json>>();
   const auto agg = results.value("aggregate", nlohmann::json::object());

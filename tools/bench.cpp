@@ -1,5 +1,6 @@
 // invdrive bench: Google Benchmark cases, reported as Google Benchmark tables or one JSON object
-// of named figures. Area sim: closed-loop simulation speed without rendering or learned planner.
+// of named figures. Area sim: closed-loop simulation speed without rendering or learned planner;
+// loop: with both (tools/bench_loop.h).
 #include "planner/invdriver/bench.h"
 
 #include <benchmark/benchmark.h>
@@ -13,9 +14,11 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/baselines.h"
+#include "planner/invdriver/profile.h"
 #include "render/memory.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
+#include "tools/bench_loop.h"
 #include "tools/commands.h"
 
 namespace invd {
@@ -166,11 +169,12 @@ void registerRender() {
   }
 }
 
-void registerPlanner(const InvDriverConfig& config) {
+void registerPlanner(const InvDriverConfig& config, int threads) {
   benchmark::RegisterBenchmark("planner/intra_attention_100x20",
-                               [](benchmark::State& st) {
+                               [threads](benchmark::State& st) {
                                  AttentionBenchResult r;
-                                 for (auto _ : st) r = benchIntraAttention(100, 20, 64, 4, 2, 20);
+                                 for (auto _ : st)
+                                   r = benchIntraAttention(100, 20, 64, 4, threads, 20);
                                  st.counters["grouped_ms"] = r.grouped_ms;
                                  st.counters["dense_masked_ms"] = r.dense_masked_ms;
                                  st.counters["full_ms"] = r.full_ms;
@@ -180,12 +184,15 @@ void registerPlanner(const InvDriverConfig& config) {
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("planner/inference_cpu_profile",
-                               [config](benchmark::State& st) {
+                               [config, threads](benchmark::State& st) {
                                  InferenceBenchResult r;
-                                 for (auto _ : st) r = benchInference(config, 2, 30, 3);
+                                 for (auto _ : st) r = benchInference(config, threads, 30, 3);
                                  st.counters["planner_ms_mean"] = r.planner_ms_mean;
                                  st.counters["planner_ms_p95"] = r.planner_ms_p95;
                                  st.counters["model_ms_mean"] = r.model_ms_mean;
+                                 st.counters["reference_ms_mean"] = r.reference_ms_mean;
+                                 st.counters["reference_ms_p95"] = r.reference_ms_p95;
+                                 st.counters["plan_max_abs_diff"] = r.plan_max_abs_diff;
                                  st.counters["parameters"] = double(r.parameters);
                                  st.counters["rss_mb"] = double(renderMemory()) / (1024.0 * 1024.0);
                                })
@@ -193,25 +200,56 @@ void registerPlanner(const InvDriverConfig& config) {
       ->Unit(benchmark::kMillisecond);
 }
 
+void registerLoop(const LoopBenchOptions& options,
+                  std::shared_ptr<std::vector<LoopBenchCase>> result) {
+  benchmark::RegisterBenchmark(
+      "loop/invdriver_six_cameras",
+      [options, result](benchmark::State& st) {
+        for (auto _ : st) *result = benchLoop(options);
+        for (const auto& c : *result)
+          st.counters[c.replan_period > 0.15 ? "rtf_replan_0.5s" : "rtf_every_tick"] =
+              c.realtimeFactor();
+      })
+      ->Iterations(1)
+      ->Unit(benchmark::kSecond);
+}
+
 }  // namespace
 
-int cmdBench(const std::string& area, bool json, const std::string& program,
-             const std::vector<std::string>& benchmark_args) {
+int cmdBench(const BenchArgs& a, const std::string& program) {
+  const std::string& area = a.area;
+  const bool json = a.json;
   std::vector<std::string> args{"invdrive-bench"};
-  args.insert(args.end(), benchmark_args.begin(), benchmark_args.end());
+  args.insert(args.end(), a.benchmark_args.begin(), a.benchmark_args.end());
   std::vector<char*> argv;
   for (auto& a : args) argv.push_back(a.data());
   int argc = int(argv.size());
   benchmark::Initialize(&argc, argv.data());
   if (area == "sim") registerSim(program);
   if (area == "render") registerRender();
-  if (area == "planner")
-    registerPlanner(loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml"));
+  const InvDriverConfig cpu = loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml");
+  if (area == "planner") registerPlanner(cpu, a.threads);
+  LoopBenchOptions loop;
+  loop.root = sourceDir();
+  loop.weights = a.weights;
+  loop.threads = a.threads;
+  auto loop_result = std::make_shared<std::vector<LoopBenchCase>>();
+  if (area == "loop") registerLoop(loop, loop_result);
   CollectingReporter reporter(json);
   benchmark::RunSpecifiedBenchmarks(&reporter);
   benchmark::Shutdown();
+  InferenceProfile profile;
+  if (area == "planner" && a.profile) {
+    profile = profileInference(cpu, a.threads, 5, 3);
+    if (!json) std::printf("\n%s", profileMarkdown(profile).c_str());
+  }
+  if (area == "loop" && !json) std::printf("\n%s", loopBenchMarkdown(*loop_result).c_str());
   if (json) {
     nlohmann::json out;
+    if (area == "loop") {
+      std::printf("%s\n", toJson(*loop_result, loop).dump(2).c_str());
+      return 0;
+    }
     const auto& f = reporter.figures;
     // Google Benchmark appends "/iterations:1" etc. to names: match "<name>/.../<counter>".
     auto get = [&f](const std::string& k) {
@@ -227,9 +265,17 @@ int cmdBench(const std::string& area, bool json, const std::string& program,
       for (const char* k :
            {"grouped_ms", "dense_masked_ms", "full_ms", "attention_speedup", "max_abs_diff"})
         out[k] = get(std::string("planner/intra_attention_100x20/") + k);
-      for (const char* k :
-           {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters", "rss_mb"})
+      for (const char* k : {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters",
+                            "rss_mb", "reference_ms_mean", "reference_ms_p95", "plan_max_abs_diff"})
         out[k] = get(std::string("planner/inference_cpu_profile/") + k);
+      out["speedup_vs_reference"] = out["reference_ms_mean"].get<double>() /
+                                    std::max(out["planner_ms_mean"].get<double>(), 1e-9);
+      if (a.profile) {
+        out["macs_per_call"] = profile.macs;
+        out["profiled_call_ms"] = profile.call_ms;
+        for (size_t i = 0; i < profile.ops.size() && i < 10; ++i)
+          out["top_ops_self_ms"][profile.ops[i].op] = profile.ops[i].self_ms;
+      }
       std::printf("%s\n", out.dump(2).c_str());
       return 0;
     }

@@ -136,7 +136,14 @@ int cmdDatasetPreview(const std::string& dir, const std::string& out, int count)
 // invdriver.pt, closed-eval}, dagger.md, dagger.json and dagger.png; resumes per round.
 int cmdDagger(const std::string& config, int rounds, const std::string& out_dir,
               const std::string& program);
-int cmdBench(const std::string& area, bool json, const std::string& program,
-             const std::vector<std::string>& benchmark_args);
+struct BenchArgs {
+  std::string area;      // sim | render | planner | loop
+  bool json = false;     // one JSON object of named figures instead of tables
+  bool profile = false;  // planner: also the operator-by-operator profile and multiply-adds
+  std::string weights;   // loop: InVDriver checkpoint (default: the shipped one)
+  int threads = 2;       // planner, loop: torch threads
+  std::vector<std::string> benchmark_args;  // passed to Google Benchmark
+};
+int cmdBench(const BenchArgs& args, const std::string& program);
 
 }  // namespace invd

@@ -232,15 +232,20 @@ int main(int argc, char** argv) {
   eval_cmd->add_option("--threads", ev.threads, "torch threads")->check(CLI::Range(1, 64));
   eval_cmd->add_option("--max-samples", ev.max_samples, "evaluate this many samples");
 
-  std::string area;
-  bool bench_json = false;
-  std::vector<std::string> bench_args;
+  invd::BenchArgs bench;
   auto* bench_cmd = app.add_subcommand("bench", "benchmarks (Google Benchmark)");
-  bench_cmd->add_option("area", area, "sim")
+  bench_cmd->add_option("area", bench.area, "sim, render, planner or loop")
       ->required()
-      ->check(CLI::IsMember({"sim", "render", "planner"}));
-  bench_cmd->add_flag("--json", bench_json, "print one JSON object of named figures");
-  bench_cmd->add_option("--benchmark-args", bench_args, "passed to Google Benchmark");
+      ->check(CLI::IsMember({"sim", "render", "planner", "loop"}));
+  bench_cmd->add_flag("--json", bench.json, "print one JSON object of named figures");
+  bench_cmd->add_flag("--profile", bench.profile,
+                      "planner: also where a call's time goes, operator by operator, and its "
+                      "multiply-adds");
+  bench_cmd->add_option("--weights", bench.weights, "loop: InVDriver checkpoint")
+      ->check(CLI::ExistingFile);
+  bench_cmd->add_option("--threads", bench.threads, "planner, loop: torch threads")
+      ->check(CLI::Range(1, 64));
+  bench_cmd->add_option("--benchmark-args", bench.benchmark_args, "passed to Google Benchmark");
 
   try {
     app.parse(argc, argv);
@@ -273,7 +278,7 @@ int main(int argc, char** argv) {
     if (*cmp_cmd) return invd::cmdCompare(cmp, selfPath());
     if (*ablate_cmd) return invd::cmdAblate(ablate_file, ablate_out, selfPath(), ablate_dry);
     if (*merge_cmd) return invd::cmdMerge(merge_dirs, merge_out);
-    if (*bench_cmd) return invd::cmdBench(area, bench_json, selfPath(), bench_args);
+    if (*bench_cmd) return invd::cmdBench(bench, selfPath());
   } catch (const CLI::Error& e) {
     spdlog::error("{}", e.what());
     return 2;

@@ -1,10 +1,12 @@
 # InVDriver: the model core (LibTorch). The public inference header is torch-free (pimpl).
 find_package(Torch REQUIRED GLOBAL)  # GLOBAL: tests link the imported targets too
 invd_library(invd_invdriver
-  SOURCES config.cpp intra_attention.cpp layers.cpp backbone.cpp bev_encoder.cpp map_decoder.cpp
+  SOURCES config.cpp intra_attention.cpp fast_kernels.cpp layers.cpp backbone.cpp bev_encoder.cpp map_decoder.cpp
     agent_decoder.cpp motion_decoder.cpp planning_head.cpp model.cpp
-    hungarian.cpp losses.cpp inference.cpp learned_planners.cpp bench.cpp runtime.cpp
-    batch.cpp dataset_index.cpp oversampling.cpp ego_mlp.cpp ego_mlp_planner.cpp train.cpp open_loop.cpp
+    hungarian.cpp losses.cpp inference.cpp learned_planners.cpp bench.cpp profile.cpp runtime.cpp
+    batch.cpp dataset_index.cpp oversampling.cpp ego_mlp.cpp ego_mlp_planner.cpp train.cpp trainee.cpp
+    train_state.cpp loss_log.cpp open_loop.cpp
     open_loop_geometry.cpp open_loop_ap.cpp open_loop_eval.cpp open_loop_report.cpp
     open_loop_draw.cpp image_swap_probe.cpp decode.cpp
-  DEPS invd_planner invd_world nlohmann_json::nlohmann_json Boost::headers ${TORCH_LIBRARIES})
+  DEPS invd_planner invd_world nlohmann_json::nlohmann_json Boost::headers Eigen3::Eigen
+    ${TORCH_LIBRARIES})

@@ -65,12 +65,7 @@ AttentionBenchResult benchIntraAttention(int groups, int points, int dim, int he
   return r;
 }
 
-InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, int iterations,
-                                    int warmup) {
-  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
-  InvDriverPlannerOptions opts;
-  opts.threads = threads;
-  InvDriverPlanner planner(config, rig, opts);
+Observation syntheticObservation(const CameraRig& rig) {
   Observation obs;
   obs.speed = 8;
   std::mt19937 rng(1);
@@ -84,21 +79,51 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, 
     for (auto& v : img.rgb) v = uint8_t(byte(rng));
     obs.images.push_back(std::move(img));
   }
-  for (int i = 0; i < warmup; ++i) planner.plan(obs);
-  std::vector<double> total, model, pre;
+  return obs;
+}
+
+namespace {
+
+double maxPlanDifference(const Plan& a, const Plan& b) {
+  double diff = a.modes.size() == b.modes.size() ? 0.0 : 1e9;
+  for (size_t m = 0; m < a.modes.size() && m < b.modes.size(); ++m)
+    for (size_t i = 0; i < a.modes[m].points.size() && i < b.modes[m].points.size(); ++i)
+      diff = std::max(diff, (a.modes[m].points[i] - b.modes[m].points[i]).cwiseAbs().maxCoeff());
+  return diff;
+}
+
+double mean(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / double(v.size());
+}
+
+}  // namespace
+
+InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, int iterations,
+                                    int warmup) {
+  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
+  InvDriverPlannerOptions opts;
+  opts.threads = threads;
+  InvDriverPlanner planner(config, rig, opts);
+  opts.reference_kernels = true;
+  InvDriverPlanner reference(config, rig, opts);  // the same seed: the same weights
+  const Observation obs = syntheticObservation(rig);
+  InferenceBenchResult r;
+  for (int i = 0; i < warmup; ++i)
+    r.plan_max_abs_diff =
+        std::max(r.plan_max_abs_diff, maxPlanDifference(planner.plan(obs), reference.plan(obs)));
+  std::vector<double> total, model, pre, ref;
   for (int i = 0; i < iterations; ++i) {
-    const auto t0 = Clock::now();
+    auto t0 = Clock::now();
     planner.plan(obs);
     total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
     model.push_back(planner.lastTiming().model_ms);
     pre.push_back(planner.lastTiming().preprocess_ms);
+    t0 = Clock::now();
+    reference.plan(obs);
+    ref.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
-  auto mean = [](const std::vector<double>& v) {
-    double s = 0;
-    for (double x : v) s += x;
-    return v.empty() ? 0.0 : s / double(v.size());
-  };
-  InferenceBenchResult r;
   r.threads = threads;
   r.iterations = iterations;
   r.parameters = planner.parameterCount();
@@ -108,6 +133,8 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, 
   r.planner_ms_min = *std::min_element(total.begin(), total.end());
   r.model_ms_mean = mean(model);
   r.preprocess_ms_mean = mean(pre);
+  r.reference_ms_mean = mean(ref);
+  r.reference_ms_p95 = percentile(ref, 0.95);
   return r;
 }
 

@@ -5,6 +5,8 @@
 #include <cstdint>
 
 #include "planner/invdriver/config.h"
+#include "planner/planner.h"
+#include "sim/world/camera_rig.h"
 
 namespace invd {
 
@@ -25,10 +27,18 @@ struct InferenceBenchResult {
   int64_t parameters = 0;
   double planner_ms_mean = 0, planner_ms_p50 = 0, planner_ms_p95 = 0, planner_ms_min = 0;
   double model_ms_mean = 0, preprocess_ms_mean = 0;
+  // The same weights through LibTorch's own kernels (reference_kernels), timed alternately with
+  // the above in the same run, and the largest difference of any plan point between the two (m).
+  double reference_ms_mean = 0, reference_ms_p95 = 0;
+  double plan_max_abs_diff = 0;
 };
 
+// Six random uint8 camera images in the rig's names and sizes (seeded), speed 8 m/s.
+Observation syntheticObservation(const CameraRig& rig);
+
 // InvDriverPlanner::plan on synthetic six-camera frames (the nuScenes-like rig at the config's
-// image size, random weights), after `warmup` untimed frames.
+// image size, random weights), after `warmup` untimed frames; the reference-kernel planner's
+// calls alternate with it.
 InferenceBenchResult benchInference(const InvDriverConfig& config, int threads = 2,
                                     int iterations = 20, int warmup = 3);
 

@@ -17,6 +17,7 @@ nlohmann::json toJson(const EgoMlpConfig& c) {
           {"accel_scale", c.accel_scale},
           {"yaw_rate_scale", c.yaw_rate_scale},
           {"output_scale", c.output_scale},
+          {"ego_status", c.ego_status},
           {"target", c.target},
           {"target_scale", c.target_scale}};
 }
@@ -38,6 +39,8 @@ EgoMlpConfig egoMlpConfigFromJson(const nlohmann::json& j) {
       c.yaw_rate_scale = v;
     else if (k == "output_scale")
       c.output_scale = v;
+    else if (k == "ego_status")
+      c.ego_status = v;
     else if (k == "target")
       c.target = v;
     else if (k == "target_scale")
@@ -67,8 +70,9 @@ torch::Tensor EgoMlpImpl::forward(const torch::Tensor& ego_status, const torch::
   const auto& c = config_;
   auto scale = torch::tensor({1.0 / c.speed_scale, 1.0 / c.accel_scale, 1.0 / c.yaw_rate_scale},
                              ego_status.options());
+  auto status = c.ego_status ? ego_status * scale : torch::zeros_like(ego_status);
   std::vector<torch::Tensor> in = {
-      ego_status * scale, torch::one_hot(command.to(torch::kLong), 3).to(ego_status.scalar_type())};
+      status, torch::one_hot(command.to(torch::kLong), 3).to(ego_status.scalar_type())};
   if (c.target) {
     TORCH_CHECK(target.defined() && target.sizes() == torch::IntArrayRef({ego_status.size(0), 2}),
                 "EgoMlp: this model reads the target point, (B, 2)");

@@ -17,6 +17,7 @@ struct EgoMlpConfig {
   int future_steps = 6;  // 0.5 s apart
   // Fixed input scales (speed m/s, acceleration m/s^2, yaw rate rad/s) and output scale (m).
   double speed_scale = 10.0, accel_scale = 3.0, yaw_rate_scale = 0.5, output_scale = 10.0;
+  bool ego_status = true;      // false: speed, acceleration and yaw rate are read as zeros
   bool target = false;         // also reads the route point 30 m ahead (ego frame)
   double target_scale = 30.0;  // m
 };

@@ -9,6 +9,7 @@
 #include "planner/invdriver/batch.h"
 #include "planner/invdriver/decode.h"
 #include "planner/invdriver/model.h"
+#include "planner/invdriver/profiled_stage.h"
 #include "planner/invdriver/runtime.h"
 
 namespace invd {
@@ -41,6 +42,7 @@ struct InvDriverPlanner::Impl {
     model = InvDriverModel(config);
     if (!options.checkpoint.empty()) loadCheckpoint(options.checkpoint, model);
     model->eval();
+    model->setReferenceKernels(options.reference_kernels);
   }
 
   // The one decoding of evaluation and inference (decode.h); command (1) int64.
@@ -66,13 +68,15 @@ Plan InvDriverPlanner::plan(const Observation& obs) {
   Impl& m = *impl_;
   torch::InferenceMode guard;
   auto t0 = Clock::now();
-  const ModelInput in = observationInput(obs, m.rig, m.config);  // the training preprocessing
+  const ModelInput in = profiledStage("invd::preprocess", [&] {
+    return observationInput(obs, m.rig, m.config);  // the training preprocessing
+  });
   m.timing.preprocess_ms = msSince(t0);
   auto t1 = Clock::now();
   ModelOutput out = m.model(in);
   m.timing.model_ms = msSince(t1);
   auto t2 = Clock::now();
-  Plan plan = m.postprocess(out, in.command);
+  Plan plan = profiledStage("invd::postprocess", [&] { return m.postprocess(out, in.command); });
   m.timing.postprocess_ms = msSince(t2);
   return plan;
 }

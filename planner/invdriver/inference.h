@@ -20,6 +20,7 @@ struct InvDriverPlannerOptions {
   double agent_score_threshold = 0.5;  // debug agents shown
   uint64_t seed = 0;                   // initialisation when there is no checkpoint
   bool retain_freed_memory = true;     // call retainFreedMemory() (runtime.h) on construction
+  bool reference_kernels = false;      // InvDriverModelImpl::setReferenceKernels (A/B baseline)
 };
 
 class InvDriverPlanner : public Planner {

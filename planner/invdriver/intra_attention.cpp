@@ -4,6 +4,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "planner/invdriver/fast_kernels.h"
+
 namespace invd {
 namespace {
 
@@ -44,11 +46,14 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
                .contiguous();
   auto k = k_proj(key).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
   auto v = v_proj(value).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
-  auto scores = torch::matmul(q, k.transpose(-2, -1));
+  auto product = [this](const torch::Tensor& a, const torch::Tensor& b) {
+    return fast_kernels_ ? batchedMatmul(a, b) : torch::matmul(a, b);
+  };
+  auto scores = product(q, k.transpose(-2, -1));
   if (mask.defined()) scores = scores + mask;
-  auto attn = torch::softmax(scores, -1);
+  auto attn = fast_kernels_ ? softmaxLastDim(scores) : torch::softmax(scores, -1);
   if (dropout_ > 0 && is_training()) attn = torch::dropout(attn, dropout_, true);
-  auto out = torch::matmul(attn, v).transpose(1, 2).reshape({b, nq, dim_});
+  auto out = product(attn, v).transpose(1, 2).reshape({b, nq, dim_});
   return out_proj(out);
 }
 

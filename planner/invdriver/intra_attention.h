@@ -19,12 +19,16 @@ class MultiHeadAttentionImpl : public torch::nn::Module {
 
   int64_t dim() const { return dim_; }
   int64_t heads() const { return heads_; }
+  // Off: torch::matmul and torch::softmax even where batchedMatmul and softmaxLastDim
+  // (fast_kernels.h) would take their faster paths (the A/B baseline of `invdrive bench planner`).
+  void setFastKernels(bool on) { fast_kernels_ = on; }
 
   torch::nn::Linear q_proj{nullptr}, k_proj{nullptr}, v_proj{nullptr}, out_proj{nullptr};
 
  private:
   int64_t dim_, heads_;
   double dropout_;
+  bool fast_kernels_ = true;
 };
 TORCH_MODULE(MultiHeadAttention);
 

@@ -1,5 +1,7 @@
 #include "planner/invdriver/map_decoder.h"
 
+#include "planner/invdriver/profiled_stage.h"
+
 namespace invd {
 
 MapDecoderLayerImpl::MapDecoderLayerImpl(const InvDriverConfig& c)
@@ -19,11 +21,14 @@ torch::Tensor MapDecoderLayerImpl::forward(const torch::Tensor& x, const torch::
   auto per_point = [&](const torch::Tensor& t) {
     return t.view({b, g, p, d}).transpose(1, 2).reshape({b * p, g, d});
   };
-  auto y = inter(per_point(x), per_point(pos), per_point(x), per_point(pos));
-  y = y.view({b, p, g, d}).transpose(1, 2).reshape({b, g * p, d});
-  y = cross(y, pos, reference, bev);
-  if (!intra.is_empty()) y = intra(y, p, pos);
-  return ffn(y);
+  auto y = profiledStage("invd::map_decoder/inter", [&] {
+    auto z = inter(per_point(x), per_point(pos), per_point(x), per_point(pos));
+    return z.view({b, p, g, d}).transpose(1, 2).reshape({b, g * p, d});
+  });
+  y = profiledStage("invd::map_decoder/cross", [&] { return cross(y, pos, reference, bev); });
+  if (!intra.is_empty())
+    y = profiledStage("invd::map_decoder/intra", [&] { return intra(y, p, pos); });
+  return profiledStage("invd::map_decoder/ffn", [&] { return ffn(y); });
 }
 
 MapDecoderImpl::MapDecoderImpl(const InvDriverConfig& c) : config_(c) {
@@ -46,19 +51,56 @@ MapDecoderImpl::MapDecoderImpl(const InvDriverConfig& c) : config_(c) {
   }
 }
 
+std::vector<int64_t> MapDecoderImpl::parameterStamp() {
+  std::vector<int64_t> stamp;
+  auto add = [&stamp](const torch::Tensor& t) {
+    stamp.push_back(reinterpret_cast<int64_t>(t.data_ptr()));
+    stamp.push_back(int64_t(t._version()));
+  };
+  add(instance_embed);
+  add(point_embed);
+  for (const auto& t : reference->parameters()) add(t);
+  if (!query_init.is_empty())
+    for (const auto& t : query_init->parameters()) add(t);
+  return stamp;
+}
+
+std::pair<torch::Tensor, torch::Tensor> MapDecoderImpl::initialQueries(const torch::Tensor& x,
+                                                                       const torch::Tensor& pos) {
+  auto ref = torch::sigmoid(reference(pos));  // (B, G*P, 2)
+  if (query_init.is_empty()) return {x, ref};
+  return {profiledStage("invd::map_decoder/query_init",
+                        [&] { return query_init(x, config_.map_points, pos); }),
+          ref};
+}
+
 MapDecoderOutput MapDecoderImpl::forward(const torch::Tensor& bev) {
   const int64_t b = bev.size(0), d = config_.embed_dim;
   const int64_t g = config_.map_instances, p = config_.map_points;
   // Hybrid queries: instance embedding + its own (not shared) point embeddings.
   auto q = (instance_embed.unsqueeze(1) + point_embed.view({g, p, 2 * d})).view({g * p, 2 * d});
-  auto pos = q.narrow(1, 0, d).unsqueeze(0).expand({b, -1, -1});
-  auto x = q.narrow(1, d, d).unsqueeze(0).expand({b, -1, -1});
-  auto ref = torch::sigmoid(reference(pos));  // (B, G*P, 2)
-  if (!query_init.is_empty()) x = query_init(x, p, pos);
+  auto pos = q.narrow(1, 0, d).unsqueeze(0);
+  auto x = q.narrow(1, d, d).unsqueeze(0);
+  torch::Tensor ref;
+  if (cache_on_ && !is_training() && !torch::GradMode::is_enabled()) {
+    auto stamp = parameterStamp();
+    if (stamp != cache_stamp_ || !cached_x_.defined()) {
+      std::tie(cached_x_, cached_ref_) = initialQueries(x, pos);
+      cache_stamp_ = std::move(stamp);
+    }
+    x = cached_x_;
+    ref = cached_ref_;
+  } else {
+    std::tie(x, ref) = initialQueries(x.expand({b, -1, -1}), pos.expand({b, -1, -1}));
+  }
+  pos = pos.expand({b, -1, -1});
+  x = x.expand({b, -1, -1});
+  ref = ref.expand({b, -1, -1});
 
   MapDecoderOutput out;
   for (size_t i = 0; i < layers->size(); ++i) {
     x = layers[i]->as<MapDecoderLayer>()->forward(x, pos, ref, bev);
+    RECORD_USER_SCOPE("invd::map_decoder/heads");
     auto delta = reg_heads[i]->as<Mlp>()->forward(x);
     auto pts = torch::sigmoid(inverseSigmoid(ref) + delta);  // (B, G*P, 2)
     auto inst = x.view({b, g, p, d}).mean(2);

@@ -6,6 +6,7 @@
 
 #include <torch/torch.h>
 
+#include <utility>
 #include <vector>
 
 #include "planner/invdriver/config.h"
@@ -41,6 +42,9 @@ class MapDecoderImpl : public torch::nn::Module {
  public:
   explicit MapDecoderImpl(const InvDriverConfig& config);
   MapDecoderOutput forward(const torch::Tensor& bev);
+  // On (default): without autograd, the query initialisation, which depends on the parameters
+  // only, is computed once and reused until a parameter changes.
+  void setConstantQueryCache(bool on) { cache_on_ = on; }
 
   torch::Tensor instance_embed, point_embed;  // (M_I, 2d), (M_I * M_P, 2d): pos | content
   torch::nn::Linear reference{nullptr};
@@ -48,7 +52,16 @@ class MapDecoderImpl : public torch::nn::Module {
   torch::nn::ModuleList layers{nullptr}, reg_heads{nullptr}, cls_heads{nullptr};
 
  private:
+  // The content queries after the intra-instance initialisation, and the references: x, pos
+  // (B, M_I*M_P, d) -> (B, M_I*M_P, d), (B, M_I*M_P, 2).
+  std::pair<torch::Tensor, torch::Tensor> initialQueries(const torch::Tensor& x,
+                                                         const torch::Tensor& pos);
+  std::vector<int64_t> parameterStamp();
+
   InvDriverConfig config_;
+  bool cache_on_ = true;
+  std::vector<int64_t> cache_stamp_;
+  torch::Tensor cached_x_, cached_ref_;
 };
 TORCH_MODULE(MapDecoder);
 

@@ -4,6 +4,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "planner/invdriver/profiled_stage.h"
 #include "sim/world/camera_rig.h"
 
 namespace invd {
@@ -31,10 +32,11 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
       "InvDriverModel: target must be (B, 2) for navigation ", c.navigation);
 
   ModelOutput out;
-  auto feats = backbone(in.images);
-  out.bev = bev_encoder(feats, in.intrinsics, in.extrinsics);
-  out.map = map_decoder(out.bev);
-  out.agents = agent_decoder(out.bev);
+  auto feats = profiledStage("invd::backbone", [&] { return backbone(in.images); });
+  out.bev = profiledStage("invd::bev_encoder",
+                          [&] { return bev_encoder(feats, in.intrinsics, in.extrinsics); });
+  out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(out.bev); });
+  out.agents = profiledStage("invd::agent_decoder", [&] { return agent_decoder(out.bev); });
   out.map_points = out.map.points;
   out.map_logits = out.map.logits;
   out.agent_logits = out.agents.logits;
@@ -43,20 +45,33 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   // Instance positions for positional encodings come from the predictions (no gradient).
   auto map_centres = out.map.points.mean(2).detach();
   auto agent_centres = out.agents.centres01.detach();
-  auto motion =
-      motion_decoder(out.agents.features, agent_centres, out.map.instance_features, map_centres);
+  auto motion = profiledStage("invd::motion_decoder", [&] {
+    return motion_decoder(out.agents.features, agent_centres, out.map.instance_features,
+                          map_centres);
+  });
   out.motion = motion.trajectories;
   out.motion_logits = motion.logits;
 
   // Agent features for planning: the detection feature plus its strongest mode feature.
   auto agent_feat = out.agents.features + std::get<0>(motion.mode_features.max(2));
   const auto target = usesTarget(c) ? in.target.to(feats.scalar_type()) : torch::Tensor();
-  out.plan = planning_head(in.ego_status.to(feats.scalar_type()), target, agent_feat, agent_centres,
-                           out.map.instance_features, map_centres);
+  out.plan = profiledStage("invd::planning_head", [&] {
+    return planning_head(in.ego_status.to(feats.scalar_type()), target, agent_feat, agent_centres,
+                         out.map.instance_features, map_centres);
+  });
   auto mode = usesCommand(c) ? in.command.to(torch::kLong) : torch::zeros({b}, torch::kLong);
   mode = mode.to(out.plan.device()).view({b, 1, 1, 1}).expand({b, 1, c.plan_points, 2});
   out.plan_chosen = out.plan.gather(1, mode).squeeze(1);
   return out;
+}
+
+void InvDriverModelImpl::setReferenceKernels(bool reference) {
+  for (const auto& m : modules())
+    if (auto* attention = dynamic_cast<MultiHeadAttentionImpl*>(m.get()))
+      attention->setFastKernels(!reference);
+    else if (auto* sampling = dynamic_cast<BevSamplingAttentionImpl*>(m.get()))
+      sampling->setFastKernels(!reference);
+  map_decoder->setConstantQueryCache(!reference);
 }
 
 int64_t parameterCount(const torch::nn::Module& m) {

@@ -47,19 +47,19 @@ EgoMlpConfig planPriorConfig(const InvDriverConfig& c) {
   EgoMlpConfig p;
   p.future_steps = c.plan_points;
   p.target = usesTarget(c);
+  p.ego_status = c.ego_status;
   return p;
 }
 
 torch::Tensor PlanningHeadImpl::priorPlan(const torch::Tensor& ego_status,
                                           const torch::Tensor& target) {
   const int64_t b = ego_status.size(0), k = config_.plan_modes;
-  auto status = config_.ego_status ? ego_status : torch::zeros_like(ego_status);
   // Mode m is the command m's trajectory; under navigation "target" every mode is "straight".
   auto command = usesCommand(config_) ? torch::arange(k, torch::kLong).repeat({b})
                                       : torch::full({b * k}, int64_t(2), torch::kLong);
   auto rep = [&](const torch::Tensor& t) { return t.repeat_interleave(k, 0); };
-  auto out =
-      prior(rep(status), command.to(ego_status.device()), target.defined() ? rep(target) : target);
+  auto out = prior(rep(ego_status), command.to(ego_status.device()),
+                   target.defined() ? rep(target) : target);
   return out.view({b, k, config_.plan_points, 2});
 }
 

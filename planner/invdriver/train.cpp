@@ -1,6 +1,5 @@
 #include "planner/invdriver/train.h"
 
-#include <ATen/CPUGeneratorImpl.h>
 #include <torch/torch.h>
 
 #include <algorithm>
@@ -8,31 +7,26 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
-#include <nlohmann/json.hpp>
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
 #include <sstream>
 #include <unordered_map>
 
 #include "planner/invdriver/batch.h"
 #include "planner/invdriver/dataset_index.h"
-#include "planner/invdriver/losses.h"
-#include "planner/invdriver/model.h"
+#include "planner/invdriver/loss_log.h"
 #include "planner/invdriver/oversampling.h"
 #include "planner/invdriver/runtime.h"
+#include "planner/invdriver/train_state.h"
+#include "planner/invdriver/trainee.h"
 #include "sim/world/atomic_file.h"
 
 namespace invd {
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
-using nlohmann::json;
 
 namespace {
 
-constexpr int kStateVersion = 1;
 constexpr double kPi = 3.14159265358979323846;
 
 double seconds(Clock::time_point a, Clock::time_point b) {
@@ -46,172 +40,6 @@ std::string hms(double s) {
   std::snprintf(buf, sizeof buf, "%ld:%02ld:%02ld", t / 3600, (t / 60) % 60, t % 60);
   return buf;
 }
-
-// What train() needs from a model: its module, loss terms and final checkpoint format.
-class Trainee {
- public:
-  virtual ~Trainee() = default;
-  virtual torch::nn::Module& module() = 0;
-  virtual std::string kind() const = 0;
-  virtual std::vector<std::string> terms() const = 0;  // without "total"
-  virtual bool needsImages() const = 0;
-  virtual LossTerms losses(const Batch& b, bool plan_losses) = 0;
-  virtual void save(const std::string& path) = 0;
-  // Loads the weights of a checkpoint of the same architecture (resume).
-  virtual void load(const std::string& path) = 0;
-  // Starts from a checkpoint's weights (fine-tuning); returns the parameters it did not have.
-  virtual std::vector<std::string> initFrom(const std::string& path) {
-    load(path);
-    return {};
-  }
-  // Loads a trained ego-MLP into the model's plan prior (InVDriver with plan_prior only).
-  virtual void initPrior(const std::string&) {
-    throw std::runtime_error("only an InVDriver with plan_prior has a plan prior");
-  }
-  virtual json config() const = 0;
-  // Empty if a sidecar with this config can be resumed; otherwise why not.
-  virtual std::string incompatibility(const json& config) const = 0;
-};
-
-class InvDriverTrainee : public Trainee {
- public:
-  explicit InvDriverTrainee(const InvDriverConfig& c) : model_(c) {}
-  torch::nn::Module& module() override { return *model_; }
-  std::string kind() const override { return "invdriver"; }
-  std::vector<std::string> terms() const override {
-    return {"map_cls",        "map_pts",       "map_dir",       "det_cls",
-            "det_box",        "motion_reg",    "motion_cls",    "plan_l1",
-            "plan_collision", "plan_boundary", "plan_direction"};
-  }
-  bool needsImages() const override { return true; }
-  LossTerms losses(const Batch& b, bool plan_losses) override {
-    const ModelOutput out = model_->forward(b.input);
-    LossTerms t = computeLosses(out, b.targets, model_->config(), plan_losses);
-    if (!plan_losses) {
-      // computeLosses keeps plan_l1 without the constraints; VAD's first stage trains no
-      // planning term at all, so the total leaves every plan_* term out (they are still logged).
-      auto total = torch::zeros({}, out.plan.options());
-      for (const auto& kv : t)
-        if (kv.first != "total" && kv.first.rfind("plan_", 0) != 0) total = total + kv.second;
-      t["total"] = total;
-    }
-    return t;
-  }
-  void save(const std::string& path) override { saveCheckpoint(path, model_); }
-  void load(const std::string& path) override { loadCheckpoint(path, model_); }
-  std::vector<std::string> initFrom(const std::string& path) override {
-    return initFromCheckpoint(path, model_);
-  }
-  void initPrior(const std::string& path) override { initPlanPrior(path, model_); }
-  json config() const override { return toJson(model_->config()); }
-  std::string incompatibility(const json& config) const override {
-    std::string why;
-    for (const auto& d : architectureMismatches(fromJson(config), model_->config()))
-      why += "\n  " + d;
-    return why;
-  }
-
- private:
-  InvDriverModel model_;
-};
-
-class EgoMlpTrainee : public Trainee {
- public:
-  explicit EgoMlpTrainee(const EgoMlpConfig& c) : model_(c) {}
-  torch::nn::Module& module() override { return *model_; }
-  std::string kind() const override { return "ego-mlp"; }
-  std::vector<std::string> terms() const override { return {"plan_l1"}; }
-  bool needsImages() const override { return false; }
-  LossTerms losses(const Batch& b, bool) override {
-    return egoMlpLoss(model_->forward(b.input.ego_status, b.input.command, b.input.target),
-                      b.targets);
-  }
-  void save(const std::string& path) override { saveEgoMlp(path, model_); }
-  void load(const std::string& path) override {
-    EgoMlp loaded = loadEgoMlp(path);
-    torch::NoGradGuard no_grad;
-    auto dst = model_->named_parameters();
-    for (const auto& kv : loaded->named_parameters()) dst[kv.key()].copy_(kv.value());
-  }
-  json config() const override { return toJson(model_->config()); }
-  std::string incompatibility(const json& config) const override {
-    return config == toJson(model_->config()) ? "" : "\n  ego-MLP config differs";
-  }
-
- private:
-  EgoMlp model_;
-};
-
-torch::Tensor rngState() {
-  auto gen = at::detail::getDefaultCPUGenerator();
-  std::lock_guard<std::mutex> lock(gen.mutex());
-  return gen.get_state();
-}
-
-void setRngState(const torch::Tensor& state) {
-  auto gen = at::detail::getDefaultCPUGenerator();
-  std::lock_guard<std::mutex> lock(gen.mutex());
-  gen.set_state(state);
-}
-
-// Checkpoints and their sidecars are replaced atomically (sim/world/atomic_file.h).
-template <typename Write>
-void atomicWrite(const std::string& path, Write write) {
-  replaceFileAtomically(path, write);
-}
-
-// The CSV log: one row per step; a resumed run drops rows after its checkpoint.
-class LossLog {
- public:
-  LossLog(const std::string& path, const std::vector<std::string>& terms, int resume_step)
-      : path_(path), terms_(terms) {
-    header_ = "step,epoch,lr,total";
-    for (const auto& t : terms_) header_ += "," + t;
-    header_ += ",grad_norm,samples_per_s,val_total,val_plan_l1";
-    std::vector<std::string> keep;
-    if (resume_step > 0) {
-      std::ifstream in(path_);
-      std::string line;
-      bool first = true;
-      while (std::getline(in, line)) {
-        if (first) {
-          first = false;
-          if (line != header_) break;  // another format: start afresh
-          continue;
-        }
-        if (!line.empty() && std::stol(line.substr(0, line.find(','))) <= resume_step)
-          keep.push_back(line);
-      }
-    }
-    out_.open(path_, std::ios::trunc);
-    out_ << header_ << "\n";
-    for (const auto& l : keep) out_ << l << "\n";
-    out_.flush();
-  }
-
-  void row(int step, double epoch, double lr, const std::map<std::string, double>& v,
-           double grad_norm, double sps, double val_total, double val_plan) {
-    std::ostringstream s;
-    s.precision(9);
-    s << step << "," << epoch << "," << lr << "," << v.at("total");
-    for (const auto& t : terms_) {
-      s << ",";
-      auto it = v.find(t);
-      if (it != v.end()) s << it->second;
-    }
-    s << "," << grad_norm << "," << sps << ",";
-    if (val_total >= 0) s << val_total;
-    s << ",";
-    if (val_plan >= 0) s << val_plan;
-    out_ << s.str() << "\n";
-    out_.flush();
-  }
-
- private:
-  std::string path_, header_;
-  std::vector<std::string> terms_;
-  std::ofstream out_;
-};
 
 // A validation sample copied out of its shard (its rig plus this one sample).
 std::vector<std::shared_ptr<Shard>> validationSamples(const std::string& dir, size_t n) {
@@ -269,10 +97,10 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   InvDriverConfig batch_cfg = o.model;
   try {
     if (o.ego_mlp) {
-      trainee = std::make_unique<EgoMlpTrainee>(o.ego_mlp_config);
+      trainee = makeEgoMlpTrainee(o.ego_mlp_config);
       batch_cfg.plan_points = o.ego_mlp_config.future_steps;
     } else {
-      trainee = std::make_unique<InvDriverTrainee>(o.model);
+      trainee = makeInvDriverTrainee(o.model);
     }
   } catch (const std::exception& e) {
     return fail(std::string("cannot build the model: ") + e.what());
@@ -305,55 +133,15 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   const std::string png = lossLogPath(o.out, "png");
   const std::string sidecar = trainStatePath(o.out);
 
-  auto state_json = [&](int step, double train_seconds) {
-    return json{{"version", kStateVersion},
-                {"kind", trainee->kind()},
-                {"step", step},
-                {"steps", o.steps},
-                {"seed", o.seed},
-                {"batch_size", o.batch_size},
-                {"train_samples", data.size()},
-                {"epoch_size", epoch_size},
-                {"lr", o.lr},
-                {"stage1_steps", o.stage1_steps},
-                {"train_seconds", train_seconds},
-                {"config_path", o.config_path},
-                {"init_from", o.init_from},
-                {"prior_from", o.prior_from},
-                {"config", trainee->config()}};
-  };
+  const TrainRun run{o, *trainee, data.size(), epoch_size};
 
   // Resume.
   int step = 0;
   double prior_seconds = 0;
   if (o.resume && fs::exists(sidecar)) {
     try {
-      torch::serialize::InputArchive top, m, opt;
-      top.load_from(sidecar);
-      c10::IValue v;
-      top.read("state", v);
-      const json st = json::parse(v.toStringRef());
-      if (st.at("version") != kStateVersion || st.at("kind") != trainee->kind())
-        return fail(sidecar + " is a " + st.value("kind", std::string("?")) +
-                    " state of another version or kind");
-      const std::string why = trainee->incompatibility(st.at("config"));
-      if (!why.empty()) return fail(sidecar + " was trained with another architecture:" + why);
-      if (st.at("seed") != o.seed || st.at("batch_size") != o.batch_size ||
-          st.at("train_samples") != data.size() ||
-          st.value("epoch_size", data.size()) != epoch_size)
-        return fail(sidecar + " was trained with another seed, batch size or training set (" +
-                    st.dump() + "); resuming would not continue the same run");
-      if (st.at("steps") != o.steps)
-        std::cerr << "train: warning: resuming a " << st.at("steps")
-                  << "-step run with steps = " << o.steps << " (the schedule changes)\n";
-      top.read("model", m);
-      module.load(m);
-      top.read("optimizer", opt);
-      optimizer.load(opt);
-      top.read("rng", v);
-      setRngState(v.toTensor());
-      step = st.at("step");
-      prior_seconds = st.value("train_seconds", 0.0);
+      const std::string why = resumeTrainState(sidecar, run, optimizer, &step, &prior_seconds);
+      if (!why.empty()) return fail(why);
       if (!o.quiet) std::cerr << "train: resumed " << sidecar << " at step " << step << "\n";
     } catch (const std::exception& e) {
       return fail("cannot resume from " + sidecar + ": " + e.what());
@@ -361,47 +149,19 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   } else if (o.resume) {
     std::cerr << "train: no resume state at " << sidecar << "; starting from step 0\n";
   }
-  if (step == 0 && !o.init_from.empty()) {
-    std::vector<std::string> fresh;
-    try {
-      fresh = trainee->initFrom(o.init_from);
-    } catch (const std::exception& e) {
-      return fail("cannot start from " + o.init_from + ": " + e.what());
-    }
-    if (!o.quiet) {
-      std::cerr << "train: starting from the weights of " << o.init_from << "\n";
-      if (!fresh.empty()) {
-        std::cerr << "train: " << fresh.size() << " tensors are new (not in it):";
-        for (const auto& name : fresh) std::cerr << " " << name;
-        std::cerr << "\n";
-      }
-    }
-  }
-  if (step == 0 && !o.prior_from.empty()) {
-    try {
-      trainee->initPrior(o.prior_from);
-    } catch (const std::exception& e) {
-      return fail("cannot load the plan prior from " + o.prior_from + ": " + e.what());
-    }
-    if (!o.quiet) std::cerr << "train: plan prior from " << o.prior_from << "\n";
+  if (step == 0) {
+    const std::string why = loadStartingWeights(*trainee, o.init_from, o.prior_from, o.quiet);
+    if (!why.empty()) return fail(why);
   }
   sum.start_step = step;
   sum.step = step;
   LossLog log(csv, trainee->terms(), step);
 
+  // Checkpoints and their sidecars are replaced atomically (sim/world/atomic_file.h).
   auto checkpoint = [&](int at) {
     const double secs = prior_seconds + seconds(t_start, Clock::now());
-    atomicWrite(o.out, [&](const std::string& p) { trainee->save(p); });
-    atomicWrite(sidecar, [&](const std::string& p) {
-      torch::serialize::OutputArchive top, m, opt;
-      module.save(m);
-      optimizer.save(opt);
-      top.write("model", m);
-      top.write("optimizer", opt);
-      top.write("rng", rngState());
-      top.write("state", c10::IValue(state_json(at, secs).dump()));
-      top.save_to(p);
-    });
+    replaceFileAtomically(o.out, [&](const std::string& p) { trainee->save(p); });
+    saveTrainState(sidecar, run, optimizer, at, secs);
     plotLossCsv(csv, png);
   };
 
@@ -559,118 +319,6 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     std::cerr << "\n";
   }
   return 0;
-}
-
-// --- the loss plot ------------------------------------------------------------------------------
-
-bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
-  std::ifstream in(csv_path);
-  std::string line;
-  if (!std::getline(in, line)) return false;
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) names.push_back(c);
-  }
-  std::vector<std::vector<std::pair<double, double>>> cols(names.size());
-  while (std::getline(in, line)) {
-    std::vector<std::string> cells;
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) cells.push_back(c);
-    if (cells.empty()) continue;
-    const double x = std::atof(cells[0].c_str());
-    for (size_t i = 1; i < cells.size() && i < names.size(); ++i) {
-      if (cells[i].empty()) continue;
-      const double v = std::atof(cells[i].c_str());
-      if (std::isfinite(v) && v > 0) cols[i].emplace_back(x, v);
-    }
-  }
-  struct Series {
-    const char* name;
-    cv::Scalar colour;  // BGR
-    bool smooth, markers;
-    const char* label;
-  };
-  const std::vector<Series> wanted = {{"total", {190, 190, 245}, false, false, "total (raw)"},
-                                      {"total", {40, 40, 200}, true, false, nullptr},
-                                      {"val_total", {20, 140, 20}, false, true, nullptr},
-                                      {"map_pts", {200, 120, 0}, true, false, nullptr},
-                                      {"det_box", {160, 0, 160}, true, false, nullptr},
-                                      {"motion_reg", {0, 140, 200}, true, false, nullptr},
-                                      {"plan_l1", {90, 90, 90}, true, false, nullptr}};
-  std::vector<std::pair<const Series*, std::vector<std::pair<double, double>>>> draw;
-  double x_max = 1, y_lo = 1e30, y_hi = -1e30;
-  for (const auto& s : wanted) {
-    const auto it = std::find(names.begin(), names.end(), s.name);
-    if (it == names.end()) continue;
-    auto pts = cols[size_t(it - names.begin())];
-    if (pts.empty()) continue;
-    if (s.smooth && pts.size() >= 20) {  // running geometric mean over ~1/50 of the run
-      const size_t w = std::max<size_t>(2, pts.size() / 50);
-      std::vector<std::pair<double, double>> sm;
-      double acc = 0;
-      for (size_t i = 0; i < pts.size(); ++i) {
-        acc += std::log10(pts[i].second);
-        if (i >= w) acc -= std::log10(pts[i - w].second);
-        if (i + 1 >= w) sm.emplace_back(pts[i].first, std::pow(10.0, acc / double(w)));
-      }
-      pts = sm;
-    }
-    for (const auto& p : pts) {
-      x_max = std::max(x_max, p.first);
-      y_lo = std::min(y_lo, p.second);
-      y_hi = std::max(y_hi, p.second);
-    }
-    draw.emplace_back(&s, std::move(pts));
-  }
-  const int w = 960, h = 540, left = 70, right = 150, top = 30, bottom = 50;
-  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
-  if (draw.empty()) return cv::imwrite(png_path, img);
-  double ly0 = std::floor(std::log10(y_lo)), ly1 = std::ceil(std::log10(y_hi));
-  if (ly1 <= ly0) ly1 = ly0 + 1;
-  auto px = [&](double x) { return left + int((w - left - right) * x / x_max); };
-  auto py = [&](double y) {
-    return top + int((h - top - bottom) * (ly1 - std::log10(y)) / (ly1 - ly0));
-  };
-  const auto font = cv::FONT_HERSHEY_SIMPLEX;
-  for (double e = ly0; e <= ly1; e += 1)
-    for (double m : {1.0, 2.0, 5.0}) {
-      const double y = m * std::pow(10.0, e);
-      if (std::log10(y) > ly1 + 1e-9) break;
-      const int yy = py(y);
-      cv::line(img, {left, yy}, {w - right, yy},
-               m == 1 ? cv::Scalar(200, 200, 200) : cv::Scalar(235, 235, 235));
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%g", y);
-      if (m == 1 || ly1 - ly0 <= 2)
-        cv::putText(img, buf, {4, yy + 4}, font, 0.4, {60, 60, 60}, 1, cv::LINE_AA);
-    }
-  for (int i = 0; i <= 5; ++i) {
-    const double x = x_max * i / 5;
-    const int xx = px(x);
-    cv::line(img, {xx, top}, {xx, h - bottom}, {235, 235, 235});
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f", x);
-    cv::putText(img, buf, {xx - 12, h - bottom + 18}, font, 0.4, {60, 60, 60}, 1, cv::LINE_AA);
-  }
-  cv::rectangle(img, {left, top}, {w - right, h - bottom}, {120, 120, 120});
-  cv::putText(img, "step", {w / 2 - 20, h - 12}, font, 0.5, {60, 60, 60}, 1, cv::LINE_AA);
-  cv::putText(img, "loss (log scale)", {left, 20}, font, 0.5, {60, 60, 60}, 1, cv::LINE_AA);
-  int legend_y = top + 10;
-  for (const auto& [s, pts] : draw) {
-    std::vector<cv::Point> poly;
-    for (const auto& p : pts) poly.emplace_back(px(p.first), py(p.second));
-    cv::polylines(img, poly, false, s->colour, s->markers || !s->smooth ? 1 : 2, cv::LINE_AA);
-    if (s->markers)
-      for (const auto& q : poly) cv::circle(img, q, 3, s->colour, cv::FILLED, cv::LINE_AA);
-    cv::line(img, {w - right + 10, legend_y}, {w - right + 35, legend_y}, s->colour, 2);
-    cv::putText(img, s->label ? s->label : s->name, {w - right + 40, legend_y + 4}, font, 0.45,
-                {40, 40, 40}, 1, cv::LINE_AA);
-    legend_y += 20;
-  }
-  return cv::imwrite(png_path, img);
 }
 
 }  // namespace invd

@@ -8,6 +8,7 @@
 
 #include "planner/invdriver/config.h"
 #include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/loss_log.h"  // plotLossCsv: the plot of the loss log
 #include "planner/invdriver/oversampling.h"
 
 namespace invd {
@@ -72,9 +73,6 @@ int train(const TrainOptions& opts, TrainSummary* summary = nullptr);
 
 // The learning rate before optimizer step `step` (0-based).
 double learningRate(const TrainOptions& opts, int step);
-
-// Draws loss.csv as a log-scale PNG (train total, validation, main terms). False if unreadable.
-bool plotLossCsv(const std::string& csv_path, const std::string& png_path);
 
 // Sidecar path of a checkpoint.
 std::string trainStatePath(const std::string& out);

@@ -1,6 +1,7 @@
 #include "sim/loop/loop_stepper.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 
@@ -9,6 +10,11 @@
 
 namespace invd {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
 
 TrafficOptions trafficOptions(const RunContext& ctx, bool sumo_drives_ego) {
   TrafficOptions opts;
@@ -70,7 +76,9 @@ Observation LoopStepper::observe(bool images) const {
   Observation o;
   if (images) {
     if (!ctx_.cameras) throw std::runtime_error("the planner needs camera images");
+    const auto t0 = Clock::now();
     o.images = ctx_.cameras(scene);
+    rec_.stage_ms.render += msSince(t0);
   }
   o.time = scene.time;
   o.speed = scene.ego.speed;
@@ -111,14 +119,18 @@ void LoopStepper::tick(const TickObserver& observer) {
   bool alive;
   ++tick_;
   planned_now_ = false;
+  auto t0 = Clock::now();
   if (sumo_drives_ego_) {
     alive = sim_.step(nullptr);
   } else {
     const Control c = tracker_.control(now.ego, now.time, loop.step);
     const EgoState next =
         stepBicycle(now.ego, c, loop.step, now.ego_geometry.wheelbase, loop.limits);
+    rec_.stage_ms.control += msSince(t0);
+    t0 = Clock::now();
     alive = sim_.step(&next);
   }
+  rec_.stage_ms.sumo += msSince(t0);
   const Scene& scene = sim_.scene();
   const double front_after = sim_.egoFrontProgress();
   const double remaining = sim_.route().path.length() - front_after;
@@ -137,7 +149,9 @@ void LoopStepper::tick(const TickObserver& observer) {
   t.speed = scene.ego.speed;
   t.route_progress = scene.route_progress - start_rear_;
   t.speed_limit = scene.speed_limit;
+  t0 = Clock::now();
   checker_.check(scene, front_before, front_after, t);
+  rec_.stage_ms.collision += msSince(t0);
   rec_.ticks.push_back(t);
   if (observer)
     observer({scene, plan(), have_plan_ ? &plan_pose_ : nullptr,

@@ -40,12 +40,14 @@ void runClosedLoop(const RunContext& ctx, Planner& planner, RunRecord& rec,
         Plan plan;
         std::string fault;
         const Observation obs = loop.observe(planner.needsImages());
+        const auto t_plan = std::chrono::steady_clock::now();
         try {
           plan = callPlanner(planner, obs, loop.scene());
         } catch (const PlannerError& e) {
           fault = e.what();
         }
         const auto t1 = std::chrono::steady_clock::now();
+        rec.stage_ms.planner += std::chrono::duration<double, std::milli>(t1 - t_plan).count();
         loop.setPlan(plan, fault, std::chrono::duration<double, std::milli>(t1 - t0).count());
       }
       loop.tick(observer);

@@ -10,6 +10,16 @@
 
 namespace invd {
 
+// Wall time spent in each stage of the closed loop over a run, ms (`invdrive bench loop`; not
+// written to results files).
+struct LoopStageTimes {
+  double sumo = 0;       // SUMO steps (traffic and the ego's move)
+  double render = 0;     // the six camera views for the planner
+  double planner = 0;    // planning calls, without the rendering
+  double control = 0;    // plan tracker and bicycle model
+  double collision = 0;  // collision and infraction checks
+};
+
 struct RunRecord {
   std::vector<TickRecord> ticks;
   double dt = 0.1;
@@ -24,6 +34,7 @@ struct RunRecord {
   // Planning calls whose plan was invalid or that threw (the ego then brakes along its lane).
   int planner_faults = 0;
   std::string first_fault;  // why the first faulty call was refused
+  LoopStageTimes stage_ms;
 };
 
 }  // namespace invd

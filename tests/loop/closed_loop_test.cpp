@@ -81,6 +81,27 @@ TEST(ClosedLoop, IdmDrivesTheSmokeSuiteSafely) {
   }
 }
 
+// `invdrive bench loop` reads these: each stage's wall time is counted where it runs.
+TEST(ClosedLoop, StageTimesCountEveryStageThatRan) {
+  Loaded l(path("scenarios/smoke/smoke-arterial-straight.yaml"));
+  auto idm = makePlanner("idm");
+  const RunRecord rec = runClosedLoop({l.spec, l.net, l.map, 0, LoopConfig{}, false}, *idm);
+  ASSERT_FALSE(rec.ticks.empty());
+  EXPECT_GT(rec.stage_ms.sumo, 0);
+  EXPECT_GT(rec.stage_ms.control, 0);
+  EXPECT_GT(rec.stage_ms.collision, 0);
+  EXPECT_GT(rec.stage_ms.planner, 0);
+  EXPECT_EQ(rec.stage_ms.render, 0) << "idm asks for no images";
+  double planned = 0;
+  for (double ms : rec.planner_ms) planned += ms;
+  EXPECT_LE(rec.stage_ms.planner, planned + 1e-6) << "planner_ms also holds the observation";
+  auto expert = makePlanner("sumo-expert");
+  const RunRecord by_sumo = runClosedLoop({l.spec, l.net, l.map, 0, LoopConfig{}, false}, *expert);
+  EXPECT_GT(by_sumo.stage_ms.sumo, 0);
+  EXPECT_EQ(by_sumo.stage_ms.control, 0) << "SUMO drives the ego";
+  EXPECT_EQ(by_sumo.stage_ms.planner, 0);
+}
+
 TEST(ClosedLoop, ConstantVelocityHitsTheBrakingLeadOnceAtFault) {
   LoopConfig drive_on;
   drive_on.on_collision = "continue";

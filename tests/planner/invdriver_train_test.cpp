@@ -233,6 +233,24 @@ TEST(EgoMlpTarget, MovesThePlanOnlyWhenConfigured) {
                std::invalid_argument);
 }
 
+TEST(EgoMlpStatus, IgnoresSpeedOnlyWhenSwitchedOff) {
+  torch::manual_seed(4);
+  torch::NoGradGuard no_grad;
+  const auto slow = torch::tensor({{2.0f, 0.0f, 0.0f}}),
+             fast = torch::tensor({{12.0f, 1.0f, 0.1f}});
+  const auto cmd = torch::tensor({int64_t(2)});
+  EgoMlp with_status;
+  EXPECT_GT(
+      (with_status->forward(slow, cmd) - with_status->forward(fast, cmd)).abs().max().item<float>(),
+      1e-4);
+  EgoMlpConfig c;
+  c.ego_status = false;
+  EgoMlp blind(c);
+  EXPECT_TRUE(torch::equal(blind->forward(slow, cmd), blind->forward(fast, cmd)));
+  EXPECT_FALSE(egoMlpConfigFromJson(toJson(c)).ego_status);
+  EXPECT_TRUE(egoMlpConfigFromJson(nlohmann::json::object()).ego_status);  // older checkpoints
+}
+
 TEST(InvDriverTrainPlot, WritesAPng) {
   const std::string dir = tempDir("plot");
   {

@@ -1,0 +1,38 @@
+// Inference kernels for shapes where LibTorch 1.13's CPU kernels are slow. Its bmm runs one BLAS
+// call per matrix through the dispatcher (three tensor views each), which dominates for the
+// grouped intra-instance attention's hundreds of 20x16 matrices; its softmax over the last
+// dimension is 3-4x slower than max, exp and sum when that dimension is short (sampling weights,
+// 4-6) or long (inter-instance scores, 100). All of them only with autograd off (inference,
+// evaluation), so that training runs LibTorch's kernels exactly as before.
+#pragma once
+
+#include <torch/torch.h>
+
+namespace invd {
+
+// a (..., m, k) @ b (..., k, n), equal leading dimensions. Takes the Eigen path when autograd
+// is off, both are float32 on the CPU, there are at least 8 matrices, k <= 32 and each
+// product is at most 64^3 multiply-adds; otherwise torch::matmul. Results agree to float
+// rounding.
+torch::Tensor batchedMatmul(const torch::Tensor& a, const torch::Tensor& b);
+
+// The profiler's name of the Eigen path (profile.cpp counts its multiply-adds from the shapes).
+inline constexpr const char* kSmallMatmulProfileName = "invd.batched_matmul";
+
+// Whether batchedMatmul takes the Eigen path for these operands (tests, benchmarks).
+bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b);
+
+// Weighted bilinear sampling, the core of BEV sampling attention, fused: for each matrix n,
+// query q and channel c, sum_k weights[n, q, k] * bilinear(value[n, :, :, c], grid[n, q, k]) with
+// grid_sampler's conventions (x then y in [-1, 1], align_corners false, zeros outside).
+// value (N, H, W, C) channels last, grid (N, Q, K, 2), weights (N, Q, K) -> (N, C, Q). Equals
+// grid_sampler(value as (N, C, H, W), grid) * weights summed over K, without its (N, C, Q, K)
+// intermediate. Float32 CPU tensors with autograd off only (throws otherwise).
+torch::Tensor weightedBilinearSample(const torch::Tensor& value, const torch::Tensor& grid,
+                                     const torch::Tensor& weights);
+
+// Softmax over the last dimension. With autograd off, for float32 CPU tensors whose last
+// dimension is below 16 or above 32, computed as exp(x - max) / sum; otherwise torch::softmax.
+torch::Tensor softmaxLastDim(const torch::Tensor& x);
+
+}  // namespace invd

@@ -1,0 +1,42 @@
+// Where one InVDriver planning call spends its time, operator by operator (LibTorch's profiler),
+// and how many multiply-adds it does (the profiler's FLOP counts of convolutions and matrix
+// products, halved). For `invdrive bench planner --profile`. Torch-free header.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "planner/invdriver/config.h"
+
+namespace invd {
+
+struct OpProfileRow {
+  std::string op;       // e.g. "aten::conv2d"
+  int64_t calls = 0;    // per planning call
+  double self_ms = 0;   // per planning call, excluding the operators it called
+  double total_ms = 0;  // per planning call, including them
+  double macs = 0;      // multiply-adds per planning call (convolutions and matrix products)
+  double wall_ms = 0;   // stages only: wall time per call, measured without the profiler
+};
+
+struct InferenceProfile {
+  int threads = 0, iterations = 0;
+  double call_ms = 0;                // mean wall time of a planning call while profiled
+  double unprofiled_call_ms = 0;     // the same with only the stage clocks running
+  double macs = 0;                   // multiply-adds of one call, summed over `ops`
+  std::vector<OpProfileRow> ops;     // LibTorch operators, by self_ms, largest first
+  std::vector<OpProfileRow> stages;  // the call's named stages ("invd::backbone", ...), in order
+};
+
+// Profiles InvDriverPlanner::plan on the synthetic frames of benchInference (bench.h), after
+// `warmup` unprofiled calls. The profiler's own overhead inflates the times a little.
+InferenceProfile profileInference(const InvDriverConfig& config, int threads = 2,
+                                  int iterations = 5, int warmup = 3,
+                                  bool reference_kernels = false);
+
+// Markdown: the stages with their total time and multiply-adds, then the `top` operators with
+// the largest self time.
+std::string profileMarkdown(const InferenceProfile& p, size_t top = 25);
+
+}  // namespace invd

@@ -1,0 +1,158 @@
+// The planner's fast inference path: the Eigen batched product, the cached constant map queries
+// and the reference-kernel switch give LibTorch's own results; the profiler names every stage.
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "planner/invdriver/config.h"
+#include "planner/invdriver/fast_kernels.h"
+#include "planner/invdriver/model.h"
+#include "planner/invdriver/profile.h"
+
+namespace invd {
+namespace {
+
+double maxDiff(const torch::Tensor& a, const torch::Tensor& b) {
+  return (a - b).abs().max().item<double>();
+}
+
+TEST(SmallMatmul, MatchesTorchMatmulOnManySmallMatrices) {
+  torch::manual_seed(1);
+  torch::NoGradGuard no_grad;
+  const auto a = torch::randn({400, 20, 16}), b = torch::randn({400, 16, 20});
+  ASSERT_TRUE(usesSmallMatmul(a, b));
+  EXPECT_LT(maxDiff(batchedMatmul(a, b), torch::matmul(a, b)), 1e-5);
+  // Four dimensions and a transposed (non-contiguous) operand, as in the attention.
+  const auto q = torch::randn({2, 4, 20, 16}), k = torch::randn({2, 4, 20, 16});
+  const auto kt = k.transpose(-2, -1);
+  ASSERT_TRUE(usesSmallMatmul(q, kt));
+  EXPECT_LT(maxDiff(batchedMatmul(q, kt), torch::matmul(q, kt)), 1e-5);
+  EXPECT_EQ(batchedMatmul(q, kt).sizes(), torch::IntArrayRef({2, 4, 20, 20}));
+}
+
+TEST(SmallMatmul, LeavesEverythingElseToTorch) {
+  torch::manual_seed(2);
+  const auto a = torch::randn({400, 20, 16}), b = torch::randn({400, 16, 20});
+  const auto w = torch::randn({400, 16, 20}, torch::requires_grad());
+  EXPECT_FALSE(usesSmallMatmul(a, w)) << "autograd needs torch's kernel";
+  EXPECT_FALSE(usesSmallMatmul(a.to(torch::kDouble), b.to(torch::kDouble)));
+  EXPECT_FALSE(usesSmallMatmul(a.narrow(0, 0, 4), b.narrow(0, 0, 4))) << "few matrices";
+  EXPECT_FALSE(usesSmallMatmul(torch::randn({8, 128, 128}), torch::randn({8, 128, 128})));
+  EXPECT_FALSE(usesSmallMatmul(a, b.narrow(0, 0, 200))) << "different batch";
+  EXPECT_FALSE(usesSmallMatmul(torch::randn({80, 100, 100}), torch::randn({80, 100, 16})))
+      << "a long inner dimension";
+  auto y = batchedMatmul(a, w);
+  y.sum().backward();
+  EXPECT_TRUE(w.grad().defined());
+}
+
+TEST(SoftmaxLastDim, MatchesTorchSoftmaxAtEveryLength) {
+  torch::manual_seed(6);
+  torch::NoGradGuard no_grad;
+  for (int64_t n : {1, 4, 6, 16, 20, 100}) {
+    auto x = torch::randn({50, 3, n}) * 5;
+    x.select(2, 0).fill_(-std::numeric_limits<float>::infinity());  // a masked entry
+    if (n == 1) x.fill_(2.0f);
+    const auto y = softmaxLastDim(x);
+    EXPECT_LT(maxDiff(y, torch::softmax(x, -1)), 1e-6) << n;
+    EXPECT_LT(maxDiff(y.sum(-1), torch::ones({50, 3})), 1e-5) << n;
+  }
+  const auto w = torch::randn({10, 100}, torch::requires_grad());
+  torch::GradMode::set_enabled(true);
+  softmaxLastDim(w).select(1, 3).sum().backward();
+  EXPECT_TRUE(w.grad().defined()) << "with autograd it is torch::softmax";
+}
+
+TEST(WeightedBilinearSample, EqualsGridSamplerWeightedOverItsPoints) {
+  torch::manual_seed(7);
+  torch::NoGradGuard no_grad;
+  const int64_t n = 3, c = 5, h = 7, w = 9, q = 11, k = 4;
+  const auto value = torch::randn({n, c, h, w});
+  const auto grid = torch::rand({n, q, k, 2}) * 2.4 - 1.2;  // some points outside the map
+  const auto weights = torch::rand({n, q, k});
+  const auto sampled = torch::grid_sampler(value, grid, 0, 0, false);  // (N, C, Q, K)
+  const auto want = (sampled * weights.unsqueeze(1)).sum(-1);
+  const auto got = weightedBilinearSample(value.permute({0, 2, 3, 1}), grid, weights);
+  ASSERT_EQ(got.sizes(), want.sizes());
+  EXPECT_LT(maxDiff(got, want), 1e-5);
+  EXPECT_THROW(weightedBilinearSample(value, grid.narrow(1, 0, 5), weights), std::exception);
+}
+
+InvDriverConfig cpuConfig() { return cpuProfile(); }  // the shipped model's size
+
+void expectSameOutputs(const ModelOutput& a, const ModelOutput& b, double tol) {
+  EXPECT_LT(maxDiff(a.plan, b.plan), tol);
+  EXPECT_LT(maxDiff(a.map_points, b.map_points), tol);
+  EXPECT_LT(maxDiff(a.map_logits, b.map_logits), tol);
+  EXPECT_LT(maxDiff(a.agent_boxes, b.agent_boxes), tol);
+  EXPECT_LT(maxDiff(a.agent_logits, b.agent_logits), tol);
+  EXPECT_LT(maxDiff(a.motion, b.motion), tol);
+  EXPECT_LT(maxDiff(a.motion_logits, b.motion_logits), tol);
+}
+
+TEST(FastInference, ReferenceKernelsGiveTheSameOutputs) {
+  const InvDriverConfig c = cpuConfig();
+  torch::manual_seed(3);
+  InvDriverModel fast(c);
+  torch::manual_seed(3);
+  InvDriverModel reference(c);
+  fast->eval();
+  reference->eval();
+  reference->setReferenceKernels(true);
+  torch::manual_seed(4);
+  const ModelInput in = randomInput(c, 1);
+  torch::InferenceMode guard;
+  const ModelOutput a = fast(in), b = reference(in);
+  expectSameOutputs(a, b, 1e-4);
+  expectSameOutputs(fast(in), a, 1e-6);  // the cached queries, reused
+}
+
+TEST(FastInference, TheCachedMapQueriesFollowAParameterChange) {
+  const InvDriverConfig c = cpuConfig();
+  torch::manual_seed(5);
+  InvDriverModel fast(c);
+  torch::manual_seed(5);
+  InvDriverModel reference(c);
+  fast->eval();
+  reference->eval();
+  reference->setReferenceKernels(true);
+  const ModelInput in = randomInput(c, 1);
+  torch::NoGradGuard no_grad;
+  const auto before = fast(in).map_points.clone();
+  for (InvDriverModel* m : {&fast, &reference}) (*m)->map_decoder->instance_embed.add_(0.5);
+  const auto after = fast(in).map_points;
+  EXPECT_GT(maxDiff(before, after), 1e-3) << "a stale cache would give the old points";
+  EXPECT_LT(maxDiff(after, reference(in).map_points), 1e-4);
+}
+
+TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
+  const InferenceProfile p = profileInference(cpuConfig(), 1, 1, 1);
+  std::vector<std::string> top;
+  double stage_macs = 0;
+  for (const auto& s : p.stages) {
+    if (s.op.find('/') == std::string::npos) top.push_back(s.op);
+    stage_macs += s.macs;
+    EXPECT_GE(s.wall_ms, 0) << s.op;
+  }
+  EXPECT_EQ(top, (std::vector<std::string>{"invd::preprocess", "invd::backbone",
+                                           "invd::bev_encoder", "invd::map_decoder",
+                                           "invd::agent_decoder", "invd::motion_decoder",
+                                           "invd::planning_head", "invd::postprocess"}));
+  EXPECT_GT(p.macs, 1e8);
+  EXPECT_NEAR(stage_macs, p.macs, 0.01 * p.macs) << "every product runs inside a stage";
+  EXPECT_GT(p.unprofiled_call_ms, 0);
+  ASSERT_FALSE(p.ops.empty());
+  EXPECT_GE(p.ops.front().self_ms, p.ops.back().self_ms);
+  EXPECT_NE(profileMarkdown(p).find("invd::backbone"), std::string::npos);
+  // The Eigen products are counted too: LibTorch's kernels do the same multiply-adds, plus the
+  // map decoder's query initialisation that the fast path caches (its q, k, v and output
+  // projections, its two attention products, and the 2-output reference layer).
+  const InvDriverConfig c = cpuConfig();
+  const double n = double(c.map_instances) * c.map_points, d = c.embed_dim;
+  const double query_init = 4 * n * d * d + 2 * n * c.map_points * d + n * d * 2;
+  const InferenceProfile ref = profileInference(c, 1, 1, 1, /*reference_kernels=*/true);
+  EXPECT_NEAR(ref.macs - p.macs, query_init, 1e-6 * ref.macs);
+}
+
+}  // namespace
+}  // namespace invd

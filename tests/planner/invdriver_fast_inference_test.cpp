@@ -90,15 +90,23 @@ void expectSameOutputs(const ModelOutput& a, const ModelOutput& b, double tol) {
   EXPECT_LT(maxDiff(a.motion_logits, b.motion_logits), tol);
 }
 
+// Two models with the same weights in eval mode: fast kernels, and LibTorch's own.
+struct ModelPair {
+  InvDriverModel fast{nullptr}, reference{nullptr};
+  ModelPair(const InvDriverConfig& c, uint64_t seed) {
+    torch::manual_seed(seed);
+    fast = InvDriverModel(c);
+    torch::manual_seed(seed);
+    reference = InvDriverModel(c);
+    fast->eval();
+    reference->eval();
+    reference->setReferenceKernels(true);
+  }
+};
+
 TEST(FastInference, ReferenceKernelsGiveTheSameOutputs) {
   const InvDriverConfig c = cpuConfig();
-  torch::manual_seed(3);
-  InvDriverModel fast(c);
-  torch::manual_seed(3);
-  InvDriverModel reference(c);
-  fast->eval();
-  reference->eval();
-  reference->setReferenceKernels(true);
+  auto [fast, reference] = ModelPair(c, 3);
   torch::manual_seed(4);
   const ModelInput in = randomInput(c, 1);
   torch::InferenceMode guard;
@@ -109,17 +117,11 @@ TEST(FastInference, ReferenceKernelsGiveTheSameOutputs) {
 
 TEST(FastInference, TheCachedMapQueriesFollowAParameterChange) {
   const InvDriverConfig c = cpuConfig();
-  torch::manual_seed(5);
-  InvDriverModel fast(c);
-  torch::manual_seed(5);
-  InvDriverModel reference(c);
-  fast->eval();
-  reference->eval();
-  reference->setReferenceKernels(true);
+  auto [fast, reference] = ModelPair(c, 5);
   const ModelInput in = randomInput(c, 1);
   torch::NoGradGuard no_grad;
   const auto before = fast(in).map_points.clone();
-  for (InvDriverModel* m : {&fast, &reference}) (*m)->map_decoder->instance_embed.add_(0.5);
+  for (auto* m : {&fast, &reference}) (*m)->map_decoder->instance_embed.add_(0.5);
   const auto after = fast(in).map_points;
   EXPECT_GT(maxDiff(before, after), 1e-3) << "a stale cache would give the old points";
   EXPECT_LT(maxDiff(after, reference(in).map_points), 1e-4);

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <fstream>
 #include <map>
 #include <string>
 
@@ -78,7 +79,6 @@ class StageTimer {
   at::CallbackHandle handle_;
 };
 
-// Pairs every push with its pop per thread, adding inclusive and self times to `rows`.
 // Pairs every push with its pop per thread, adding inclusive and self times to `rows`; an
 // operator's multiply-adds also count towards its innermost stage.
 void accumulate(const prof::thread_event_lists& lists, std::map<std::string, OpProfileRow>& rows,
@@ -117,7 +117,46 @@ void accumulate(const prof::thread_event_lists& lists, std::map<std::string, OpP
   }
 }
 
+double firstCpuMhz() {
+  std::ifstream in("/proc/cpuinfo");
+  std::string line;
+  while (std::getline(in, line))
+    if (line.rfind("cpu MHz", 0) == 0 && line.find(':') != std::string::npos)
+      return std::atof(line.c_str() + line.find(':') + 1);
+  return 0;
+}
+
+int fp32VectorLanes() {
+#if defined(__x86_64__) && defined(__GNUC__)
+  if (__builtin_cpu_supports("avx512f")) return 16;
+  if (__builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma")) return 8;
+  return 4;
+#else
+  return 0;
+#endif
+}
+
 }  // namespace
+
+ComputeCeiling measureComputeCeiling(int threads) {
+  ComputeCeiling c;
+  torch::NoGradGuard no_grad;
+  const int previous = at::get_num_threads();
+  at::set_num_threads(std::max(1, threads));
+  const int64_t n = 1024;
+  auto a = torch::randn({n, n}), b = torch::randn({n, n}), out = torch::empty({n, n});
+  for (int i = 0; i < 2; ++i) torch::mm_out(out, a, b);
+  const int reps = 8;
+  const auto t0 = Clock::now();
+  for (int i = 0; i < reps; ++i) torch::mm_out(out, a, b);
+  const double s = std::chrono::duration<double>(Clock::now() - t0).count();
+  at::set_num_threads(previous);
+  c.sgemm_gflops = 2.0 * double(n * n * n) * reps / std::max(s, 1e-9) / 1e9;
+  c.clock_ghz = firstCpuMhz() / 1000.0;
+  c.vector_lanes = fp32VectorLanes();
+  c.nominal_gflops = std::max(1, threads) * c.clock_ghz * c.vector_lanes * 2 /*pipes*/ * 2;
+  return c;
+}
 
 InferenceProfile profileInference(const InvDriverConfig& config, int threads, int iterations,
                                   int warmup, bool reference_kernels) {
@@ -174,18 +213,29 @@ InferenceProfile profileInference(const InvDriverConfig& config, int threads, in
   }
   std::sort(p.ops.begin(), p.ops.end(),
             [](const OpProfileRow& a, const OpProfileRow& b) { return a.self_ms > b.self_ms; });
+  p.ceiling = measureComputeCeiling(threads);
   return p;
 }
 
 std::string profileMarkdown(const InferenceProfile& p, size_t top) {
   std::string s;
-  char buf[256];
-  std::snprintf(
-      buf, sizeof buf,
-      "One planning call: %.1f ms (%d threads, mean of %d; %.1f ms under the "
-      "profiler), %.3f GMAC.\n\n| stage | wall ms | share | MMAC |\n|---|---:|---:|---:|\n",
-      p.unprofiled_call_ms, p.threads, p.iterations, p.call_ms, p.macs / 1e9);
+  char buf[512];
+  std::snprintf(buf, sizeof buf,
+                "One planning call: %.1f ms (%d threads, mean of %d; %.1f ms under the "
+                "profiler), %.3f GMAC.\n",
+                p.unprofiled_call_ms, p.threads, p.iterations, p.call_ms, p.macs / 1e9);
   s += buf;
+  const double gflops = 2.0 * p.macs / std::max(p.unprofiled_call_ms, 1e-9) / 1e6;
+  const auto& c = p.ceiling;
+  std::snprintf(buf, sizeof buf,
+                "That is %.1f GFLOP/s: %.0f %% of a 1024^3 sgemm on the same %d threads "
+                "(%.1f GFLOP/s) and %.0f %% of the nominal peak (%.1f GFLOP/s: %d cores x "
+                "%.2f GHz x %d fp32 lanes x 2 FMA pipes x 2).\n\n",
+                gflops, 100.0 * gflops / std::max(c.sgemm_gflops, 1e-9), p.threads, c.sgemm_gflops,
+                100.0 * gflops / std::max(c.nominal_gflops, 1e-9), c.nominal_gflops, p.threads,
+                c.clock_ghz, c.vector_lanes);
+  s += buf;
+  s += "| stage | wall ms | share | MMAC |\n|---|---:|---:|---:|\n";
   for (const auto& r : p.stages) {
     std::snprintf(buf, sizeof buf, "| %s | %.2f | %.1f %% | %.1f |\n", r.op.c_str(), r.wall_ms,
                   100.0 * r.wall_ms / std::max(p.unprofiled_call_ms, 1e-9), r.macs / 1e6);

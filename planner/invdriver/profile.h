@@ -20,6 +20,16 @@ struct OpProfileRow {
   double wall_ms = 0;   // stages only: wall time per call, measured without the profiler
 };
 
+// What these cores can do, for the planner's GFLOP/s to be read against: a measured ceiling (a
+// 1024^3 single-precision product through LibTorch's BLAS) and the nominal peak (cores x clock x
+// the widest FMA vector the CPU reports x two FMA pipes x 2 FLOP).
+struct ComputeCeiling {
+  double sgemm_gflops = 0;    // measured, at the profile's thread count
+  double nominal_gflops = 0;  // 0 where the clock or the vector width is unknown
+  double clock_ghz = 0;       // first "cpu MHz" of /proc/cpuinfo
+  int vector_lanes = 0;       // fp32 lanes: 16 (AVX-512), 8 (AVX2 with FMA), 4 otherwise
+};
+
 struct InferenceProfile {
   int threads = 0, iterations = 0;
   double call_ms = 0;                // mean wall time of a planning call while profiled
@@ -27,7 +37,10 @@ struct InferenceProfile {
   double macs = 0;                   // multiply-adds of one call, summed over `ops`
   std::vector<OpProfileRow> ops;     // LibTorch operators, by self_ms, largest first
   std::vector<OpProfileRow> stages;  // the call's named stages ("invd::backbone", ...), in order
+  ComputeCeiling ceiling;
 };
+
+ComputeCeiling measureComputeCeiling(int threads);
 
 // Profiles InvDriverPlanner::plan on the synthetic frames of benchInference (bench.h), after
 // `warmup` unprofiled calls. The profiler's own overhead inflates the times a little.

@@ -146,6 +146,11 @@ TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
   ASSERT_FALSE(p.ops.empty());
   EXPECT_GE(p.ops.front().self_ms, p.ops.back().self_ms);
   EXPECT_NE(profileMarkdown(p).find("invd::backbone"), std::string::npos);
+  // The ceiling the GFLOP/s are read against: a product that ran, and a peak from the CPU's
+  // reported clock and vector width (1 core: clock x lanes x 2 pipes x 2 FLOP).
+  EXPECT_GT(p.ceiling.sgemm_gflops, 0.1);
+  if (p.ceiling.clock_ghz > 0 && p.ceiling.vector_lanes > 0)
+    EXPECT_DOUBLE_EQ(p.ceiling.nominal_gflops, p.ceiling.clock_ghz * p.ceiling.vector_lanes * 4);
   // The Eigen products are counted too: LibTorch's kernels do the same multiply-adds, plus the
   // map decoder's query initialisation that the fast path caches (its q, k, v and output
   // projections, its two attention products, and the 2-output reference layer).

@@ -198,6 +198,18 @@ void registerPlanner(const InvDriverConfig& config, int threads) {
                                })
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("planner/masked_vs_unmasked_call",
+                               [config, threads](benchmark::State& st) {
+                                 AttentionModeCallResult r;
+                                 for (auto _ : st) r = benchAttentionModes(config, threads, 10, 2);
+                                 st.counters["masked_call_ms"] = r.masked_ms_mean;
+                                 st.counters["masked_call_ms_p95"] = r.masked_ms_p95;
+                                 st.counters["unmasked_call_ms"] = r.unmasked_ms_mean;
+                                 st.counters["unmasked_call_ms_p95"] = r.unmasked_ms_p95;
+                                 st.counters["call_speedup"] = r.speedup;
+                               })
+      ->Iterations(1)
+      ->Unit(benchmark::kMillisecond);
 }
 
 void registerLoop(const LoopBenchOptions& options,
@@ -268,6 +280,9 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       for (const char* k : {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters",
                             "rss_mb", "reference_ms_mean", "reference_ms_p95", "plan_max_abs_diff"})
         out[k] = get(std::string("planner/inference_cpu_profile/") + k);
+      for (const char* k : {"masked_call_ms", "masked_call_ms_p95", "unmasked_call_ms",
+                            "unmasked_call_ms_p95", "call_speedup"})
+        out[k] = get(std::string("planner/masked_vs_unmasked_call/") + k);
       out["speedup_vs_reference"] = out["reference_ms_mean"].get<double>() /
                                     std::max(out["planner_ms_mean"].get<double>(), 1e-9);
       if (a.profile) {

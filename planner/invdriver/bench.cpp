@@ -138,4 +138,37 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, 
   return r;
 }
 
+AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int threads,
+                                            int iterations, int warmup) {
+  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
+  InvDriverPlannerOptions opts;
+  opts.threads = threads;
+  InvDriverConfig masked = config, unmasked = config;
+  masked.attention_mode = AttentionMode::grouped;
+  unmasked.attention_mode = AttentionMode::full;
+  InvDriverPlanner a(masked, rig, opts), b(unmasked, rig, opts);
+  const Observation obs = syntheticObservation(rig);
+  AttentionModeCallResult r;
+  for (int i = 0; i < warmup; ++i)
+    r.plan_difference = std::max(r.plan_difference, maxPlanDifference(a.plan(obs), b.plan(obs)));
+  auto timed = [&obs](InvDriverPlanner& p) {
+    const auto t0 = Clock::now();
+    p.plan(obs);
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  std::vector<double> ta, tb;
+  for (int i = 0; i < iterations; ++i) {
+    ta.push_back(timed(a));
+    tb.push_back(timed(b));
+  }
+  r.threads = threads;
+  r.iterations = iterations;
+  r.masked_ms_mean = mean(ta);
+  r.masked_ms_p95 = percentile(ta, 0.95);
+  r.unmasked_ms_mean = mean(tb);
+  r.unmasked_ms_p95 = percentile(tb, 0.95);
+  r.speedup = r.unmasked_ms_mean / std::max(r.masked_ms_mean, 1e-9);
+  return r;
+}
+
 }  // namespace invd

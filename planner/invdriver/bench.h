@@ -42,4 +42,17 @@ Observation syntheticObservation(const CameraRig& rig);
 InferenceBenchResult benchInference(const InvDriverConfig& config, int threads = 2,
                                     int iterations = 20, int warmup = 3);
 
+// A whole planning call with the intra-instance layers masked (attention_mode grouped) against
+// unmasked (full), calls alternating in one run (Table 2's speed claim); same sizes, random
+// weights.
+struct AttentionModeCallResult {
+  int threads = 0, iterations = 0;
+  double masked_ms_mean = 0, masked_ms_p95 = 0;
+  double unmasked_ms_mean = 0, unmasked_ms_p95 = 0;
+  double speedup = 0;          // unmasked_ms_mean / masked_ms_mean
+  double plan_difference = 0;  // largest difference of a plan point between the two (m)
+};
+AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int threads = 2,
+                                            int iterations = 10, int warmup = 2);
+
 }  // namespace invd

@@ -14,12 +14,23 @@ rows:
   - {name: invdriver, label: "all three, masked (InVDriver)", config: 6-invdriver.yaml}
 full: invdriver
 seeds: [0, 1]
-# The shipped model's recipe (README "The shipped model"), shortened from 9000 to 3000 steps with
-# the stage-1 share kept (1800 / 9000 = 600 / 3000): the ablation recipe of the README's
-# earlier three-row table. About 15 min per training with the cores to itself.
+# One recipe for every row, trained from scratch so that no row inherits another row's layers:
+# the plan-prior model of the InVDriver-that-drives issue (README "The plan prior"), without the
+# ego status (README "Ego status in closed loop": driving score 0.657 against 0.686 with it, the
+# same within the paired interval, and fewer at-fault collisions). Navigation by command and
+# target point; an ego-MLP plan prior proposes each mode's trajectory (the no-ego-status prior
+# trained on the round-2 aggregate, in planner/weights/ablations/ego-status/) and the decoder
+# adds the scene's correction. Without the ego status the plan reads the cameras (an image swap
+# moves it 18 %, against 0.7 % with it), so what the intra-instance layers do to perception can
+# reach the plan. Data: the round-2 aggregate with its rare cases oversampled (71,926 samples
+# counting the oversampling links; `tools/train-shipped` builds it as OUT/agg2). The shipped
+# model's schedule shortened from 9000 to 3000 steps, the stage-1 share kept (1800 / 9000 =
+# 600 / 3000). About 15-20 min per training with the cores to itself, and 16-40 min per
+# closed-eval run (the unmasked rows plan 3.5x slower).
 recipe:
-  data: ../../../data/train
+  data: ../../../out/prior-ft/agg2o
   validation: ../../../data/eval
+  prior_from: ../../weights/ablations/ego-status/ego-mlp-prior-off.pt
   steps: 3000
   batch: 2
   lr: 4.0e-4
@@ -28,9 +39,7 @@ recipe:
   eval_every: 500
   checkpoint_minutes: 4
   threads: 2
-  overrides: {}          # InVDriver config keys set in every row (e.g. navigation: both)
-  # init: ../../weights/invdriver-masked.pt        # optional: fine-tune every row from these
-  # prior_from: ../../weights/ego-mlp/ego-mlp.pt   # optional: the ego-MLP of a plan_prior model
+  overrides: {navigation: both, plan_prior: true, ego_status: false}
 open_loop:
   data: ../../../data/eval
   max_samples: 120

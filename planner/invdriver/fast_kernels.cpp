@@ -3,7 +3,6 @@
 #include <ATen/Parallel.h>
 #include <ATen/record_function.h>
 
-#include <Eigen/Core>
 #include <algorithm>
 #include <cmath>
 #include <vector>
@@ -11,12 +10,65 @@
 namespace invd {
 namespace {
 
-using RowMajor = Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
 constexpr int64_t kMinMatrices = 8;
 constexpr int64_t kMaxMacs = 64 * 64 * 64;
-// Eigen (SSE2 here) beat LibTorch's BLAS for (100x16)@(16x100) by 5x and lost for
-// (100x100)@(100x16) by 2x: long inner dimensions go to torch.
-constexpr int64_t kMaxInner = 32;
+constexpr int64_t kMaxInner = 128;
+// Measured one thread against LibTorch's OpenBLAS (AVX-512), 80 or 400 matrices: this loop wins
+// by 1.5x for (100x100)@(100x16), 2.5x for (20x16)@(16x20) and 5x for (20x20)@(20x16), and
+// loses by 1.3x for (100x16)@(16x100): wide outputs go to torch.
+constexpr int64_t kMaxCols = 32;
+
+// GCC and Clang on x86-64 compile one copy of a function per instruction set and pick the widest
+// the CPU has when the program loads (glibc ifunc): AVX-512, AVX2 with FMA, or SSE2.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+#define INVD_PER_ISA __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#else
+#define INVD_PER_ISA
+#endif
+
+// c (m x n) = a (m x k) b (k x n), all row-major and dense, k <= kMaxInner. Blocks of 4 rows x
+// 16 columns sit in registers while p runs over k, so that each load of b feeds four
+// multiply-adds. The last columns (n not a multiple of 16) go through a zero-padded copy of b,
+// and missing rows read zeros, so that every block runs the same vectorised loop. Each output
+// sums its k products in order, as the textbook loop does.
+INVD_PER_ISA void gemmRowMajor(const float* __restrict a, const float* __restrict b,
+                               float* __restrict c, int64_t m, int64_t k, int64_t n) {
+  constexpr int64_t kRows = 4, kCols = 16;
+  static const float zeros[kMaxInner] = {};
+  float panel[kMaxInner * kCols];
+  for (int64_t j0 = 0; j0 < n; j0 += kCols) {
+    const int64_t cols = std::min(kCols, n - j0);
+    const float* panel_b = b + j0;
+    int64_t stride = n;
+    if (cols < kCols) {
+      for (int64_t p = 0; p < k; ++p) {
+        std::copy(b + p * n + j0, b + p * n + j0 + cols, panel + p * kCols);
+        std::fill(panel + p * kCols + cols, panel + (p + 1) * kCols, 0.0f);
+      }
+      panel_b = panel;
+      stride = kCols;
+    }
+    for (int64_t i = 0; i < m; i += kRows) {
+      const int64_t rows = std::min(kRows, m - i);
+      const float* a0 = a + i * k;
+      const float* a1 = rows > 1 ? a0 + k : zeros;
+      const float* a2 = rows > 2 ? a0 + 2 * k : zeros;
+      const float* a3 = rows > 3 ? a0 + 3 * k : zeros;
+      float acc[kRows][kCols] = {};
+      for (int64_t p = 0; p < k; ++p) {
+        const float* bp = panel_b + p * stride;
+        const float x0 = a0[p], x1 = a1[p], x2 = a2[p], x3 = a3[p];
+        for (int64_t j = 0; j < kCols; ++j) {
+          acc[0][j] += x0 * bp[j];
+          acc[1][j] += x1 * bp[j];
+          acc[2][j] += x2 * bp[j];
+          acc[3][j] += x3 * bp[j];
+        }
+      }
+      for (int64_t r = 0; r < rows; ++r) std::copy(acc[r], acc[r] + cols, c + (i + r) * n + j0);
+    }
+  }
+}
 
 }  // namespace
 
@@ -30,7 +82,7 @@ bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b) {
   const int64_t m = a.size(-2), k = a.size(-1), n = b.size(-1);
   if (b.size(-2) != k) return false;
   const int64_t count = a.numel() / std::max<int64_t>(m * k, 1);
-  return count >= kMinMatrices && m * k * n <= kMaxMacs && k <= kMaxInner;
+  return count >= kMinMatrices && m * k * n <= kMaxMacs && k <= kMaxInner && n <= kMaxCols;
 }
 
 torch::Tensor batchedMatmul(const torch::Tensor& a, const torch::Tensor& b) {
@@ -41,19 +93,15 @@ torch::Tensor batchedMatmul(const torch::Tensor& a, const torch::Tensor& b) {
   std::vector<int64_t> shape(a.sizes().begin(), a.sizes().end());
   shape.back() = n;
   auto out = torch::empty(shape, a.options());
-  const int64_t count = a.numel() / (m * k);
+  const int64_t count = a.numel() / std::max<int64_t>(m * k, 1);
   const float* pa = ac.data_ptr<float>();
   const float* pb = bc.data_ptr<float>();
   float* po = out.data_ptr<float>();
   // About 16k multiply-adds per task, so that small problems stay on one thread.
   const int64_t grain = std::max<int64_t>(1, 16384 / std::max<int64_t>(m * k * n, 1));
   at::parallel_for(0, count, grain, [&](int64_t begin, int64_t end) {
-    for (int64_t i = begin; i < end; ++i) {
-      Eigen::Map<const RowMajor> ma(pa + i * m * k, m, k);
-      Eigen::Map<const RowMajor> mb(pb + i * k * n, k, n);
-      Eigen::Map<RowMajor> mo(po + i * m * n, m, n);
-      mo.noalias() = ma * mb;
-    }
+    for (int64_t i = begin; i < end; ++i)
+      gemmRowMajor(pa + i * m * k, pb + i * k * n, po + i * m * n, m, k, n);
   });
   return out;
 }

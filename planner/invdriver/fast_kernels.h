@@ -10,16 +10,16 @@
 
 namespace invd {
 
-// a (..., m, k) @ b (..., k, n), equal leading dimensions. Takes the Eigen path when autograd
-// is off, both are float32 on the CPU, there are at least 8 matrices, k <= 32 and each
-// product is at most 64^3 multiply-adds; otherwise torch::matmul. Results agree to float
-// rounding.
+// a (..., m, k) @ b (..., k, n), equal leading dimensions. Takes its own register-blocked loop
+// (compiled for AVX-512, AVX2 and SSE2, chosen at load time) when autograd is off, both are
+// float32 on the CPU, there are at least 8 matrices, k <= 128, n <= 32 and each product is at
+// most 64^3 multiply-adds; otherwise torch::matmul. Results agree to float rounding.
 torch::Tensor batchedMatmul(const torch::Tensor& a, const torch::Tensor& b);
 
-// The profiler's name of the Eigen path (profile.cpp counts its multiply-adds from the shapes).
+// The profiler's name of that path (profile.cpp counts its multiply-adds from the shapes).
 inline constexpr const char* kSmallMatmulProfileName = "invd.batched_matmul";
 
-// Whether batchedMatmul takes the Eigen path for these operands (tests, benchmarks).
+// Whether batchedMatmul takes its own path for these operands (tests, benchmarks).
 bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b);
 
 // Weighted bilinear sampling, the core of BEV sampling attention, fused: for each matrix n,

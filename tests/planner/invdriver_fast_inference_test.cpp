@@ -1,8 +1,9 @@
-// The planner's fast inference path: the Eigen batched product, the cached constant map queries
+// The planner's fast inference path: the batched small product, the cached constant map queries
 // and the reference-kernel switch give LibTorch's own results; the profiler names every stage.
 #include <gtest/gtest.h>
 
 #include <limits>
+#include <tuple>
 
 #include "planner/invdriver/config.h"
 #include "planner/invdriver/fast_kernels.h"
@@ -28,6 +29,13 @@ TEST(SmallMatmul, MatchesTorchMatmulOnManySmallMatrices) {
   ASSERT_TRUE(usesSmallMatmul(q, kt));
   EXPECT_LT(maxDiff(batchedMatmul(q, kt), torch::matmul(q, kt)), 1e-5);
   EXPECT_EQ(batchedMatmul(q, kt).sizes(), torch::IntArrayRef({2, 4, 20, 20}));
+  // The attention's value products (100 instances or 20 points, head width 16), the intra
+  // scores, and sizes that are no multiple of the 4 x 16 register block.
+  for (const auto& [m, k, n] : {std::tuple{100, 100, 16}, {20, 16, 20}, {7, 5, 19}, {4, 1, 32}}) {
+    const auto x = torch::randn({80, m, k}), y = torch::randn({80, k, n});
+    ASSERT_TRUE(usesSmallMatmul(x, y)) << m << "x" << k << "x" << n;
+    EXPECT_LT(maxDiff(batchedMatmul(x, y), torch::matmul(x, y)), 1e-4) << m << "x" << k << "x" << n;
+  }
 }
 
 TEST(SmallMatmul, LeavesEverythingElseToTorch) {
@@ -39,8 +47,10 @@ TEST(SmallMatmul, LeavesEverythingElseToTorch) {
   EXPECT_FALSE(usesSmallMatmul(a.narrow(0, 0, 4), b.narrow(0, 0, 4))) << "few matrices";
   EXPECT_FALSE(usesSmallMatmul(torch::randn({8, 128, 128}), torch::randn({8, 128, 128})));
   EXPECT_FALSE(usesSmallMatmul(a, b.narrow(0, 0, 200))) << "different batch";
-  EXPECT_FALSE(usesSmallMatmul(torch::randn({80, 100, 100}), torch::randn({80, 100, 16})))
+  EXPECT_FALSE(usesSmallMatmul(torch::randn({80, 20, 200}), torch::randn({80, 200, 16})))
       << "a long inner dimension";
+  EXPECT_FALSE(usesSmallMatmul(torch::randn({80, 100, 16}), torch::randn({80, 16, 100})))
+      << "a wide output";
   auto y = batchedMatmul(a, w);
   y.sum().backward();
   EXPECT_TRUE(w.grad().defined());
@@ -149,10 +159,11 @@ TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
   // The ceiling the GFLOP/s are read against: a product that ran, and a peak from the CPU's
   // reported clock and vector width (1 core: clock x lanes x 2 pipes x 2 FLOP).
   EXPECT_GT(p.ceiling.sgemm_gflops, 0.1);
-  if (p.ceiling.clock_ghz > 0 && p.ceiling.vector_lanes > 0)
+  if (p.ceiling.clock_ghz > 0 && p.ceiling.vector_lanes > 0) {
     EXPECT_DOUBLE_EQ(p.ceiling.nominal_gflops, p.ceiling.clock_ghz * p.ceiling.vector_lanes * 4);
-  // The Eigen products are counted too: LibTorch's kernels do the same multiply-adds, plus the
-  // map decoder's query initialisation that the fast path caches (its q, k, v and output
+  }
+  // The small batched products are counted too: LibTorch's kernels do the same multiply-adds, plus
+  // the map decoder's query initialisation that the fast path caches (its q, k, v and output
   // projections, its two attention products, and the 2-output reference layer).
   const InvDriverConfig c = cpuConfig();
   const double n = double(c.map_instances) * c.map_points, d = c.embed_dim;

@@ -202,9 +202,16 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
   }
   Steps steps(c, out, program);
   bool ok = true;
-  // Seed-major: a partial table has every row at the first seed before any row's second.
+  // Seed-major, the full row first at each seed: a partial table has every row at the first
+  // seed before any row's second, and each finished row has the full model to be compared with.
+  std::vector<size_t> order;
+  for (size_t i = 0; i < c.rows.size(); ++i)
+    if (c.rows[i].name == c.full)
+      order.insert(order.begin(), i);
+    else
+      order.push_back(i);
   for (int seed : c.seeds)
-    for (size_t i = 0; i < c.rows.size(); ++i) {
+    for (size_t i : order) {
       if (!steps.rowSeed(c.rows[i], model_files[i], seed)) ok = false;
       writeAblationOutputs(ablationTable(c, out), out);
     }

@@ -138,6 +138,11 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_GT(vad["time_s"]["train"].get<double>(), 0.0);
   EXPECT_TRUE(table["rows"][1]["full"].get<bool>());
   EXPECT_NE(read(t.out / "table2.md").find("| masked |"), std::string::npos);
+  // The full row trains first, so that every finished row has something to be compared with.
+  const std::string first_log = read(t.out / "ablate.log");
+  EXPECT_LT(first_log.find("full seed 0 train: running"),
+            first_log.find("vad seed 0 train: running"))
+      << first_log;
 
   // Half finished: the vad row lost its closed-loop result; the full row is complete.
   const fs::path vad_dir = t.out / "rows/vad/seed-0", full_dir = t.out / "rows/full/seed-0";

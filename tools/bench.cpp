@@ -239,8 +239,11 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
   benchmark::Initialize(&argc, argv.data());
   if (area == "sim") registerSim(program);
   if (area == "render") registerRender();
-  const InvDriverConfig cpu = loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml");
-  if (area == "planner") registerPlanner(cpu, a.threads);
+  InvDriverConfig cpu;
+  if (area == "planner") {
+    cpu = loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml");
+    registerPlanner(cpu, a.threads);
+  }
   LoopBenchOptions loop;
   loop.root = sourceDir();
   loop.weights = a.weights;

@@ -44,7 +44,8 @@ void runCase(const LoopBenchOptions& o, const std::string& weights, LoopBenchCas
     const auto t_metrics = Clock::now();
     const ScenarioMetrics m = computeMetrics(rec);
     c.metrics += secondsSince(t_metrics) * 1000;
-    (void)m;
+    c.driving_score_sum += m.driving_score;
+    ++c.scenarios;
     c.wall_s += secondsSince(t0);
     c.sim_s += double(rec.ticks.size()) * rec.dt;
     c.ticks += int(rec.ticks.size());
@@ -93,6 +94,7 @@ nlohmann::json toJson(const std::vector<LoopBenchCase>& cases, const LoopBenchOp
     j["sim_seconds_" + key] = c.sim_s;
     j["wall_seconds_" + key] = c.wall_s;
     j["planning_calls_" + key] = c.plans;
+    j["mean_driving_score_" + key] = c.driving_score_sum / std::max(c.scenarios, 1);
   }
   return j;
 }

@@ -3,7 +3,6 @@
 #include <spdlog/spdlog.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <memory>
 #include <thread>
@@ -224,12 +223,11 @@ int cmdTable(const std::vector<std::string>& results) {
   for (size_t i = 0; i <= cols.size(); ++i) md += "---|";
   md += "\n";
   for (const auto& path : results) {
-    std::ifstream in(path);
     nlohmann::json j;
     try {
-      j = nlohmann::json::parse(in);
+      j = readJsonFile(path);
     } catch (const std::exception& e) {
-      spdlog::error("{}: not a results.json: {}", path, e.what());
+      spdlog::error("{}", e.what());
       return 2;
     }
     const auto& agg = j.at("aggregate");

@@ -3,10 +3,12 @@
 // process of this binary (train, eval, run) with a done marker; a finished step is never redone.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <numeric>
 
 #include "sim/loop/config.h"
 #include "sim/loop/results.h"
@@ -190,9 +192,16 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
     return 2;
   }
   spdlog::info("ablate: {} rows x {} training seeds -> {}", c.rows.size(), c.seeds.size(), out);
+  // Seed-major, the full row first at each seed: a partial table has every row at the first
+  // seed before any row's second, and each finished row has the full model to be compared with.
+  std::vector<size_t> order(c.rows.size());
+  std::iota(order.begin(), order.end(), size_t(0));
+  std::stable_partition(order.begin(), order.end(),
+                        [&c](size_t i) { return c.rows[i].name == c.full; });
   if (dry_run) {
     for (int seed : c.seeds)
-      for (const AblationRow& row : c.rows) {
+      for (size_t i : order) {
+        const AblationRow& row = c.rows[i];
         const AblationPaths p = ablationPaths(out, row.name, seed);
         auto state = [](const std::string& done) { return fs::exists(done) ? "done" : "to do"; };
         std::printf("%s seed %d: train %s, open loop %s, closed loop %s\n", row.name.c_str(), seed,
@@ -202,14 +211,6 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
   }
   Steps steps(c, out, program);
   bool ok = true;
-  // Seed-major, the full row first at each seed: a partial table has every row at the first
-  // seed before any row's second, and each finished row has the full model to be compared with.
-  std::vector<size_t> order;
-  for (size_t i = 0; i < c.rows.size(); ++i)
-    if (c.rows[i].name == c.full)
-      order.insert(order.begin(), i);
-    else
-      order.push_back(i);
   for (int seed : c.seeds)
     for (size_t i : order) {
       if (!steps.rowSeed(c.rows[i], model_files[i], seed)) ok = false;

@@ -291,8 +291,7 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       if (a.profile) {
         out["macs_per_call"] = profile.macs;
         out["profiled_call_ms"] = profile.call_ms;
-        out["profiled_gflops"] =
-            2.0 * profile.macs / std::max(profile.unprofiled_call_ms, 1e-9) / 1e6;
+        out["profiled_gflops"] = profile.gflops();
         out["sgemm_gflops"] = profile.ceiling.sgemm_gflops;
         out["nominal_peak_gflops"] = profile.ceiling.nominal_gflops;
         for (size_t i = 0; i < profile.ops.size() && i < 10; ++i)

@@ -24,7 +24,9 @@ struct LoopBenchCase {
   double replan_period = 0;
   double sim_s = 0, wall_s = 0;
   int ticks = 0, plans = 0, scenarios = 0;
-  double driving_score_sum = 0;  // the drives are scored, so a planner that cannot drive shows
+  // Driving scores summed over the scenarios, so that a planner that cannot drive shows. These
+  // drives go on through collisions, so the score is not the suite's.
+  double driving_score_sum = 0;
   // ms per tick: sumo, render, planner, control, collision, metrics, other (the rest of the wall
   // time: loop bookkeeping, setting up each scenario's SUMO and renderer).
   double sumo = 0, render = 0, planner = 0, control = 0, collision = 0, metrics = 0, other = 0;

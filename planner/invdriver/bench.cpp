@@ -149,17 +149,22 @@ AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int t
   InvDriverPlanner a(masked, rig, opts), b(unmasked, rig, opts);
   const Observation obs = syntheticObservation(rig);
   AttentionModeCallResult r;
-  for (int i = 0; i < warmup; ++i)
-    r.plan_difference = std::max(r.plan_difference, maxPlanDifference(a.plan(obs), b.plan(obs)));
+  r.plan_difference = maxPlanDifference(a.plan(obs), b.plan(obs));
+  for (int i = 1; i < warmup; ++i) {
+    a.plan(obs);
+    b.plan(obs);
+  }
   auto timed = [&obs](InvDriverPlanner& p) {
     const auto t0 = Clock::now();
     p.plan(obs);
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   };
   std::vector<double> ta, tb;
-  for (int i = 0; i < iterations; ++i) {
+  iterations = std::max(1, iterations);
+  for (int i = 0; i < iterations; ++i) {  // each first on every other call: no order bias
+    if (i % 2) tb.push_back(timed(b));
     ta.push_back(timed(a));
-    tb.push_back(timed(b));
+    if (!(i % 2)) tb.push_back(timed(b));
   }
   r.threads = threads;
   r.iterations = iterations;

@@ -43,8 +43,8 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads =
                                     int iterations = 20, int warmup = 3);
 
 // A whole planning call with the intra-instance layers masked (attention_mode grouped) against
-// unmasked (full), calls alternating in one run (Table 2's speed claim); same sizes, random
-// weights.
+// unmasked (full), calls alternating in one run (Table 2's speed claim); same sizes, the same
+// random weights. The first call of each (always made, as warm-up) gives plan_difference.
 struct AttentionModeCallResult {
   int threads = 0, iterations = 0;
   double masked_ms_mean = 0, masked_ms_p95 = 0;

@@ -56,7 +56,8 @@ class ShardDataset {
   std::vector<std::vector<size_t>> shard_members_;
   std::vector<std::shared_ptr<const Shard>> shards_;  // preload only
   mutable std::mutex mutex_;
-  mutable std::list<std::pair<size_t, std::shared_ptr<const Shard>>> cache_;  // streaming, MRU first
+  // streaming only, most recently used first
+  mutable std::list<std::pair<size_t, std::shared_ptr<const Shard>>> cache_;
 };
 
 // Uniform integer in [0, n) by rejection sampling on the raw 64-bit output (identical on every

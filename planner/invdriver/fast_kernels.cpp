@@ -18,9 +18,11 @@ constexpr int64_t kMaxInner = 128;
 // loses by 1.3x for (100x16)@(16x100): wide outputs go to torch.
 constexpr int64_t kMaxCols = 32;
 
-// GCC and Clang on x86-64 compile one copy of a function per instruction set and pick the widest
-// the CPU has when the program loads (glibc ifunc): AVX-512, AVX2 with FMA, or SSE2.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__SANITIZE_ADDRESS__)
+// GCC 12 and later on x86-64 compile one copy of a function per instruction set and pick the
+// widest the CPU has when the program loads (glibc ifunc): AVX-512, AVX2 with FMA, or SSE2. The
+// wider copies contract multiply-adds into FMA, so their last bits may differ from SSE2's.
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12 && \
+    !defined(__SANITIZE_ADDRESS__)
 #define INVD_PER_ISA __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define INVD_PER_ISA
@@ -30,7 +32,7 @@ constexpr int64_t kMaxCols = 32;
 // 16 columns sit in registers while p runs over k, so that each load of b feeds four
 // multiply-adds. The last columns (n not a multiple of 16) go through a zero-padded copy of b,
 // and missing rows read zeros, so that every block runs the same vectorised loop. Each output
-// sums its k products in order, as the textbook loop does.
+// sums its k products in order of p.
 INVD_PER_ISA void gemmRowMajor(const float* __restrict a, const float* __restrict b,
                                float* __restrict c, int64_t m, int64_t k, int64_t n) {
   constexpr int64_t kRows = 4, kCols = 16;

@@ -45,7 +45,7 @@ class InvDriverModelImpl : public torch::nn::Module {
   explicit InvDriverModelImpl(const InvDriverConfig& config);
   ModelOutput forward(const ModelInput& input);
   const InvDriverConfig& config() const { return config_; }
-  // True: inference through LibTorch's own kernels only, as before the speed work (no Eigen
+  // True: inference through LibTorch's own kernels only, as before the speed work (no own
   // batched products, no cached constant queries); the A/B baseline of `invdrive bench planner`.
   // Outputs agree to float rounding either way.
   void setReferenceKernels(bool reference);

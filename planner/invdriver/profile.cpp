@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstdlib>
 #include <fstream>
 #include <map>
 #include <string>
@@ -225,15 +226,21 @@ std::string profileMarkdown(const InferenceProfile& p, size_t top) {
                 "profiler), %.3f GMAC.\n",
                 p.unprofiled_call_ms, p.threads, p.iterations, p.call_ms, p.macs / 1e9);
   s += buf;
-  const double gflops = 2.0 * p.macs / std::max(p.unprofiled_call_ms, 1e-9) / 1e6;
+  const double gflops = p.gflops();
   const auto& c = p.ceiling;
   std::snprintf(buf, sizeof buf,
                 "That is %.1f GFLOP/s: %.0f %% of a 1024^3 sgemm on the same %d threads "
-                "(%.1f GFLOP/s) and %.0f %% of the nominal peak (%.1f GFLOP/s: %d cores x "
-                "%.2f GHz x %d fp32 lanes x 2 FMA pipes x 2).\n\n",
-                gflops, 100.0 * gflops / std::max(c.sgemm_gflops, 1e-9), p.threads, c.sgemm_gflops,
-                100.0 * gflops / std::max(c.nominal_gflops, 1e-9), c.nominal_gflops, p.threads,
-                c.clock_ghz, c.vector_lanes);
+                "(%.1f GFLOP/s)",
+                gflops, 100.0 * gflops / std::max(c.sgemm_gflops, 1e-9), p.threads, c.sgemm_gflops);
+  s += buf;
+  if (c.nominal_gflops > 0)
+    std::snprintf(buf, sizeof buf,
+                  " and %.0f %% of the nominal peak (%.1f GFLOP/s: %d threads x %.2f GHz x %d "
+                  "fp32 lanes x 2 FMA pipes x 2).\n\n",
+                  100.0 * gflops / c.nominal_gflops, c.nominal_gflops, p.threads, c.clock_ghz,
+                  c.vector_lanes);
+  else
+    std::snprintf(buf, sizeof buf, "; the nominal peak is unknown here.\n\n");
   s += buf;
   s += "| stage | wall ms | share | MMAC |\n|---|---:|---:|---:|\n";
   for (const auto& r : p.stages) {

@@ -3,6 +3,7 @@
 // products, halved). For `invdrive bench planner --profile`. Torch-free header.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -20,13 +21,14 @@ struct OpProfileRow {
   double wall_ms = 0;   // stages only: wall time per call, measured without the profiler
 };
 
-// What these cores can do, for the planner's GFLOP/s to be read against: a measured ceiling (a
-// 1024^3 single-precision product through LibTorch's BLAS) and the nominal peak (cores x clock x
-// the widest FMA vector the CPU reports x two FMA pipes x 2 FLOP).
+// What these threads can do, for the planner's GFLOP/s to be read against: a measured ceiling (a
+// 1024^3 single-precision product through LibTorch's BLAS) and a nominal peak (threads x the
+// reported clock x the widest vector the CPU reports x 2 FMA pipes x 2 FLOP). The peak assumes
+// every thread has a core and two full-width FMA pipes of its own; it is an upper bound.
 struct ComputeCeiling {
   double sgemm_gflops = 0;    // measured, at the profile's thread count
   double nominal_gflops = 0;  // 0 where the clock or the vector width is unknown
-  double clock_ghz = 0;       // first "cpu MHz" of /proc/cpuinfo
+  double clock_ghz = 0;       // first "cpu MHz" of /proc/cpuinfo (the current clock)
   int vector_lanes = 0;       // fp32 lanes: 16 (AVX-512), 8 (AVX2 with FMA), 4 otherwise
 };
 
@@ -38,6 +40,8 @@ struct InferenceProfile {
   std::vector<OpProfileRow> ops;     // LibTorch operators, by self_ms, largest first
   std::vector<OpProfileRow> stages;  // the call's named stages ("invd::backbone", ...), in order
   ComputeCeiling ceiling;
+  // 2 x multiply-adds per unprofiled call time.
+  double gflops() const { return 2.0 * macs / std::max(unprofiled_call_ms, 1e-9) / 1e6; }
 };
 
 ComputeCeiling measureComputeCeiling(int threads);

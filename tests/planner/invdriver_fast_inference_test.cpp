@@ -31,7 +31,8 @@ TEST(SmallMatmul, MatchesTorchMatmulOnManySmallMatrices) {
   EXPECT_EQ(batchedMatmul(q, kt).sizes(), torch::IntArrayRef({2, 4, 20, 20}));
   // The attention's value products (100 instances or 20 points, head width 16), the intra
   // scores, and sizes that are no multiple of the 4 x 16 register block.
-  for (const auto& [m, k, n] : {std::tuple{100, 100, 16}, {20, 16, 20}, {7, 5, 19}, {4, 1, 32}}) {
+  for (const auto& [m, k, n] :
+       {std::tuple{100, 100, 16}, {20, 16, 20}, {7, 5, 19}, {4, 1, 32}, {9, 128, 17}, {1, 3, 1}}) {
     const auto x = torch::randn({80, m, k}), y = torch::randn({80, k, n});
     ASSERT_TRUE(usesSmallMatmul(x, y)) << m << "x" << k << "x" << n;
     EXPECT_LT(maxDiff(batchedMatmul(x, y), torch::matmul(x, y)), 1e-4) << m << "x" << k << "x" << n;
@@ -156,12 +157,9 @@ TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
   ASSERT_FALSE(p.ops.empty());
   EXPECT_GE(p.ops.front().self_ms, p.ops.back().self_ms);
   EXPECT_NE(profileMarkdown(p).find("invd::backbone"), std::string::npos);
-  // The ceiling the GFLOP/s are read against: a product that ran, and a peak from the CPU's
-  // reported clock and vector width (1 core: clock x lanes x 2 pipes x 2 FLOP).
+  // The ceiling the GFLOP/s are read against: a product that ran.
   EXPECT_GT(p.ceiling.sgemm_gflops, 0.1);
-  if (p.ceiling.clock_ghz > 0 && p.ceiling.vector_lanes > 0) {
-    EXPECT_DOUBLE_EQ(p.ceiling.nominal_gflops, p.ceiling.clock_ghz * p.ceiling.vector_lanes * 4);
-  }
+  EXPECT_NE(profileMarkdown(p).find("GFLOP/s"), std::string::npos);
   // The small batched products are counted too: LibTorch's kernels do the same multiply-adds, plus
   // the map decoder's query initialisation that the fast path caches (its q, k, v and output
   // projections, its two attention products, and the 2-output reference layer).

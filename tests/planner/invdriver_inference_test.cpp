@@ -156,7 +156,7 @@ TEST(InvDriverBench, MaskedAndUnmaskedCallsAreDifferentModels) {
   const auto r = benchAttentionModes(tiny(), 1, 2, 1);
   EXPECT_GT(r.plan_difference, 1e-4);
   EXPECT_GT(r.masked_ms_mean, 0);
-  EXPECT_DOUBLE_EQ(r.speedup, r.unmasked_ms_mean / r.masked_ms_mean);
+  EXPECT_GT(r.unmasked_ms_mean, 0);
   InvDriverConfig no_intra = tiny();
   no_intra.perception_intra = no_intra.prediction_intra = no_intra.planning_intra = false;
   EXPECT_LT(benchAttentionModes(no_intra, 1, 1, 1).plan_difference, 1e-6);

@@ -140,6 +140,7 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_NE(read(t.out / "table2.md").find("| masked |"), std::string::npos);
   // The full row trains first, so that every finished row has something to be compared with.
   const std::string first_log = read(t.out / "ablate.log");
+  ASSERT_NE(first_log.find("vad seed 0 train: running"), std::string::npos) << first_log;
   EXPECT_LT(first_log.find("full seed 0 train: running"),
             first_log.find("vad seed 0 train: running"))
       << first_log;

@@ -23,10 +23,12 @@ seeds: [0, 1]
 # adds the scene's correction. Without the ego status the plan reads the cameras (an image swap
 # moves it 18 %, against 0.7 % with it), so what the intra-instance layers do to perception can
 # reach the plan. Data: the round-2 aggregate with its rare cases oversampled (71,926 samples
-# counting the oversampling links; `tools/train-shipped` builds it as OUT/agg2). The shipped
+# counting the oversampling links). This machine's copy is out/prior-ft/agg2o, linked by hand in
+# session 6 as README "The plan prior" describes; on a fresh machine `tools/train-shipped`
+# builds the same aggregate as out/train-shipped/agg2, and `data` should point there. The shipped
 # model's schedule shortened from 9000 to 3000 steps, the stage-1 share kept (1800 / 9000 =
 # 600 / 3000). About 15-20 min per training with the cores to itself, and 16-40 min per
-# closed-eval run (the unmasked rows plan 3.5x slower).
+# closed-eval run (the unmasked row plans 2.6-3.3x slower).
 recipe:
   data: ../../../out/prior-ft/agg2o
   validation: ../../../data/eval

@@ -9,6 +9,7 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
 #include <map>
 #include <memory>
 #include <nlohmann/json.hpp>
@@ -169,47 +170,48 @@ void registerRender() {
   }
 }
 
-void registerPlanner(const InvDriverConfig& config, int threads) {
-  benchmark::RegisterBenchmark("planner/intra_attention_100x20",
-                               [threads](benchmark::State& st) {
-                                 AttentionBenchResult r;
+// A planner case that runs once: `measure` gives the figures, which become its counters.
+void registerPlannerCase(const char* name,
+                         std::function<std::vector<std::pair<const char*, double>>()> measure) {
+  benchmark::RegisterBenchmark(name,
+                               [measure](benchmark::State& st) {
                                  for (auto _ : st)
-                                   r = benchIntraAttention(100, 20, 64, 4, threads, 20);
-                                 st.counters["grouped_ms"] = r.grouped_ms;
-                                 st.counters["dense_masked_ms"] = r.dense_masked_ms;
-                                 st.counters["full_ms"] = r.full_ms;
-                                 st.counters["attention_speedup"] = r.speedup;
-                                 st.counters["max_abs_diff"] = r.max_abs_diff;
+                                   for (const auto& [key, value] : measure())
+                                     st.counters[key] = value;
                                })
       ->Iterations(1)
       ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("planner/inference_cpu_profile",
-                               [config, threads](benchmark::State& st) {
-                                 InferenceBenchResult r;
-                                 for (auto _ : st) r = benchInference(config, threads, 30, 3);
-                                 st.counters["planner_ms_mean"] = r.planner_ms_mean;
-                                 st.counters["planner_ms_p95"] = r.planner_ms_p95;
-                                 st.counters["model_ms_mean"] = r.model_ms_mean;
-                                 st.counters["reference_ms_mean"] = r.reference_ms_mean;
-                                 st.counters["reference_ms_p95"] = r.reference_ms_p95;
-                                 st.counters["plan_max_abs_diff"] = r.plan_max_abs_diff;
-                                 st.counters["parameters"] = double(r.parameters);
-                                 st.counters["rss_mb"] = double(renderMemory()) / (1024.0 * 1024.0);
-                               })
-      ->Iterations(1)
-      ->Unit(benchmark::kMillisecond);
-  benchmark::RegisterBenchmark("planner/masked_vs_unmasked_call",
-                               [config, threads](benchmark::State& st) {
-                                 AttentionModeCallResult r;
-                                 for (auto _ : st) r = benchAttentionModes(config, threads, 10, 2);
-                                 st.counters["masked_call_ms"] = r.masked_ms_mean;
-                                 st.counters["masked_call_ms_p95"] = r.masked_ms_p95;
-                                 st.counters["unmasked_call_ms"] = r.unmasked_ms_mean;
-                                 st.counters["unmasked_call_ms_p95"] = r.unmasked_ms_p95;
-                                 st.counters["call_speedup"] = r.speedup;
-                               })
-      ->Iterations(1)
-      ->Unit(benchmark::kMillisecond);
+}
+
+void registerPlanner(const InvDriverConfig& config, int threads) {
+  registerPlannerCase("planner/intra_attention_100x20", [threads] {
+    const AttentionBenchResult r = benchIntraAttention(100, 20, 64, 4, threads, 20);
+    return std::vector<std::pair<const char*, double>>{{"grouped_ms", r.grouped_ms},
+                                                       {"dense_masked_ms", r.dense_masked_ms},
+                                                       {"full_ms", r.full_ms},
+                                                       {"attention_speedup", r.speedup},
+                                                       {"max_abs_diff", r.max_abs_diff}};
+  });
+  registerPlannerCase("planner/inference_cpu_profile", [config, threads] {
+    const InferenceBenchResult r = benchInference(config, threads, 30, 3);
+    return std::vector<std::pair<const char*, double>>{
+        {"planner_ms_mean", r.planner_ms_mean},
+        {"planner_ms_p95", r.planner_ms_p95},
+        {"model_ms_mean", r.model_ms_mean},
+        {"reference_ms_mean", r.reference_ms_mean},
+        {"reference_ms_p95", r.reference_ms_p95},
+        {"plan_max_abs_diff", r.plan_max_abs_diff},
+        {"parameters", double(r.parameters)},
+        {"rss_mb", double(renderMemory()) / (1024.0 * 1024.0)}};
+  });
+  registerPlannerCase("planner/masked_vs_unmasked_call", [config, threads] {
+    const AttentionModeCallResult r = benchAttentionModes(config, threads, 10, 2);
+    return std::vector<std::pair<const char*, double>>{{"masked_call_ms", r.masked_ms_mean},
+                                                       {"masked_call_ms_p95", r.masked_ms_p95},
+                                                       {"unmasked_call_ms", r.unmasked_ms_mean},
+                                                       {"unmasked_call_ms_p95", r.unmasked_ms_p95},
+                                                       {"call_speedup", r.speedup}};
+  });
 }
 
 void registerLoop(const LoopBenchOptions& options,

@@ -30,11 +30,13 @@ cv::Mat intervalPanel(const std::string& title, const std::vector<ChartItem>& it
   auto px = [&](double v) { return x0 + int(std::lround((v - lo) / (hi - lo) * (x1 - x0))); };
   const int axis_y = h - bottom + 8;
   cv::line(img, {x0, axis_y}, {x1, axis_y}, {120, 120, 120});
+  // Tick labels with as many decimals as their spacing needs, so that neighbours differ.
+  const int decimals = std::clamp(int(std::ceil(-std::log10((hi - lo) / 3))) + 1, 0, 6);
   for (int t = 0; t <= 3; ++t) {
     const double v = lo + (hi - lo) * t / 3;
     cv::line(img, {px(v), top - 6}, {px(v), axis_y}, {232, 232, 232});
-    cv::putText(img, cv::format("%.2g", v), {px(v) - 14, axis_y + 18}, font, 0.38, {80, 80, 80}, 1,
-                cv::LINE_AA);
+    cv::putText(img, cv::format("%.*f", decimals, v), {px(v) - 14, axis_y + 18}, font, 0.38,
+                {80, 80, 80}, 1, cv::LINE_AA);
   }
   if (zero_line) cv::line(img, {px(0), top - 6}, {px(0), axis_y}, {90, 90, 90}, 1);
   for (size_t i = 0; i < items.size(); ++i) {

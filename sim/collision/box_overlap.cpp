@@ -1,11 +1,12 @@
 #include "sim/collision/box_overlap.h"
 
-#include <algorithm>
-#include <cmath>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_request.h>
 #include <fcl/narrowphase/collision_result.h>
+
+#include <algorithm>
+#include <cmath>
 
 #include "sim/world/frames.h"
 
@@ -34,8 +35,8 @@ bool boxesOverlapFcl(const Box2& a, const Box2& b) {
   const Vec2 origin = a.centre();
   const fcl::CollisionRequestd request;  // one contact, no contact details
   fcl::CollisionResultd result;
-  return fcl::collide(&ga, transformOf(a, origin), &gb, transformOf(b, origin), request,
-                      result) > 0;
+  return fcl::collide(&ga, transformOf(a, origin), &gb, transformOf(b, origin), request, result) >
+         0;
 }
 
 bool boxesOverlap(const Box2& a, const Box2& b) {

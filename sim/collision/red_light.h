@@ -13,8 +13,7 @@ class RedLightMonitor {
   // True when, during this tick, the ego front arc length moved over a stop line
   // (front_s_before < line.s <= front_s_after) whose state is red, and that line has not been
   // counted before. Stop lines are told apart by their arc length s along the route.
-  bool update(double front_s_before, double front_s_after,
-              const std::vector<StopLine>& stop_lines);
+  bool update(double front_s_before, double front_s_after, const std::vector<StopLine>& stop_lines);
 
   int count() const { return static_cast<int>(counted_.size()); }
   void reset() { counted_.clear(); }

@@ -53,8 +53,8 @@ double timeToCollision(const Scene& scene, double horizon, double step) {
     if (isBehind(scene.ego.pose, a.box.centre())) continue;
     if (t0 <= 0 && boxesOverlapFcl(ego, a.box)) continue;  // colliding now
     const int k0 = static_cast<int>(std::ceil(std::max(t0, step) / step - 1e-9));
-    const int k1 = std::min(best - 1, static_cast<int>(std::floor(
-                                          std::min(t1, horizon + step) / step + 1e-9)));
+    const int k1 = std::min(
+        best - 1, static_cast<int>(std::floor(std::min(t1, horizon + step) / step + 1e-9)));
     for (int k = k0; k <= k1; ++k) {
       const double t = k * step;
       if (boxesOverlapFcl(moved(ego, ve, t), moved(a.box, va, t))) {

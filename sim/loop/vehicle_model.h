@@ -43,12 +43,11 @@ class PlanTracker {
   std::pair<double, double> speedProfile(double tau) const;
 
  public:
-
  private:
   ControllerConfig config_;
   double wheelbase_;
-  Polyline world_;            // the planned pose at plan time first
-  std::vector<double> s_;     // arc lengths of world_
+  Polyline world_;                         // the planned pose at plan time first
+  std::vector<double> s_;                  // arc lengths of world_
   std::vector<double> speed_t_, speed_v_;  // the plan's speed profile: (time, speed) knots
   double plan_time_ = 0, dt_ = 0.5;
   double integral_ = 0;

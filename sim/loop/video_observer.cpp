@@ -6,9 +6,11 @@
 
 namespace invd {
 
-VideoObserver::VideoObserver(const std::string& path, SceneRenderer& renderer,
-                             const CameraRig& rig, int every)
-    : renderer_(renderer), rig_(rig), video_(path, 10.0 / std::max(1, every)),
+VideoObserver::VideoObserver(const std::string& path, SceneRenderer& renderer, const CameraRig& rig,
+                             int every)
+    : renderer_(renderer),
+      rig_(rig),
+      video_(path, 10.0 / std::max(1, every)),
       every_(std::max(1, every)) {}
 
 void VideoObserver::operator()(const TickView& v) {

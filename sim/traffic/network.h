@@ -23,8 +23,8 @@ struct NetLane {
 
 struct NetEdge {
   std::string id;
-  std::string function;  // "" normal, "internal", "crossing", "walkingarea"
-  std::string from, to;  // junction ids (normal edges)
+  std::string function;                     // "" normal, "internal", "crossing", "walkingarea"
+  std::string from, to;                     // junction ids (normal edges)
   std::vector<std::string> crossing_edges;  // crossings: the road edges they cross
   std::vector<NetLane> lanes;               // by index, 0 = rightmost
   bool isNormal() const { return function.empty(); }

@@ -18,8 +18,8 @@ double length(const Polyline& line) {
   return total;
 }
 
-Projection project(const Polyline& line, const std::vector<double>& s, const Vec2& p,
-                   size_t first, size_t last) {
+Projection project(const Polyline& line, const std::vector<double>& s, const Vec2& p, size_t first,
+                   size_t last) {
   Projection best;
   if (line.size() < 2) {
     if (!line.empty()) best.lateral = (p - line[0]).norm();
@@ -132,8 +132,10 @@ std::vector<Polyline> clipToBox(const Polyline& line, const Vec2& lo, const Vec2
         visible = q[k] >= 0;
       } else {
         const double r = q[k] / p[k];
-        if (p[k] < 0) t0 = std::max(t0, r);
-        else t1 = std::min(t1, r);
+        if (p[k] < 0)
+          t0 = std::max(t0, r);
+        else
+          t1 = std::min(t1, r);
         visible = t0 <= t1;
       }
     }

@@ -14,46 +14,60 @@ std::vector<Vec2> Box2::corners() const {
 
 const char* toString(MapClass c) {
   switch (c) {
-    case MapClass::divider: return "divider";
-    case MapClass::ped_crossing: return "ped_crossing";
-    case MapClass::boundary: return "boundary";
+    case MapClass::divider:
+      return "divider";
+    case MapClass::ped_crossing:
+      return "ped_crossing";
+    case MapClass::boundary:
+      return "boundary";
   }
   return "?";
 }
 
 const char* toString(AgentClass c) {
   switch (c) {
-    case AgentClass::car: return "car";
-    case AgentClass::truck: return "truck";
-    case AgentClass::bus: return "bus";
-    case AgentClass::bicycle: return "bicycle";
-    case AgentClass::motorcycle: return "motorcycle";
-    case AgentClass::pedestrian: return "pedestrian";
+    case AgentClass::car:
+      return "car";
+    case AgentClass::truck:
+      return "truck";
+    case AgentClass::bus:
+      return "bus";
+    case AgentClass::bicycle:
+      return "bicycle";
+    case AgentClass::motorcycle:
+      return "motorcycle";
+    case AgentClass::pedestrian:
+      return "pedestrian";
   }
   return "?";
 }
 
 const char* toString(Command c) {
   switch (c) {
-    case Command::right: return "right";
-    case Command::left: return "left";
-    case Command::straight: return "straight";
+    case Command::right:
+      return "right";
+    case Command::left:
+      return "left";
+    case Command::straight:
+      return "straight";
   }
   return "?";
 }
 
 const char* toString(LightState s) {
   switch (s) {
-    case LightState::none: return "none";
-    case LightState::green: return "green";
-    case LightState::yellow: return "yellow";
-    case LightState::red: return "red";
+    case LightState::none:
+      return "none";
+    case LightState::green:
+      return "green";
+    case LightState::yellow:
+      return "yellow";
+    case LightState::red:
+      return "red";
   }
   return "?";
 }
 
-bool isVulnerable(AgentClass c) {
-  return c == AgentClass::pedestrian || c == AgentClass::bicycle;
-}
+bool isVulnerable(AgentClass c) { return c == AgentClass::pedestrian || c == AgentClass::bicycle; }
 
 }  // namespace invd

@@ -33,9 +33,9 @@ TEST(DrivableArea, DistanceOutside) {
   EXPECT_DOUBLE_EQ(idx.distanceOutside(Vec2(50, 5)), 0);
   EXPECT_NEAR(idx.distanceOutside(Vec2(50, -2)), 2, 1e-12);
   EXPECT_NEAR(idx.distanceOutside(Vec2(50, 9)), 2, 1e-12);
-  EXPECT_DOUBLE_EQ(idx.distanceOutside(Vec2(103, 20)), 0);         // junction arm
-  EXPECT_NEAR(idx.distanceOutside(Vec2(115, 20)), 8, 1e-12);       // in the L's notch
-  EXPECT_NEAR(idx.distanceOutside(Vec2(-3, -4)), 5, 1e-12);        // off the corner
+  EXPECT_DOUBLE_EQ(idx.distanceOutside(Vec2(103, 20)), 0);    // junction arm
+  EXPECT_NEAR(idx.distanceOutside(Vec2(115, 20)), 8, 1e-12);  // in the L's notch
+  EXPECT_NEAR(idx.distanceOutside(Vec2(-3, -4)), 5, 1e-12);   // off the corner
   EXPECT_EQ(DrivableAreaIndex(DrivableArea{}).distanceOutside(Vec2(0, 0)),
             std::numeric_limits<double>::infinity());
 }
@@ -59,12 +59,12 @@ TEST(DrivableArea, LaneContainingBox) {
   const DrivableAreaIndex idx(road());
   EXPECT_EQ(idx.laneContainingBox(Box2{50, 1.75, 0, 4.084, 1.85}), 0);
   EXPECT_EQ(idx.laneContainingBox(Box2{50, 5.25, 0.05, 4.084, 1.85}), 1);
-  EXPECT_EQ(idx.laneContainingBox(Box2{50, 3.5, 0, 4.084, 1.85}), -1);     // straddling
-  EXPECT_EQ(idx.laneContainingBox(Box2{50, 0.87, 0, 4.084, 1.85}), 0);     // 0.055 m over
-  EXPECT_EQ(idx.laneContainingBox(Box2{50, 0.7, 0, 4.084, 1.85}), -1);     // 0.225 m over
-  EXPECT_EQ(idx.laneContainingBox(Box2{110, 3.5, 0, 4.084, 1.85}), -1);    // junction only
-  EXPECT_EQ(idx.laneContainingBox(Box2{99, 1.75, 0, 4.084, 1.85}), -1);    // lane into junction
-  EXPECT_EQ(idx.laneContainingBox(Box2{50, 1.75, 0, 0.1, 0.1}), 0);        // tiny box
+  EXPECT_EQ(idx.laneContainingBox(Box2{50, 3.5, 0, 4.084, 1.85}), -1);   // straddling
+  EXPECT_EQ(idx.laneContainingBox(Box2{50, 0.87, 0, 4.084, 1.85}), 0);   // 0.055 m over
+  EXPECT_EQ(idx.laneContainingBox(Box2{50, 0.7, 0, 4.084, 1.85}), -1);   // 0.225 m over
+  EXPECT_EQ(idx.laneContainingBox(Box2{110, 3.5, 0, 4.084, 1.85}), -1);  // junction only
+  EXPECT_EQ(idx.laneContainingBox(Box2{99, 1.75, 0, 4.084, 1.85}), -1);  // lane into junction
+  EXPECT_EQ(idx.laneContainingBox(Box2{50, 1.75, 0, 0.1, 0.1}), 0);      // tiny box
 }
 
 // A grid network of thousands of rotated, non-convex lane shapes: the index answers as brute
@@ -75,8 +75,7 @@ TEST(DrivableArea, ManyLanesMatchBruteForceAndAreFast) {
     for (int j = 0; j < 60; ++j) {
       const Pose2 p{i * 40.0, j * 40.0, 0.1 * ((i * 7 + j * 3) % 10)};
       Polyline lane;
-      for (const Vec2& v :
-           {Vec2(0, 0), Vec2(30, 0), Vec2(30, 3.5), Vec2(15, 2.5), Vec2(0, 3.5)})
+      for (const Vec2& v : {Vec2(0, 0), Vec2(30, 0), Vec2(30, 3.5), Vec2(15, 2.5), Vec2(0, 3.5)})
         lane.push_back(egoToWorld(p, v));
       area.lanes.push_back(lane);
     }
@@ -109,8 +108,9 @@ TEST(DrivableArea, ManyLanesMatchBruteForceAndAreFast) {
     off += idx.cornersOffRoad(b);
     in_lane += idx.laneContainingBox(b) >= 0;
   }
-  const double us = std::chrono::duration<double, std::micro>(
-                        std::chrono::steady_clock::now() - t0).count() / boxes.size();
+  const double us =
+      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
+      boxes.size();
   std::printf("cornersOffRoad + laneContainingBox: %.2f us per box (3600 lanes)\n", us);
   EXPECT_GT(off, 0);
   EXPECT_GT(in_lane, 0);

@@ -66,7 +66,8 @@ inline DatasetSample syntheticSample(int k, int width, int height) {
   s.accel = 0.2 * (k % 3) - 0.2;
   s.yaw_rate = 0.01 * (k % 2);
   s.command = Command(k % 3);
-  for (int t = 1; t <= kFutureSteps; ++t) s.ego_future.emplace_back(s.speed * 0.5 * t, 0.1 * t * (k % 2));
+  for (int t = 1; t <= kFutureSteps; ++t)
+    s.ego_future.emplace_back(s.speed * 0.5 * t, 0.1 * t * (k % 2));
   s.ego_future_valid.assign(kFutureSteps, 1);
   if (k % 4 == 3) s.ego_future_valid[5] = 0;
   s.map.push_back({MapClass::divider, line({-30, 1.75}, {30, 1.75}), false});
@@ -132,8 +133,8 @@ inline std::string writeSyntheticShard(const std::string& dir, const std::string
 }
 
 inline std::string tempDir(const std::string& name) {
-  const auto p = std::filesystem::temp_directory_path() / ("invd_" + name + "_" +
-                                                           std::to_string(::getpid()));
+  const auto p =
+      std::filesystem::temp_directory_path() / ("invd_" + name + "_" + std::to_string(::getpid()));
   std::filesystem::remove_all(p);
   std::filesystem::create_directories(p);
   return p.string();

@@ -8,9 +8,9 @@ namespace invd {
 namespace {
 
 TEST(Frames, SumoAngleToYaw) {
-  EXPECT_NEAR(sumoAngleToYaw(0), kPi / 2, 1e-12);    // north
-  EXPECT_NEAR(sumoAngleToYaw(90), 0, 1e-12);         // east
-  EXPECT_NEAR(sumoAngleToYaw(180), -kPi / 2, 1e-12); // south
+  EXPECT_NEAR(sumoAngleToYaw(0), kPi / 2, 1e-12);     // north
+  EXPECT_NEAR(sumoAngleToYaw(90), 0, 1e-12);          // east
+  EXPECT_NEAR(sumoAngleToYaw(180), -kPi / 2, 1e-12);  // south
   EXPECT_NEAR(std::abs(sumoAngleToYaw(270)), kPi, 1e-12);
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <random>
 #include <vector>
 
@@ -98,6 +99,27 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
+// Wall times (ms) of `iterations` calls of each planner, the calls alternating and each planner
+// first on every other round, so that neither gains from the other's warm caches. `after_a`
+// runs after each call of `a` (to read its lastTiming()).
+std::pair<std::vector<double>, std::vector<double>> timeAlternately(
+    InvDriverPlanner& a, InvDriverPlanner& b, const Observation& obs, int iterations,
+    const std::function<void()>& after_a = [] {}) {
+  auto timed = [&obs](InvDriverPlanner& p) {
+    const auto t0 = Clock::now();
+    p.plan(obs);
+    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+  };
+  std::vector<double> ta, tb;
+  for (int i = 0; i < std::max(1, iterations); ++i) {
+    if (i % 2) tb.push_back(timed(b));
+    ta.push_back(timed(a));
+    after_a();
+    if (!(i % 2)) tb.push_back(timed(b));
+  }
+  return {ta, tb};
+}
+
 }  // namespace
 
 InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, int iterations,
@@ -113,19 +135,13 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, 
   for (int i = 0; i < warmup; ++i)
     r.plan_max_abs_diff =
         std::max(r.plan_max_abs_diff, maxPlanDifference(planner.plan(obs), reference.plan(obs)));
-  std::vector<double> total, model, pre, ref;
-  for (int i = 0; i < iterations; ++i) {
-    auto t0 = Clock::now();
-    planner.plan(obs);
-    total.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+  std::vector<double> model, pre;
+  const auto [total, ref] = timeAlternately(planner, reference, obs, iterations, [&] {
     model.push_back(planner.lastTiming().model_ms);
     pre.push_back(planner.lastTiming().preprocess_ms);
-    t0 = Clock::now();
-    reference.plan(obs);
-    ref.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
-  }
+  });
   r.threads = threads;
-  r.iterations = iterations;
+  r.iterations = int(total.size());
   r.parameters = planner.parameterCount();
   r.planner_ms_mean = mean(total);
   r.planner_ms_p50 = percentile(total, 0.5);
@@ -154,20 +170,9 @@ AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int t
     a.plan(obs);
     b.plan(obs);
   }
-  auto timed = [&obs](InvDriverPlanner& p) {
-    const auto t0 = Clock::now();
-    p.plan(obs);
-    return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-  };
-  std::vector<double> ta, tb;
-  iterations = std::max(1, iterations);
-  for (int i = 0; i < iterations; ++i) {  // each first on every other call: no order bias
-    if (i % 2) tb.push_back(timed(b));
-    ta.push_back(timed(a));
-    if (!(i % 2)) tb.push_back(timed(b));
-  }
+  const auto [ta, tb] = timeAlternately(a, b, obs, iterations);
   r.threads = threads;
-  r.iterations = iterations;
+  r.iterations = int(ta.size());
   r.masked_ms_mean = mean(ta);
   r.masked_ms_p95 = percentile(ta, 0.95);
   r.unmasked_ms_mean = mean(tb);

@@ -138,8 +138,10 @@ int cmdRun(const RunArgs& a, const std::string& program) {
       throw ConfigError("--planner " + a.planner + " takes no --weights");
     if (!a.weights.empty() && !fs::exists(a.weights))
       throw ConfigError(a.weights + ": no such checkpoint");
-    if (python)  // imported once here, so that a bad module is refused before the suite starts
-      makePythonPlanner(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height));
+    // Built once here (a Python module imported, a checkpoint loaded), so that a bad module or
+    // checkpoint is refused before the suite starts.
+    if (python)
+      makePlanner(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height), 1);
     else if (!a.weights.empty())
       checkWeights(a.planner, a.weights, CameraRig::nuscenes(a.width, a.height));
     loop = loopConfigFrom(a.loop_config);
@@ -191,9 +193,7 @@ int cmdRunOne(const RunArgs& a) {
   RunOneOptions o;
   try {
     const CameraRig rig = CameraRig::nuscenes(a.width, a.height);
-    planner = isPythonPlanner(a.planner)
-                  ? makePythonPlanner(a.planner, a.weights, rig)
-                  : makePlanner(a.planner, a.weights, rig, a.threads > 0 ? a.threads : 2);
+    planner = makePlanner(a.planner, a.weights, rig, a.threads > 0 ? a.threads : 2);
     o.loop = loopConfigFrom(a.loop_config);
     spec = loadScenario(a.target);
     net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));

@@ -18,10 +18,11 @@ namespace {
   X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)           \
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
-  X(navigation) X(ego_status) X(plan_prior)
+  X(navigation) X(ego_status) X(plan_prior) X(plan_prior_anchor)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
-#define INVD_OTHER_FIELDS(X) X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob)
+#define INVD_OTHER_FIELDS(X) \
+  X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob) X(plan_prior_frozen)
 
 #define INVD_LOSS_FIELDS(X)                                                                    \
   X(map_cls) X(map_pts) X(map_dir) X(det_cls) X(det_box) X(motion_reg) X(motion_cls)          \
@@ -188,6 +189,8 @@ void validate(const InvDriverConfig& c) {
   if (usesCommand(c) && c.plan_modes < 3)
     fail("navigation " + c.navigation + " needs plan_modes >= 3 (one per command), got " +
          std::to_string(c.plan_modes));
+  if ((c.plan_prior_anchor || c.plan_prior_frozen) && !c.plan_prior)
+    fail("plan_prior_anchor and plan_prior_frozen need plan_prior: true");
   if (c.plan_prior && usesCommand(c) && c.plan_modes != 3)
     fail("plan_prior with the command needs plan_modes 3 (right, left, straight), got " +
          std::to_string(c.plan_modes));

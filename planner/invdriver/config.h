@@ -112,6 +112,12 @@ struct InvDriverConfig {
   // every mode a trajectory, and the decoder's output is added to it as a scene-dependent
   // correction. Initialised from a trained ego-MLP checkpoint (initPlanPrior).
   bool plan_prior = false;
+  // With plan_prior: the point queries' positional encodings sit at the prior's points instead
+  // of the ego origin, so that each point's cross-attention looks where that point would be.
+  bool plan_prior_anchor = false;
+  // With plan_prior: the prior is not trained further (its plan is detached), so the plan loss
+  // trains the scene's correction alone.
+  bool plan_prior_frozen = false;
 
   // Intra-instance self-attention.
   AttentionMode attention_mode = AttentionMode::grouped;

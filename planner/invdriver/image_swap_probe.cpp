@@ -19,6 +19,13 @@ void ImageSwapProbe::add(const ModelOutput& out, InvDriverModel& model, const Mo
   plan_other_ += dist(out.plan, out.plan.roll(1, 0));
   map_ += dist(range.denormalize(out.map_points), range.denormalize(s.map_points));
   agent_ += dist(out.agent_boxes.narrow(-1, 0, 2), s.agent_boxes.narrow(-1, 0, 2));
+  const InvDriverConfig& mc = model->config();
+  if (mc.plan_prior) {
+    has_prior_ = true;
+    const auto target = usesTarget(mc) ? in.target.to(out.plan.scalar_type()) : torch::Tensor();
+    const auto status = in.ego_status.to(out.plan.scalar_type());
+    correction_ += dist(out.plan, model->planning_head->priorPlan(status, target));
+  }
   ++batches_;
 }
 
@@ -28,7 +35,8 @@ nlohmann::json ImageSwapProbe::result() const {
   return {{"plan_m", plan_ / n},
           {"plan_share", plan_other_ > 0 ? plan_ / plan_other_ : 0.0},
           {"map_m", map_ / n},
-          {"agent_m", agent_ / n}};
+          {"agent_m", agent_ / n},
+          {"correction_m", has_prior_ ? nlohmann::json(correction_ / n) : nlohmann::json()}};
 }
 
 }  // namespace invd

@@ -84,6 +84,13 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
                   sw["plan_m"].get<double>(), sw["plan_share"].get<double>(),
                   sw["map_m"].get<double>(), sw["agent_m"].get<double>());
     md << line;
+    if (sw.value("correction_m", json()).is_number()) {
+      std::snprintf(line, sizeof line,
+                    "The decoder's correction moves the planned points %.4f m from the plan "
+                    "prior's on average.\n",
+                    sw["correction_m"].get<double>());
+      md << line;
+    }
   }
 }
 

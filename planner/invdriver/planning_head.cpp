@@ -85,13 +85,19 @@ torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status,
 torch::Tensor PlanningHeadImpl::decode(const torch::Tensor& q, const torch::Tensor& agent_features,
                                        const torch::Tensor& agent_centres01,
                                        const torch::Tensor& map_features,
-                                       const torch::Tensor& map_centres01) {
+                                       const torch::Tensor& map_centres01,
+                                       const torch::Tensor& anchors) {
   const int64_t b = q.size(0), n = q.size(1);
   const int64_t k = config_.plan_modes, p = config_.plan_points;
-  // The ego sits at the origin of the ego frame.
   const BevRange range = BevRange::of(config_);
-  auto origin = range.normalize(torch::zeros({1, 2}, q.options()));
-  auto pos = ego_pos(origin).view({1, 1, -1}).expand({b, n, -1});
+  torch::Tensor pos;
+  if (anchors.defined()) {
+    TORCH_CHECK(anchors.numel() == b * n * 2, "PlanningHead: anchors must be (B, K_I, K_P, 2)");
+    pos = ego_pos(range.normalize(anchors.reshape({b, n, 2})));
+  } else {  // the ego sits at the origin of the ego frame
+    auto origin = range.normalize(torch::zeros({1, 2}, q.options()));
+    pos = ego_pos(origin).view({1, 1, -1}).expand({b, n, -1});
+  }
   auto apos = agent_pos(agent_centres01);
   auto mpos = map_pos(map_centres01);
   auto x = q;
@@ -106,9 +112,13 @@ torch::Tensor PlanningHeadImpl::forward(const torch::Tensor& ego_status,
                                         const torch::Tensor& agent_centres01,
                                         const torch::Tensor& map_features,
                                         const torch::Tensor& map_centres01) {
-  auto plan = decode(queries(ego_status, target), agent_features, agent_centres01, map_features,
-                     map_centres01);
-  return prior.is_empty() ? plan : plan + priorPlan(ego_status, target);
+  const auto q = queries(ego_status, target);
+  if (prior.is_empty())
+    return decode(q, agent_features, agent_centres01, map_features, map_centres01);
+  auto base = priorPlan(ego_status, target);
+  if (config_.plan_prior_frozen) base = base.detach();
+  const auto anchors = config_.plan_prior_anchor ? base.detach() : torch::Tensor();
+  return base + decode(q, agent_features, agent_centres01, map_features, map_centres01, anchors);
 }
 
 }  // namespace invd

@@ -42,10 +42,13 @@ class PlanningHeadImpl : public torch::nn::Module {
   torch::Tensor forward(const torch::Tensor& ego_status, const torch::Tensor& target,
                         const torch::Tensor& agent_features, const torch::Tensor& agent_centres01,
                         const torch::Tensor& map_features, const torch::Tensor& map_centres01);
-  // The decoder on given queries (for tests of the layers): (B, K_I*K_P, d) -> plan.
+  // The decoder on given queries (for tests of the layers): (B, K_I*K_P, d) -> plan. anchors
+  // (B, K_I, K_P, 2) ego-frame metres place each query's positional encoding; undefined: all
+  // at the ego origin.
   torch::Tensor decode(const torch::Tensor& queries, const torch::Tensor& agent_features,
                        const torch::Tensor& agent_centres01, const torch::Tensor& map_features,
-                       const torch::Tensor& map_centres01);
+                       const torch::Tensor& map_centres01,
+                       const torch::Tensor& anchors = torch::Tensor());
 
   // The prior's trajectory per mode (B, K_I, K_P, 2); plan_prior only.
   torch::Tensor priorPlan(const torch::Tensor& ego_status, const torch::Tensor& target);

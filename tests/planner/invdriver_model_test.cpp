@@ -254,6 +254,58 @@ TEST(InvDriverModel, PlanPriorStartsAsTheEgoMlp) {
   std::remove(mlp_path.c_str());
 }
 
+// plan_prior_frozen: the plan loss reaches the decoder but not the prior. plan_prior_anchor: the
+// correction (plan minus prior) depends on where the prior puts each point; without it, it does
+// not.
+TEST(InvDriverModel, PlanPriorAnchorAndFreeze) {
+  InvDriverConfig c = tiny();
+  c.navigation = "both";
+  c.plan_prior = true;
+  c.ego_status = false;
+  const int64_t d = c.embed_dim;
+  torch::manual_seed(3);
+  auto status = torch::tensor({{6.0f, 0.0f, 0.0f}}), target = torch::tensor({{25.0f, 4.0f}});
+  auto agents = torch::randn({1, 8, d}), acent = torch::rand({1, 8, 2});
+  auto map = torch::randn({1, 10, d}), mcent = torch::rand({1, 10, 2});
+  auto priorGradNorm = [&](bool frozen) {
+    InvDriverConfig fc = c;
+    fc.plan_prior_frozen = frozen;
+    torch::manual_seed(4);
+    PlanningHead head(fc);
+    head->forward(status, target, agents, acent, map, mcent).abs().sum().backward();
+    double prior_grad = 0, head_grad = 0;
+    for (const auto& p : head->prior->parameters())
+      if (p.grad().defined()) prior_grad += p.grad().norm().item<double>();
+    for (const auto& p : head->head->parameters())
+      if (p.grad().defined()) head_grad += p.grad().norm().item<double>();
+    EXPECT_GT(head_grad, 0.0) << "frozen " << frozen;
+    return prior_grad;
+  };
+  EXPECT_EQ(priorGradNorm(true), 0.0);
+  EXPECT_GT(priorGradNorm(false), 0.0);
+
+  torch::NoGradGuard no_grad;
+  auto correctionMoves = [&](bool anchor) {
+    InvDriverConfig ac = c;
+    ac.plan_prior_anchor = anchor;
+    torch::manual_seed(5);
+    PlanningHead head(ac);
+    head->eval();
+    auto correction = [&] {
+      return head->forward(status, target, agents, acent, map, mcent) -
+             head->priorPlan(status, target);
+    };
+    const auto before = correction();
+    for (auto& p : head->prior->parameters()) p.add_(torch::randn_like(p) * 0.5);
+    return (correction() - before).abs().max().item<double>();
+  };
+  EXPECT_GT(correctionMoves(true), 1e-2);
+  EXPECT_LT(correctionMoves(false), 1e-4);
+  InvDriverConfig bad = tiny();
+  bad.plan_prior_anchor = true;  // without plan_prior
+  EXPECT_THROW(validate(bad), std::invalid_argument);
+}
+
 }  // namespace
 }  // namespace invd
 

@@ -406,6 +406,16 @@ TEST(ImageSwap, AKnownAnswerPerModel) {
   EXPECT_LT(b["plan_m"].get<double>(), 1e-5);
   EXPECT_LT(b["plan_share"].get<double>(), 1e-4);
   EXPECT_GT(b["map_m"].get<double>(), 1e-4);
+  EXPECT_LT(b["correction_m"].get<double>(), 1e-5);  // the plan is the prior's
+  EXPECT_TRUE(a["correction_m"].is_null());           // no prior
+  // With the head back, the scene moves the plan off the prior.
+  {
+    torch::manual_seed(6);
+    for (auto& p : blind->planning_head->head->fc2->parameters()) p.normal_(0, 0.5);
+  }
+  ImageSwapProbe corrected;
+  corrected.add(blind->forward(in), blind, in, c);
+  EXPECT_GT(corrected.result()["correction_m"].get<double>(), 1e-3);
   EXPECT_TRUE(ImageSwapProbe().result().is_null());
 }
 

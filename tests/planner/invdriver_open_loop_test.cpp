@@ -407,7 +407,7 @@ TEST(ImageSwap, AKnownAnswerPerModel) {
   EXPECT_LT(b["plan_share"].get<double>(), 1e-4);
   EXPECT_GT(b["map_m"].get<double>(), 1e-4);
   EXPECT_LT(b["correction_m"].get<double>(), 1e-5);  // the plan is the prior's
-  EXPECT_TRUE(a["correction_m"].is_null());           // no prior
+  EXPECT_TRUE(a["correction_m"].is_null());          // no prior
   // With the head back, the scene moves the plan off the prior.
   {
     torch::manual_seed(6);

@@ -7,9 +7,13 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
+# Line tables only (-g1): backtraces and sanitizer reports keep file and line, and the build is a
+# quarter shorter than with full debug information (a LibTorch file here: 29 s bare, 42 s with -g).
+set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
 find_program(CCACHE ccache)
 if(CCACHE)
-  set(CMAKE_CXX_COMPILER_LAUNCHER ${CCACHE})
+  # The sloppiness lets ccache cache files that use the precompiled LibTorch header.
+  set(CMAKE_CXX_COMPILER_LAUNCHER env CCACHE_SLOPPINESS=pch_defines,time_macros ${CCACHE})
 endif()
 add_compile_options(-Wall -Wextra)
 
@@ -56,6 +60,28 @@ function(invd_library name)
   add_library(${name} STATIC ${A_SOURCES})
   target_include_directories(${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_link_libraries(${name} PUBLIC ${A_DEPS})
+endfunction()
+
+# <torch/torch.h> is most of a LibTorch file's build time: 42 s of one here, 21 s with the header
+# precompiled. It is precompiled once, for invd_invdriver (planner/invdriver/), and reused by the
+# targets that name their LibTorch files here. Their other files skip it: it costs a file without
+# LibTorch 12 s and 4 MB of object code.
+function(invd_torch_pch target)
+  if(NOT TARGET invd_invdriver)
+    return()
+  endif()
+  if(target STREQUAL "invd_invdriver")
+    target_precompile_headers(${target} PRIVATE <torch/torch.h>)
+  else()
+    target_precompile_headers(${target} REUSE_FROM invd_invdriver)
+  endif()
+  get_target_property(sources ${target} SOURCES)
+  foreach(source IN LISTS sources)
+    if(NOT source IN_LIST ARGN)
+      set_source_files_properties(${source} TARGET_DIRECTORY ${target}
+                                  PROPERTIES SKIP_PRECOMPILE_HEADERS ON)
+    endif()
+  endforeach()
 endfunction()
 
 add_subdirectory(sim/world)

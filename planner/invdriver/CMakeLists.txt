@@ -10,3 +10,7 @@ invd_library(invd_invdriver
     open_loop_draw.cpp image_swap_probe.cpp decode.cpp
   DEPS invd_planner invd_world nlohmann_json::nlohmann_json Boost::headers Eigen3::Eigen
     ${TORCH_LIBRARIES})
+invd_torch_pch(invd_invdriver intra_attention.cpp fast_kernels.cpp layers.cpp backbone.cpp
+  bev_encoder.cpp map_decoder.cpp agent_decoder.cpp motion_decoder.cpp planning_head.cpp model.cpp
+  losses.cpp inference.cpp bench.cpp profile.cpp batch.cpp ego_mlp.cpp ego_mlp_planner.cpp train.cpp
+  trainee.cpp train_state.cpp open_loop.cpp image_swap_probe.cpp decode.cpp)

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <vector>
 
 namespace invd {
@@ -20,10 +21,13 @@ constexpr int64_t kMaxCols = 32;
 
 // GCC 12 and later on x86-64 compile one copy of a function per instruction set and pick the
 // widest the CPU has when the program loads (glibc ifunc): AVX-512, AVX2 with FMA, or SSE2. The
-// wider copies contract multiply-adds into FMA, so their last bits may differ from SSE2's.
+// wider copies contract multiply-adds into FMA, so their last bits may differ from SSE2's. They
+// are optimised at -O3: at -O2, GCC 12 vectorises only loops whose trip count is a multiple of the
+// vector width, and the attention's loops run over 1-100 keys.
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12 && \
     !defined(__SANITIZE_ADDRESS__)
-#define INVD_PER_ISA __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
+#define INVD_PER_ISA \
+  __attribute__((optimize("O3"), target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
 #else
 #define INVD_PER_ISA
 #endif
@@ -72,7 +76,127 @@ INVD_PER_ISA void gemmRowMajor(const float* __restrict a, const float* __restric
   }
 }
 
+// e^x for x <= 0 (softmax after its maximum is taken off), in plain arithmetic that the
+// compiler vectorises: x = n ln2 + r with |r| <= ln2 / 2, e^r by its degree-6 Taylor polynomial
+// (relative error below 2e-7, float rounding), 2^n from the exponent bits. Below -87 it is 0, as
+// e^x rounds to (no denormal weights, whose products are slow).
+inline float expNonPositive(float x) {
+  const float y = std::max(x, -87.0f);
+  const float n = std::nearbyint(y * 1.44269504f);
+  const float r = (y - n * 0.693145751953125f) - n * 1.428606765330187e-6f;
+  float p = 1.0f / 720.0f;
+  p = p * r + 1.0f / 120.0f;
+  p = p * r + 1.0f / 24.0f;
+  p = p * r + 1.0f / 6.0f;
+  p = p * r + 0.5f;
+  p = p * r + 1.0f;
+  p = p * r + 1.0f;
+  const int32_t bits = (int32_t(n) + 127) << 23;
+  float two_n;
+  std::memcpy(&two_n, &bits, sizeof two_n);
+  return x < -87.0f ? 0.0f : p * two_n;
+}
+
+constexpr int64_t kLanes = 16;
+// gemmRowMajor's inner dimension bounds both the head width and the number of keys; longer key
+// sets (the unmasked ablation's 2,000 map points) go to LibTorch's products.
+constexpr int64_t kMaxFusedKeys = kMaxInner;
+constexpr int64_t kQueryBlock = 32;  // query rows whose scores are in the scratch at once
+
+// Softmax of each of `rows` rows of n floats, in place. Maximum and sum in kLanes partial
+// results, so that their loops vectorise.
+INVD_PER_ISA void softmaxRows(float* __restrict s, int64_t rows, int64_t n) {
+  for (int64_t r = 0; r < rows; ++r, s += n) {
+    float part[kLanes];
+    std::fill(part, part + kLanes, s[0]);
+    int64_t j = 0;
+    for (; j + kLanes <= n; j += kLanes)
+      for (int64_t l = 0; l < kLanes; ++l) part[l] = std::max(part[l], s[j + l]);
+    float top = *std::max_element(part, part + kLanes);
+    for (; j < n; ++j) top = std::max(top, s[j]);
+    for (j = 0; j < n; ++j) s[j] = expNonPositive(s[j] - top);
+    std::fill(part, part + kLanes, 0.0f);
+    for (j = 0; j + kLanes <= n; j += kLanes)
+      for (int64_t l = 0; l < kLanes; ++l) part[l] += s[j + l];
+    float sum = 0.0f;
+    for (float x : part) sum += x;
+    for (; j < n; ++j) sum += s[j];
+    const float inv = 1.0f / sum;
+    for (j = 0; j < n; ++j) s[j] *= inv;
+  }
+}
+
+// The scratch one head needs: its keys transposed, its values, and per block of queries the
+// queries, scores and outputs.
+int64_t headScratch(int64_t lk, int64_t dh) { return 2 * lk * dh + kQueryBlock * (2 * dh + lk); }
+
+// One head of one matrix: out rows (lq x dh, row stride so) = softmax(scale q k^T) v, with q, k,
+// v rows of dh floats at row strides sq, sk, sv; both products are gemmRowMajor's.
+void attendHead(const float* q, const float* k, const float* v, float* out, int64_t lq, int64_t lk,
+                int64_t dh, int64_t sq, int64_t sk, int64_t sv, int64_t so, float scale,
+                float* scratch) {
+  float* kt = scratch;               // dh x lk
+  float* vh = kt + dh * lk;          // lk x dh
+  float* qh = vh + lk * dh;          // kQueryBlock x dh
+  float* s = qh + kQueryBlock * dh;  // kQueryBlock x lk
+  float* oh = s + kQueryBlock * lk;  // kQueryBlock x dh
+  for (int64_t j = 0; j < lk; ++j)
+    for (int64_t c = 0; c < dh; ++c) {
+      kt[c * lk + j] = k[j * sk + c];
+      vh[j * dh + c] = v[j * sv + c];
+    }
+  for (int64_t i0 = 0; i0 < lq; i0 += kQueryBlock) {
+    const int64_t rows = std::min(kQueryBlock, lq - i0);
+    for (int64_t r = 0; r < rows; ++r)
+      for (int64_t c = 0; c < dh; ++c) qh[r * dh + c] = q[(i0 + r) * sq + c] * scale;
+    gemmRowMajor(qh, kt, s, rows, dh, lk);
+    softmaxRows(s, rows, lk);
+    gemmRowMajor(s, vh, oh, rows, lk, dh);
+    for (int64_t r = 0; r < rows; ++r)
+      std::copy(oh + r * dh, oh + (r + 1) * dh, out + (i0 + r) * so);
+  }
+}
+
 }  // namespace
+
+bool usesFusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v) {
+  if (torch::GradMode::is_enabled()) return false;
+  for (const auto* t : {&q, &k, &v})
+    if (t->dim() != 3 || t->scalar_type() != torch::kFloat || !t->device().is_cpu()) return false;
+  return q.size(0) == k.size(0) && k.sizes() == v.sizes() && q.size(2) == k.size(2) &&
+         k.size(1) > 0 && k.size(1) <= kMaxFusedKeys;
+}
+
+torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v,
+                             int64_t heads, double scale) {
+  TORCH_CHECK(usesFusedAttention(q, k, v),
+              "fusedAttention: q (N, Lq, d), k and v (N, Lk, d), float32 CPU, no autograd");
+  const int64_t n = q.size(0), lq = q.size(1), lk = k.size(1), d = q.size(2);
+  TORCH_CHECK(heads > 0 && d % heads == 0 && d / heads <= kMaxInner, "fusedAttention: d ", d,
+              " is not a multiple of ", heads, " heads of at most ", kMaxInner, " columns");
+  RECORD_FUNCTION(kFusedAttentionProfileName, std::vector<c10::IValue>({q, k, v}));
+  auto unit = [](const torch::Tensor& t) { return t.stride(2) == 1 ? t : t.contiguous(); };
+  const auto qc = unit(q), kc = unit(k), vc = unit(v);
+  auto out = torch::empty({n, lq, d}, q.options());
+  const int64_t dh = d / heads;
+  const float* pq = qc.data_ptr<float>();
+  const float* pk = kc.data_ptr<float>();
+  const float* pv = vc.data_ptr<float>();
+  float* po = out.data_ptr<float>();
+  const float s = float(scale);
+  // Tasks are (matrix, head) pairs; about 32k multiply-adds each at least.
+  const int64_t grain = std::max<int64_t>(1, 32768 / std::max<int64_t>(2 * lq * lk * dh, 1));
+  at::parallel_for(0, n * heads, grain, [&](int64_t begin, int64_t end) {
+    std::vector<float> scratch(size_t(headScratch(lk, dh)));
+    for (int64_t t = begin; t < end; ++t) {
+      const int64_t m = t / heads, h = t % heads;
+      attendHead(pq + m * qc.stride(0) + h * dh, pk + m * kc.stride(0) + h * dh,
+                 pv + m * vc.stride(0) + h * dh, po + (m * lq) * d + h * dh, lq, lk, dh,
+                 qc.stride(1), kc.stride(1), vc.stride(1), d, s, scratch.data());
+    }
+  });
+  return out;
+}
 
 bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b) {
   if (a.dim() < 3 || a.dim() != b.dim()) return false;

@@ -31,6 +31,23 @@ bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b);
 torch::Tensor weightedBilinearSample(const torch::Tensor& value, const torch::Tensor& grid,
                                      const torch::Tensor& weights);
 
+// Multi-head scaled dot-product attention in one pass, for inference: per matrix n and head h,
+// out[n, :, h] = softmax(scale * q[n, :, h] k[n, :, h]^T) v[n, :, h], where [.., h] is head h's
+// dh = d / heads columns. q (N, Lq, d), k and v (N, Lk, d), float32 CPU, unit stride along d
+// (rows may be strided, as in narrow views of one joint projection) -> contiguous (N, Lq, d).
+// Each head's scores stay in a scratch block of 32 x Lk floats, and both products are the small
+// register-blocked loop of batchedMatmul: none of the (N, heads, Lq, Lk) scores, nor the
+// per-head transposed copies of q, k, v and out, are tensors. Autograd off only.
+torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v,
+                             int64_t heads, double scale);
+
+// Whether fusedAttention takes these operands: autograd off, float32 CPU, 3-D, matching sizes,
+// 1 to 128 keys and head width at most 128.
+bool usesFusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v);
+
+// The profiler's name of that path.
+inline constexpr const char* kFusedAttentionProfileName = "invd.fused_attention";
+
 // Softmax over the last dimension. With autograd off, for float32 CPU tensors whose last
 // dimension is below 16 or above 32, computed as exp(x - max) / sum; otherwise torch::softmax.
 torch::Tensor softmaxLastDim(const torch::Tensor& x);

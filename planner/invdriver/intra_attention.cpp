@@ -38,6 +38,20 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
                                               const torch::Tensor& mask) {
   const int64_t b = query.size(0), nq = query.size(1), nk = key.size(1);
   const int64_t dh = dim_ / heads_;
+  if (fast_kernels_ && !mask.defined() && !(dropout_ > 0 && is_training()) &&
+      usesFusedAttention(query, key, value)) {
+    torch::Tensor q, k;
+    if (key.is_same(query)) {  // self-attention: one product for both projections
+      auto qk = torch::linear(query, torch::cat({q_proj->weight, k_proj->weight}),
+                              torch::cat({q_proj->bias, k_proj->bias}));
+      q = qk.narrow(2, 0, dim_);
+      k = qk.narrow(2, dim_, dim_);
+    } else {
+      q = q_proj(query);
+      k = k_proj(key);
+    }
+    return out_proj(fusedAttention(q, k, v_proj(value), heads_, 1.0 / std::sqrt(double(dh))));
+  }
   // Contiguous (B, h, N, dh) operands: LibTorch's batched matmul is ~2x slower on the strided
   // views.
   auto q = (q_proj(query) * (1.0 / std::sqrt(double(dh))))

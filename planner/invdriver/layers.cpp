@@ -30,7 +30,8 @@ torch::Tensor AttentionBlockImpl::forward(const torch::Tensor& q, const torch::T
                                           const torch::Tensor& kv, const torch::Tensor& kv_pos,
                                           const torch::Tensor& mask) {
   auto qq = q_pos.defined() ? q + q_pos : q;
-  auto kk = kv_pos.defined() ? kv + kv_pos : kv;
+  // Self-attention keeps one tensor for queries and keys (the fused path projects it once).
+  auto kk = kv.is_same(q) && kv_pos.is_same(q_pos) ? qq : kv_pos.defined() ? kv + kv_pos : kv;
   return norm(q + attn(qq, kk, kv, mask));
 }
 

@@ -22,7 +22,8 @@ torch::Tensor MapDecoderLayerImpl::forward(const torch::Tensor& x, const torch::
     return t.view({b, g, p, d}).transpose(1, 2).reshape({b * p, g, d});
   };
   auto y = profiledStage("invd::map_decoder/inter", [&] {
-    auto z = inter(per_point(x), per_point(pos), per_point(x), per_point(pos));
+    const auto xs = per_point(x), ps = per_point(pos);
+    auto z = inter(xs, ps, xs, ps);
     return z.view({b, p, g, d}).transpose(1, 2).reshape({b, g * p, d});
   });
   y = profiledStage("invd::map_decoder/cross", [&] { return cross(y, pos, reference, bev); });

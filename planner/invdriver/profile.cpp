@@ -35,6 +35,23 @@ double smallMatmulMacs(const prof::LegacyEvent& e) {
   return macs;
 }
 
+// q (N, Lq, d) and k (N, Lk, d): the scores and the weighted values, 2 * N * Lq * Lk * d.
+double fusedAttentionMacs(const prof::LegacyEvent& e) {
+  const auto shapes = e.shapes();
+  if (shapes.size() < 2 || shapes[0].size() != 3 || shapes[1].size() != 3) return 0;
+  return 2.0 * double(shapes[0][0]) * double(shapes[0][1]) * double(shapes[1][1]) *
+         double(shapes[0][2]);
+}
+
+// The multiply-adds of an operator the profiler has no FLOP count for, or -1 if it does not
+// count them.
+double ownKernelMacs(const prof::LegacyEvent& e) {
+  const std::string name = e.name();
+  if (name == kSmallMatmulProfileName) return smallMatmulMacs(e);
+  if (name == kFusedAttentionProfileName) return fusedAttentionMacs(e);
+  return -1;
+}
+
 struct Open {
   const prof::LegacyEvent* push;
   double child_us = 0;
@@ -105,10 +122,10 @@ void accumulate(const prof::thread_event_lists& lists, std::map<std::string, OpP
         ++r.calls;
         r.total_ms += us / 1000.0;
         r.self_ms += (us - open.child_us) / 1000.0;
-        if (countsMacs(r.op) || r.op == kSmallMatmulProfileName) {
-          const double macs = r.op == kSmallMatmulProfileName
-                                  ? smallMatmulMacs(*open.push)
-                                  : double(const_cast<prof::LegacyEvent*>(open.push)->flops()) / 2;
+        const double own = ownKernelMacs(*open.push);
+        if (countsMacs(r.op) || own >= 0) {
+          const double macs =
+              own >= 0 ? own : double(const_cast<prof::LegacyEvent*>(open.push)->flops()) / 2;
           r.macs += macs;
           if (!open.stages.empty()) rows[open.stages.back()].macs += macs;
         }

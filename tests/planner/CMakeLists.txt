@@ -18,4 +18,8 @@ if(TARGET invd_invdriver)
   invd_test(test_invdriver_motion_decoder invdriver_motion_decoder_test.cpp invd_invdriver)
   invd_test(test_invdriver_fast_inference invdriver_fast_inference_test.cpp invd_invdriver)
   invd_test(test_table2_configs table2_configs_test.cpp invd_invdriver invd_loop)
+  foreach(unit intra_attention model losses batch preprocess train open_loop
+               motion_decoder fast_inference)
+    invd_torch_pch(test_invdriver_${unit} invdriver_${unit}_test.cpp)
+  endforeach()
 endif()

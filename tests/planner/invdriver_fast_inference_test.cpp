@@ -1,5 +1,6 @@
-// The planner's fast inference path: the batched small product, the cached constant map queries
-// and the reference-kernel switch give LibTorch's own results; the profiler names every stage.
+// The planner's fast inference path: the batched small product, the fused attention, the cached
+// constant map queries and the reference-kernel switch give LibTorch's own results; the profiler
+// names every stage.
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -72,6 +73,58 @@ TEST(SoftmaxLastDim, MatchesTorchSoftmaxAtEveryLength) {
   torch::GradMode::set_enabled(true);
   softmaxLastDim(w).select(1, 3).sum().backward();
   EXPECT_TRUE(w.grad().defined()) << "with autograd it is torch::softmax";
+}
+
+// Per-head products and softmax with LibTorch's kernels: what fusedAttention must give.
+torch::Tensor perHeadAttention(const torch::Tensor& q, const torch::Tensor& k,
+                               const torch::Tensor& v, int64_t heads, double scale) {
+  const int64_t n = q.size(0), lq = q.size(1), lk = k.size(1), d = q.size(2), dh = d / heads;
+  auto split = [&](const torch::Tensor& t, int64_t l) {
+    return t.reshape({n, l, heads, dh}).transpose(1, 2);
+  };
+  auto scores = torch::matmul(split(q, lq) * scale, split(k, lk).transpose(-2, -1));
+  return torch::matmul(torch::softmax(scores, -1), split(v, lk))
+      .transpose(1, 2)
+      .reshape({n, lq, d});
+}
+
+TEST(FusedAttention, MatchesPerHeadProductsAndSoftmax) {
+  torch::manual_seed(8);
+  torch::NoGradGuard no_grad;
+  // The map decoder's inter-instance (20 x 100) and intra-instance (100 x 20) shapes, the agent
+  // queries, and sizes that are no multiple of the 16-lane loops; scores up to about +-60.
+  for (const auto& [n, lq, lk, d, heads] : {std::tuple{20, 100, 100, 64, 4},
+                                            {100, 20, 20, 64, 4},
+                                            {1, 50, 50, 64, 4},
+                                            {3, 7, 5, 12, 3},
+                                            {2, 1, 33, 8, 2},
+                                            {4, 17, 1, 16, 1}}) {
+    const auto q = torch::randn({n, lq, d}) * 4, k = torch::randn({n, lk, d}) * 4;
+    const auto v = torch::randn({n, lk, d});
+    ASSERT_TRUE(usesFusedAttention(q, k, v));
+    const auto got = fusedAttention(q, k, v, heads, 0.25);
+    EXPECT_EQ(got.sizes(), q.sizes());
+    EXPECT_LT(maxDiff(got, perHeadAttention(q, k, v, heads, 0.25)), 1e-4)
+        << n << " x " << lq << " x " << lk << " x " << d << " / " << heads;
+  }
+  // Queries and keys as narrow views of one joint projection (row stride 2d).
+  const auto qk = torch::randn({10, 20, 128}), v = torch::randn({10, 20, 64});
+  const auto q = qk.narrow(2, 0, 64), k = qk.narrow(2, 64, 64);
+  EXPECT_LT(maxDiff(fusedAttention(q, k, v, 4, 0.25), perHeadAttention(q, k, v, 4, 0.25)), 1e-5);
+}
+
+TEST(FusedAttention, OnlyWithoutAutograd) {
+  const auto x = torch::randn({2, 5, 8}, torch::requires_grad());
+  EXPECT_FALSE(usesFusedAttention(x, x, x));
+  EXPECT_THROW(fusedAttention(x, x, x, 2, 1.0), c10::Error);
+  torch::NoGradGuard no_grad;
+  EXPECT_TRUE(usesFusedAttention(x, x, x));
+  EXPECT_FALSE(usesFusedAttention(x, x.narrow(1, 0, 4), x)) << "keys and values differ in length";
+  EXPECT_FALSE(usesFusedAttention(x.to(torch::kDouble), x, x));
+  const auto one = torch::randn({1, 1, 8}), many = torch::randn({1, 129, 8});
+  EXPECT_FALSE(usesFusedAttention(one, many, many)) << "a long key set";
+  const auto most = many.narrow(1, 0, 128);
+  EXPECT_TRUE(usesFusedAttention(one, most, most));
 }
 
 TEST(WeightedBilinearSample, EqualsGridSamplerWeightedOverItsPoints) {

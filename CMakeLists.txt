@@ -7,8 +7,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE RelWithDebInfo)
 endif()
-# Line tables only (-g1): backtraces and sanitizer reports keep file and line, and the build is a
-# quarter shorter than with full debug information (a LibTorch file here: 29 s bare, 42 s with -g).
+# Line tables only (-g1): backtraces and sanitizer reports keep file and line, at little build
+# cost (full -g made one LibTorch file, layers.cpp measured alone, take 42 s instead of 29 s).
 set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O2 -g1 -DNDEBUG")
 find_program(CCACHE ccache)
 if(CCACHE)

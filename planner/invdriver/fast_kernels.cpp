@@ -78,8 +78,9 @@ INVD_PER_ISA void gemmRowMajor(const float* __restrict a, const float* __restric
 
 // e^x for x <= 0 (softmax after its maximum is taken off), in plain arithmetic that the
 // compiler vectorises: x = n ln2 + r with |r| <= ln2 / 2, e^r by its degree-6 Taylor polynomial
-// (relative error below 2e-7, float rounding), 2^n from the exponent bits. Below -87 it is 0, as
-// e^x rounds to (no denormal weights, whose products are slow).
+// (relative error below 2e-7, float rounding), 2^n from the exponent bits. Below -87 (e^-87 is
+// 1.6e-38, near the smallest normal float) it is 0, so that no weight is denormal: products of
+// denormals are slow, and a softmax sum (>= 1) cannot tell.
 inline float expNonPositive(float x) {
   const float y = std::max(x, -87.0f);
   const float n = std::nearbyint(y * 1.44269504f);

@@ -16,6 +16,7 @@
 
 #include "planner/baselines.h"
 #include "planner/invdriver/profile.h"
+#include "planner/invdriver/runtime.h"
 #include "render/memory.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
@@ -204,6 +205,13 @@ void registerPlanner(const InvDriverConfig& config, int threads) {
         {"parameters", double(r.parameters)},
         {"rss_mb", double(renderMemory()) / (1024.0 * 1024.0)}};
   });
+  registerPlannerCase("planner/blas_kernels", [config, threads] {
+    const BlasCoreBenchResult r = benchBlasCores(config, threads, 20, 2);
+    return std::vector<std::pair<const char*, double>>{
+        {"blas_ab", r.available ? 1.0 : 0.0},    {"blas_own_ms_mean", r.core_ms_mean},
+        {"blas_own_ms_p95", r.core_ms_p95},      {"blas_avx512_ms_mean", r.avx512_ms_mean},
+        {"blas_avx512_ms_p95", r.avx512_ms_p95}, {"blas_plan_max_abs_diff", r.plan_max_abs_diff}};
+  });
   registerPlannerCase("planner/masked_vs_unmasked_call", [config, threads] {
     const AttentionModeCallResult r = benchAttentionModes(config, threads, 10, 2);
     return std::vector<std::pair<const char*, double>>{{"masked_call_ms", r.masked_ms_mean},
@@ -288,6 +296,11 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       for (const char* k : {"masked_call_ms", "masked_call_ms_p95", "unmasked_call_ms",
                             "unmasked_call_ms_p95", "call_speedup"})
         out[k] = get(std::string("planner/masked_vs_unmasked_call/") + k);
+      for (const char* k : {"blas_ab", "blas_own_ms_mean", "blas_own_ms_p95", "blas_avx512_ms_mean",
+                            "blas_avx512_ms_p95", "blas_plan_max_abs_diff"})
+        out[k] = get(std::string("planner/blas_kernels/") + k);
+      out["blas_core"] = blasCore();
+      out["blas_avx512_core"] = avx512BlasCore();
       out["speedup_vs_reference"] = out["reference_ms_mean"].get<double>() /
                                     std::max(out["planner_ms_mean"].get<double>(), 1e-9);
       if (a.profile) {

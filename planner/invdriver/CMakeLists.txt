@@ -9,8 +9,16 @@ invd_library(invd_invdriver
     open_loop_geometry.cpp open_loop_ap.cpp open_loop_eval.cpp open_loop_report.cpp
     open_loop_draw.cpp image_swap_probe.cpp decode.cpp
   DEPS invd_planner invd_world nlohmann_json::nlohmann_json Boost::headers Eigen3::Eigen
-    ${TORCH_LIBRARIES})
-invd_torch_pch(invd_invdriver intra_attention.cpp fast_kernels.cpp layers.cpp backbone.cpp
+    ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
+# at::parallel_for is a header template that uses OpenMP only where the including file is
+# compiled with it: without the flag, fast_kernels.cpp ran every loop on the calling thread. It
+# runs on LibTorch's own OpenMP threads (the same libgomp). Only that file takes the flag, and so
+# it skips the precompiled header, which is built without it.
+find_package(OpenMP REQUIRED COMPONENTS CXX)
+set_source_files_properties(fast_kernels.cpp TARGET_DIRECTORY invd_invdriver
+                            PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
+target_link_libraries(invd_invdriver PUBLIC ${OpenMP_CXX_LIBRARIES})
+invd_torch_pch(invd_invdriver intra_attention.cpp layers.cpp backbone.cpp
   bev_encoder.cpp map_decoder.cpp agent_decoder.cpp motion_decoder.cpp planning_head.cpp model.cpp
   losses.cpp inference.cpp bench.cpp profile.cpp batch.cpp ego_mlp.cpp ego_mlp_planner.cpp train.cpp
   trainee.cpp train_state.cpp open_loop.cpp image_swap_probe.cpp decode.cpp)

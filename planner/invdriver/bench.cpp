@@ -6,6 +6,8 @@
 #include <chrono>
 #include <functional>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "planner/invdriver/inference.h"
@@ -99,15 +101,14 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
-// Wall times (ms) of `iterations` calls of each planner, the calls alternating and each planner
-// first on every other round, so that neither gains from the other's warm caches. `after_a`
-// runs after each call of `a` (to read its lastTiming()).
+// Wall times (ms) of `iterations` runs of `a` and `b`, alternating, each first on every other
+// round, so that neither gains from the other's warm caches. `after_a` runs after each `a`.
 std::pair<std::vector<double>, std::vector<double>> timeAlternately(
-    InvDriverPlanner& a, InvDriverPlanner& b, const Observation& obs, int iterations,
+    const std::function<void()>& a, const std::function<void()>& b, int iterations,
     const std::function<void()>& after_a = [] {}) {
-  auto timed = [&obs](InvDriverPlanner& p) {
+  auto timed = [](const std::function<void()>& f) {
     const auto t0 = Clock::now();
-    p.plan(obs);
+    f();
     return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
   };
   std::vector<double> ta, tb;
@@ -136,10 +137,12 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, 
     r.plan_max_abs_diff =
         std::max(r.plan_max_abs_diff, maxPlanDifference(planner.plan(obs), reference.plan(obs)));
   std::vector<double> model, pre;
-  const auto [total, ref] = timeAlternately(planner, reference, obs, iterations, [&] {
-    model.push_back(planner.lastTiming().model_ms);
-    pre.push_back(planner.lastTiming().preprocess_ms);
-  });
+  const auto [total, ref] =
+      timeAlternately([&] { planner.plan(obs); }, [&] { reference.plan(obs); }, iterations,
+                      [&] {
+                        model.push_back(planner.lastTiming().model_ms);
+                        pre.push_back(planner.lastTiming().preprocess_ms);
+                      });
   r.threads = threads;
   r.iterations = int(total.size());
   r.parameters = planner.parameterCount();
@@ -170,7 +173,7 @@ AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int t
     a.plan(obs);
     b.plan(obs);
   }
-  const auto [ta, tb] = timeAlternately(a, b, obs, iterations);
+  const auto [ta, tb] = timeAlternately([&] { a.plan(obs); }, [&] { b.plan(obs); }, iterations);
   r.threads = threads;
   r.iterations = int(ta.size());
   r.masked_ms_mean = mean(ta);
@@ -178,6 +181,36 @@ AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int t
   r.unmasked_ms_mean = mean(tb);
   r.unmasked_ms_p95 = percentile(tb, 0.95);
   r.speedup = r.unmasked_ms_mean / std::max(r.masked_ms_mean, 1e-9);
+  return r;
+}
+
+BlasCoreBenchResult benchBlasCores(const InvDriverConfig& config, int threads, int iterations,
+                                   int warmup) {
+  BlasCoreBenchResult r;
+  r.core = blasCore();
+  r.avx512_core = avx512BlasCore();
+  if (r.core.empty() || r.avx512_core.empty() || r.avx512_core == r.core) return r;
+  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
+  InvDriverPlannerOptions opts;
+  opts.threads = threads;
+  InvDriverPlanner planner(config, rig, opts);
+  const Observation obs = syntheticObservation(rig);
+  auto under = [&](const std::string& core) {
+    if (!selectBlasCore(core)) throw std::runtime_error("OpenBLAS did not switch to " + core);
+    return planner.plan(obs);
+  };
+  for (int i = 0; i < std::max(1, warmup); ++i)
+    r.plan_max_abs_diff =
+        std::max(r.plan_max_abs_diff, maxPlanDifference(under(r.core), under(r.avx512_core)));
+  const auto [own, avx512] =
+      timeAlternately([&] { under(r.core); }, [&] { under(r.avx512_core); }, iterations);
+  selectBlasCore(r.core);  // leave the process as it was
+  r.available = true;
+  r.iterations = int(own.size());
+  r.core_ms_mean = mean(own);
+  r.core_ms_p95 = percentile(own, 0.95);
+  r.avx512_ms_mean = mean(avx512);
+  r.avx512_ms_p95 = percentile(avx512, 0.95);
   return r;
 }
 

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 
 #include "planner/invdriver/config.h"
 #include "planner/planner.h"
@@ -54,5 +55,21 @@ struct AttentionModeCallResult {
 };
 AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int threads = 2,
                                             int iterations = 10, int warmup = 2);
+
+// The planner under the OpenBLAS kernels this process runs (blasCore(), runtime.h) against
+// OpenBLAS's AVX-512 kernels for this CPU (avx512BlasCore()): one planner whose calls alternate
+// between the two, the core switched before each call (so the switch is inside both timings),
+// and the process's core restored at the end. available is false, and nothing is timed, when
+// the process already runs the AVX-512 core or either is unknown.
+struct BlasCoreBenchResult {
+  bool available = false;
+  std::string core, avx512_core;
+  int iterations = 0;
+  double core_ms_mean = 0, core_ms_p95 = 0;
+  double avx512_ms_mean = 0, avx512_ms_p95 = 0;
+  double plan_max_abs_diff = 0;  // largest difference of a plan point between the two (m)
+};
+BlasCoreBenchResult benchBlasCores(const InvDriverConfig& config, int threads = 2,
+                                   int iterations = 20, int warmup = 2);
 
 }  // namespace invd

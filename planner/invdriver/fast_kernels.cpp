@@ -6,6 +6,9 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <mutex>
+#include <set>
+#include <thread>
 #include <vector>
 
 namespace invd {
@@ -197,6 +200,16 @@ torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, con
     }
   });
   return out;
+}
+
+int parallelForThreads(int64_t tasks) {
+  std::mutex mutex;
+  std::set<std::thread::id> seen;
+  at::parallel_for(0, tasks, 1, [&](int64_t, int64_t) {
+    std::lock_guard<std::mutex> lock(mutex);
+    seen.insert(std::this_thread::get_id());
+  });
+  return int(seen.size());
 }
 
 bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b) {

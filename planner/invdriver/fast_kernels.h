@@ -48,6 +48,10 @@ bool usesFusedAttention(const torch::Tensor& q, const torch::Tensor& k, const to
 // The profiler's name of that path.
 inline constexpr const char* kFusedAttentionProfileName = "invd.fused_attention";
 
+// How many distinct threads ran at::parallel_for over `tasks` one-item tasks in this file's
+// kernels (tests: at::parallel_for only spreads work where its caller is compiled with OpenMP).
+int parallelForThreads(int64_t tasks);
+
 // Softmax over the last dimension. With autograd off, for float32 CPU tensors whose last
 // dimension is below 16 or above 32, computed as exp(x - max) / sum; otherwise torch::softmax.
 torch::Tensor softmaxLastDim(const torch::Tensor& x);

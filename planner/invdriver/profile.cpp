@@ -253,9 +253,13 @@ std::string profileMarkdown(const InferenceProfile& p, size_t top) {
   if (c.nominal_gflops > 0)
     std::snprintf(buf, sizeof buf,
                   " and %.0f %% of the nominal peak (%.1f GFLOP/s: %d threads x %.2f GHz x %d "
-                  "fp32 lanes x 2 FMA pipes x 2).\n\n",
+                  "fp32 lanes x 2 FMA pipes x 2)%s.\n\n",
                   100.0 * gflops / c.nominal_gflops, c.nominal_gflops, p.threads, c.clock_ghz,
-                  c.vector_lanes);
+                  c.vector_lanes,
+                  c.sgemm_gflops > c.nominal_gflops
+                      ? "; the sgemm beats that peak, so the cores run faster than the clock "
+                        "/proc/cpuinfo reports"
+                      : "");
   else
     std::snprintf(buf, sizeof buf, "; the nominal peak is unknown here.\n\n");
   s += buf;

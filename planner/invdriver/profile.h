@@ -24,7 +24,9 @@ struct OpProfileRow {
 // What these threads can do, for the planner's GFLOP/s to be read against: a measured ceiling (a
 // 1024^3 single-precision product through LibTorch's BLAS) and a nominal peak (threads x the
 // reported clock x the widest vector the CPU reports x 2 FMA pipes x 2 FLOP). The peak assumes
-// every thread has a core and two full-width FMA pipes of its own; it is an upper bound.
+// every thread has a core and two full-width FMA pipes of its own. It bounds the machine only if
+// the reported clock is the running one: this VM reports its 2.1 GHz time-stamp clock, and with
+// OpenBLAS's AVX-512 kernels a 1024^3 sgemm ran above that "peak" (333 against 268 GFLOP/s).
 struct ComputeCeiling {
   double sgemm_gflops = 0;    // measured, at the profile's thread count
   double nominal_gflops = 0;  // 0 where the clock or the vector width is unknown

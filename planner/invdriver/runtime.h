@@ -2,6 +2,7 @@
 #pragma once
 
 #include <cstddef>
+#include <string>
 
 namespace invd {
 
@@ -18,5 +19,23 @@ bool retainFreedMemory(size_t threshold_bytes = size_t(1) << 30);
 // variable when the process starts, so a parent must set it in the environment of its children
 // (suite workers). True if this process runs with it.
 bool ompWaitPolicyPassive();
+
+// The kernel family OpenBLAS runs (its OPENBLAS_CORETYPE names: "Haswell", "SkylakeX", ...), or
+// "" when the process's BLAS is not OpenBLAS with run-time dispatch.
+std::string blasCore();
+
+// Switches OpenBLAS to the named kernel family (a name OPENBLAS_CORETYPE takes) through its
+// exported gotoblas_dynamic_quit/init. Call while no other thread is inside BLAS. False, and
+// nothing changed, if the BLAS is not OpenBLAS, the name is not one of its cores, or the CPU lacks
+// the family's instructions.
+bool selectBlasCore(const std::string& name);
+
+// OpenBLAS's AVX-512 core for this CPU, the one its own detection gives (Cooperlake with
+// AVX512-BF16, else SkylakeX); "" without AVX-512 (F, DQ, BW, VL) or without OpenBLAS. OpenBLAS
+// reads OPENBLAS_CORETYPE when it loads, and this machine's environment sets it to Haswell, the
+// AVX2 kernels: a 1024^3 sgemm on the two cores ran at ~175 GFLOP/s with them and ~320 with
+// SkylakeX. InvDrive keeps the environment's choice (results stay bit-identical across hosts
+// that share it); `invdrive bench planner` times the planner under both.
+std::string avx512BlasCore();
 
 }  // namespace invd

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "planner/invdriver/fast_kernels.h"
+
 namespace invd {
 namespace {
 
@@ -48,13 +50,27 @@ BevLayerImpl::BevLayerImpl(const InvDriverConfig& c)
 torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor& pos,
                                     const torch::Tensor& value, const BevVisibility& vis) {
   const int64_t b = q.size(0), n = q.size(1), d = q.size(2);
-  auto v = value_proj(value.permute({0, 2, 3, 1})).permute({0, 3, 1, 2}).contiguous();
+  auto v = value_proj(value.permute({0, 2, 3, 1}));  // (B*C, Hf, Wf, d)
   // Learned per-camera/per-height weights, softmax over the valid points only; a cell no camera
   // sees gets zero.
   auto logits = weights(q + pos).view({b, n, cams_, heights_});
   logits = logits.masked_fill(vis.valid.logical_not(), -1e4);
   auto w = torch::softmax(logits.flatten(2), -1).view({b, n, cams_, heights_});
+  auto x = norm(q + out_proj(lift(v, w, vis)));
+  // Convolutional refinement on the grid.
+  if (!refine->is_empty()) {
+    auto grid2d = x.transpose(1, 2).reshape({b, d, size_y_, size_x_});
+    x = refine->forward(grid2d).flatten(2).transpose(1, 2);
+  }
+  return ffn(x);
+}
+
+torch::Tensor BevLayerImpl::lift(const torch::Tensor& value, const torch::Tensor& w,
+                                 const BevVisibility& vis) const {
+  if (vis.grid.empty()) return liftToQueries(value, vis.dense_grid, w);
   // Sample each camera at its visible pillar points and add them, weighted, into their cells.
+  const int64_t b = w.size(0), n = w.size(1), d = value.size(3);
+  const auto v = value.permute({0, 3, 1, 2}).contiguous();  // (B*C, d, Hf, Wf)
   std::vector<torch::Tensor> rows;
   for (int64_t i = 0; i < b; ++i) {
     std::vector<torch::Tensor> cells, contrib;
@@ -68,17 +84,11 @@ torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor&
       cells.push_back(vis.cell[k]);
       contrib.push_back(s * wk.unsqueeze(1));
     }
-    auto row = torch::zeros({n, d}, q.options());
+    auto row = torch::zeros({n, d}, value.options());
     if (!cells.empty()) row = row.index_add(0, torch::cat(cells), torch::cat(contrib));
     rows.push_back(row);
   }
-  auto x = norm(q + out_proj(torch::stack(rows)));
-  // Convolutional refinement on the grid.
-  if (!refine->is_empty()) {
-    auto grid2d = x.transpose(1, 2).reshape({b, d, size_y_, size_x_});
-    x = refine->forward(grid2d).flatten(2).transpose(1, 2);
-  }
-  return ffn(x);
+  return torch::stack(rows);
 }
 
 BevEncoderImpl::BevEncoderImpl(const InvDriverConfig& config) : config_(config) {
@@ -129,11 +139,13 @@ std::pair<torch::Tensor, torch::Tensor> BevEncoderImpl::project(
 }
 
 BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
-                                         const torch::Tensor& extrinsics) const {
+                                         const torch::Tensor& extrinsics, bool lists) const {
   auto [grid, valid] = project(intrinsics, extrinsics);
   const int64_t bc = grid.size(0), z = int64_t(config_.pillar_heights.size());
   BevVisibility vis;
-  vis.valid = valid.permute({0, 2, 1, 3});           // (B, N, C, Z)
+  vis.valid = valid.permute({0, 2, 1, 3});  // (B, N, C, Z)
+  vis.dense_grid = grid;
+  if (!lists) return vis;
   auto flat_valid = valid.flatten(0, 1).flatten(1);  // (B*C, N*Z)
   auto flat_grid = grid.view({bc, -1, 2});
   for (int64_t k = 0; k < bc; ++k) {
@@ -145,14 +157,19 @@ BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
   return vis;
 }
 
+bool BevEncoderImpl::fusedPath(const torch::Tensor& features) const {
+  return fast_kernels_ && !torch::GradMode::is_enabled() &&
+         features.scalar_type() == torch::kFloat && features.device().is_cpu();
+}
+
 torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
                                       const torch::Tensor& intrinsics,
                                       const torch::Tensor& extrinsics) {
   TORCH_CHECK(features.dim() == 5 && features.size(1) == config_.num_cameras,
               "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
-  const BevVisibility vis =
-      visibility(intrinsics.to(features.scalar_type()), extrinsics.to(features.scalar_type()));
+  const BevVisibility vis = visibility(intrinsics.to(features.scalar_type()),
+                                       extrinsics.to(features.scalar_type()), !fusedPath(features));
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
   auto pos = pos_enc(cells01).unsqueeze(0);
   auto x = queries.unsqueeze(0).expand({b, -1, -1});

@@ -72,6 +72,7 @@ void InvDriverModelImpl::setReferenceKernels(bool reference) {
     else if (auto* sampling = dynamic_cast<BevSamplingAttentionImpl*>(m.get()))
       sampling->setFastKernels(!reference);
   map_decoder->setConstantQueryCache(!reference);
+  bev_encoder->setFastKernels(!reference);
 }
 
 int64_t parameterCount(const torch::nn::Module& m) {

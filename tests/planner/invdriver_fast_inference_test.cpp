@@ -142,9 +142,31 @@ TEST(WeightedBilinearSample, EqualsGridSamplerWeightedOverItsPoints) {
   EXPECT_THROW(weightedBilinearSample(value, grid.narrow(1, 0, 5), weights), std::exception);
 }
 
+TEST(LiftToQueries, EqualsEachViewSampledWeightedAndAdded) {
+  torch::manual_seed(8);
+  torch::NoGradGuard no_grad;
+  const int64_t b = 2, views = 3, c = 6, h = 5, w = 8, q = 13, z = 4;
+  const auto value = torch::randn({b * views, c, h, w});
+  auto grid = torch::rand({b * views, q, z, 2}) * 2.4 - 1.2;  // some points outside the image
+  grid.select(2, 0).fill_(-2.0);                              // as the encoder marks invalid ones
+  auto weights = torch::rand({b, q, views, z});
+  weights.select(3, 1).zero_();                                        // skipped points
+  const auto sampled = torch::grid_sampler(value, grid, 0, 0, false);  // (B*S, C, Q, Z)
+  const auto per_view = (sampled * weights.permute({0, 2, 1, 3}).reshape({b * views, 1, q, z}))
+                            .sum(-1)
+                            .view({b, views, c, q});
+  const auto want = per_view.sum(1).transpose(1, 2);  // (B, Q, C)
+  const auto got = liftToQueries(value.permute({0, 2, 3, 1}), grid, weights);
+  ASSERT_EQ(got.sizes(), want.sizes());
+  EXPECT_LT(maxDiff(got, want), 1e-5);
+  EXPECT_GT(want.abs().max().item<double>(), 0.1);
+  EXPECT_THROW(liftToQueries(value, grid, weights.narrow(2, 0, 2)), std::exception);
+}
+
 InvDriverConfig cpuConfig() { return cpuProfile(); }  // the shipped model's size
 
 void expectSameOutputs(const ModelOutput& a, const ModelOutput& b, double tol) {
+  EXPECT_LT(maxDiff(a.bev, b.bev), tol);
   EXPECT_LT(maxDiff(a.plan, b.plan), tol);
   EXPECT_LT(maxDiff(a.map_points, b.map_points), tol);
   EXPECT_LT(maxDiff(a.map_logits, b.map_logits), tol);
@@ -172,7 +194,7 @@ TEST(FastInference, ReferenceKernelsGiveTheSameOutputs) {
   const InvDriverConfig c = cpuConfig();
   auto [fast, reference] = ModelPair(c, 3);
   torch::manual_seed(4);
-  const ModelInput in = randomInput(c, 1);
+  const ModelInput in = randomInput(c, 2);  // two frames: the batch index of every kernel
   torch::InferenceMode guard;
   const ModelOutput a = fast(in), b = reference(in);
   expectSameOutputs(a, b, 1e-4);

@@ -55,7 +55,10 @@ BackboneImpl::BackboneImpl(const InvDriverConfig& config) {
 torch::Tensor BackboneImpl::forward(const torch::Tensor& images) {
   TORCH_CHECK(images.dim() == 5, "Backbone: images must be (B, C, 3, H, W)");
   const int64_t b = images.size(0), c = images.size(1);
-  auto f = proj(body->forward(images.flatten(0, 1)));
+  auto x = images.flatten(0, 1);
+  if (fast_kernels_ && !torch::GradMode::is_enabled() && x.device().is_cpu())
+    x = x.contiguous(torch::MemoryFormat::ChannelsLast);
+  auto f = proj(body->forward(x)).contiguous();
   return f.view({b, c, f.size(1), f.size(2), f.size(3)});
 }
 

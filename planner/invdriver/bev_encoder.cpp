@@ -59,7 +59,10 @@ torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor&
   auto x = norm(q + out_proj(lift(v, w, vis)));
   // Convolutional refinement on the grid.
   if (!refine->is_empty()) {
-    auto grid2d = x.transpose(1, 2).reshape({b, d, size_y_, size_x_});
+    // Channels last on the fast path: the (B, N, d) rows are that layout already, and oneDNN
+    // takes it without reordering.
+    auto grid2d = vis.fast ? x.view({b, size_y_, size_x_, d}).permute({0, 3, 1, 2})
+                           : x.transpose(1, 2).reshape({b, d, size_y_, size_x_});
     x = refine->forward(grid2d).flatten(2).transpose(1, 2);
   }
   return ffn(x);
@@ -67,7 +70,7 @@ torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor&
 
 torch::Tensor BevLayerImpl::lift(const torch::Tensor& value, const torch::Tensor& w,
                                  const BevVisibility& vis) const {
-  if (vis.grid.empty()) return liftToQueries(value, vis.dense_grid, w);
+  if (vis.fast) return liftToQueries(value, vis.dense_grid, w);
   // Sample each camera at its visible pillar points and add them, weighted, into their cells.
   const int64_t b = w.size(0), n = w.size(1), d = value.size(3);
   const auto v = value.permute({0, 3, 1, 2}).contiguous();  // (B*C, d, Hf, Wf)
@@ -139,13 +142,14 @@ std::pair<torch::Tensor, torch::Tensor> BevEncoderImpl::project(
 }
 
 BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
-                                         const torch::Tensor& extrinsics, bool lists) const {
+                                         const torch::Tensor& extrinsics, bool fast) const {
   auto [grid, valid] = project(intrinsics, extrinsics);
   const int64_t bc = grid.size(0), z = int64_t(config_.pillar_heights.size());
   BevVisibility vis;
   vis.valid = valid.permute({0, 2, 1, 3});  // (B, N, C, Z)
   vis.dense_grid = grid;
-  if (!lists) return vis;
+  vis.fast = fast;
+  if (fast) return vis;
   auto flat_valid = valid.flatten(0, 1).flatten(1);  // (B*C, N*Z)
   auto flat_grid = grid.view({bc, -1, 2});
   for (int64_t k = 0; k < bc; ++k) {
@@ -169,12 +173,15 @@ torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
               "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
   const BevVisibility vis = visibility(intrinsics.to(features.scalar_type()),
-                                       extrinsics.to(features.scalar_type()), !fusedPath(features));
+                                       extrinsics.to(features.scalar_type()), fusedPath(features));
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
   auto pos = pos_enc(cells01).unsqueeze(0);
   auto x = queries.unsqueeze(0).expand({b, -1, -1});
   for (const auto& layer : *layers) x = layer->as<BevLayer>()->forward(x, pos, value, vis);
-  return x.transpose(1, 2).reshape({b, d, config_.bev_size_y, config_.bev_size_x});
+  const int64_t hb = config_.bev_size_y, wb = config_.bev_size_x;
+  // The fast path hands its rows on as they are, a channels-last (B, d, Hb, Wb) view.
+  return vis.fast ? x.view({b, hb, wb, d}).permute({0, 3, 1, 2})
+                  : x.transpose(1, 2).reshape({b, d, hb, wb});
 }
 
 }  // namespace invd

@@ -14,9 +14,12 @@
 namespace invd {
 
 // The pillar points that land inside each camera (typically ~1/5 of all): sampling only these
-// is ~5x cheaper than sampling every (cell, height, camera) and masking. The lists are empty on
-// the fast inference path, which reads the dense grid and skips points of weight 0.
+// is ~5x cheaper than sampling every (cell, height, camera) and masking.
 struct BevVisibility {
+  // The fast inference path (BevEncoder::setFastKernels): the lists stay empty, the layers lift
+  // with liftToQueries (fast_kernels.h), which reads the dense grid and skips points of weight 0,
+  // and refine the grid channels last.
+  bool fast = false;
   torch::Tensor valid;               // (B, N, C, Z) bool
   torch::Tensor dense_grid;          // (B*C, N, Z, 2): every point, -2 (outside) where not valid
   std::vector<torch::Tensor> grid;   // per (b, c): (1, 1, K, 2) grid_sample coordinates
@@ -37,7 +40,7 @@ class BevLayerImpl : public torch::nn::Module {
   Ffn ffn{nullptr};
 
  private:
-  // The cameras sampled into the cells: liftToQueries (fast_kernels.h) when vis has no lists.
+  // The cameras sampled into the cells, weighted by w (B, N, C, Z).
   torch::Tensor lift(const torch::Tensor& value, const torch::Tensor& w,
                      const BevVisibility& vis) const;
   int64_t cams_, heights_, size_x_, size_y_;
@@ -55,11 +58,11 @@ class BevEncoderImpl : public torch::nn::Module {
   // validity (B, C, N, Z): in front of the camera (depth > 0.1 m) and inside the image.
   std::pair<torch::Tensor, torch::Tensor> project(const torch::Tensor& intrinsics,
                                                   const torch::Tensor& extrinsics) const;
-  // With lists = false only valid and dense_grid are filled (the fused lifting reads no more).
+  // With fast = true only valid and dense_grid are filled (the fused lifting reads no more).
   BevVisibility visibility(const torch::Tensor& intrinsics, const torch::Tensor& extrinsics,
-                           bool lists = true) const;
+                           bool fast = false) const;
   // Off: LibTorch's kernels only (FastInference tests, `bench` reference); on by default, and
-  // then inference with autograd off lifts the cameras with one fused kernel.
+  // then inference with autograd off takes the fast path of BevVisibility.
   void setFastKernels(bool on) { fast_kernels_ = on; }
   // Cell centres, (N, 2) metres, row-major over (y, x).
   torch::Tensor cellCentres() const;

@@ -73,6 +73,7 @@ void InvDriverModelImpl::setReferenceKernels(bool reference) {
       sampling->setFastKernels(!reference);
   map_decoder->setConstantQueryCache(!reference);
   bev_encoder->setFastKernels(!reference);
+  backbone->setFastKernels(!reference);
 }
 
 int64_t parameterCount(const torch::nn::Module& m) {

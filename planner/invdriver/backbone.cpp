@@ -1,40 +1,9 @@
 #include "planner/invdriver/backbone.h"
 
-#include <algorithm>
+#include "planner/invdriver/fast_norm.h"
+#include "planner/invdriver/layers.h"
 
 namespace invd {
-namespace {
-
-torch::nn::GroupNorm groupNorm(int64_t channels) {
-  int64_t groups = std::min<int64_t>(8, channels);
-  while (channels % groups != 0) --groups;
-  return torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, channels));
-}
-
-torch::nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride) {
-  return torch::nn::Conv2d(
-      torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1).bias(false));
-}
-
-// conv-GN-ReLU-conv-GN + identity, ReLU.
-class ResBlockImpl : public torch::nn::Module {
- public:
-  explicit ResBlockImpl(int64_t c) {
-    conv1 = register_module("conv1", conv3x3(c, c, 1));
-    gn1 = register_module("gn1", groupNorm(c));
-    conv2 = register_module("conv2", conv3x3(c, c, 1));
-    gn2 = register_module("gn2", groupNorm(c));
-  }
-  torch::Tensor forward(const torch::Tensor& x) {
-    auto h = torch::relu(gn1(conv1(x)));
-    return torch::relu(x + gn2(conv2(h)));
-  }
-  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
-  torch::nn::GroupNorm gn1{nullptr}, gn2{nullptr};
-};
-TORCH_MODULE(ResBlock);
-
-}  // namespace
 
 BackboneImpl::BackboneImpl(const InvDriverConfig& config) {
   torch::nn::Sequential seq;
@@ -43,7 +12,7 @@ BackboneImpl::BackboneImpl(const InvDriverConfig& config) {
     seq->push_back(conv3x3(in, c, 2));
     seq->push_back(groupNorm(c));
     seq->push_back(torch::nn::Functional(torch::relu));
-    for (int i = 0; i < config.backbone_blocks; ++i) seq->push_back(ResBlock(c));
+    for (int i = 0; i < config.backbone_blocks; ++i) seq->push_back(ConvResBlock(c));
     in = c;
     stride_ *= 2;
   }
@@ -58,7 +27,18 @@ torch::Tensor BackboneImpl::forward(const torch::Tensor& images) {
   auto x = images.flatten(0, 1);
   if (fast_kernels_ && !torch::GradMode::is_enabled() && x.device().is_cpu())
     x = x.contiguous(torch::MemoryFormat::ChannelsLast);
-  auto f = proj(body->forward(x)).contiguous();
+  // body->forward(x), with each stage's GroupNorm and ReLU as one step (fast_norm.h).
+  for (auto it = body->begin(); it != body->end(); ++it) {
+    const auto* norm = it->ptr()->as<torch::nn::GroupNormImpl>();
+    const auto next = std::next(it);
+    if (norm && next != body->end() && next->ptr()->as<torch::nn::FunctionalImpl>()) {
+      x = groupNormRelu(x, *norm);  // the stage's Functional is torch::relu
+      it = next;
+    } else {
+      x = it->forward(x);
+    }
+  }
+  auto f = proj(x).contiguous();
   return f.view({b, c, f.size(1), f.size(2), f.size(3)});
 }
 

@@ -5,28 +5,6 @@
 #include "planner/invdriver/fast_kernels.h"
 
 namespace invd {
-namespace {
-
-class ConvBlockImpl : public torch::nn::Module {
- public:
-  explicit ConvBlockImpl(int64_t c) {
-    int64_t groups = std::min<int64_t>(8, c);
-    while (c % groups != 0) --groups;
-    auto opts = torch::nn::Conv2dOptions(c, c, 3).padding(1).bias(false);
-    conv1 = register_module("conv1", torch::nn::Conv2d(opts));
-    gn1 = register_module("gn1", torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, c)));
-    conv2 = register_module("conv2", torch::nn::Conv2d(opts));
-    gn2 = register_module("gn2", torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, c)));
-  }
-  torch::Tensor forward(const torch::Tensor& x) {
-    return torch::relu(x + gn2(conv2(torch::relu(gn1(conv1(x))))));
-  }
-  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
-  torch::nn::GroupNorm gn1{nullptr}, gn2{nullptr};
-};
-TORCH_MODULE(ConvBlock);
-
-}  // namespace
 
 BevLayerImpl::BevLayerImpl(const InvDriverConfig& c)
     : cams_(c.num_cameras),
@@ -39,7 +17,7 @@ BevLayerImpl::BevLayerImpl(const InvDriverConfig& c)
   out_proj = register_module("out_proj", torch::nn::Linear(d, d));
   norm = register_module("norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
   torch::nn::Sequential seq;
-  for (int i = 0; i < c.bev_conv_blocks; ++i) seq->push_back(ConvBlock(d));
+  for (int i = 0; i < c.bev_conv_blocks; ++i) seq->push_back(ConvResBlock(d));
   refine = register_module("refine", seq);
   ffn = register_module("ffn", Ffn(d, c.ffn_dim, c.dropout));
   torch::NoGradGuard no_grad;

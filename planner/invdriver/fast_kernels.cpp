@@ -11,6 +11,8 @@
 #include <thread>
 #include <vector>
 
+#include "planner/invdriver/per_isa.h"
+
 namespace invd {
 namespace {
 
@@ -21,19 +23,6 @@ constexpr int64_t kMaxInner = 128;
 // by 1.5x for (100x100)@(100x16), 2.5x for (20x16)@(16x20) and 5x for (20x20)@(20x16), and
 // loses by 1.3x for (100x16)@(16x100): wide outputs go to torch.
 constexpr int64_t kMaxCols = 32;
-
-// GCC 12 and later on x86-64 compile one copy of a function per instruction set and pick the
-// widest the CPU has when the program loads (glibc ifunc): AVX-512, AVX2 with FMA, or SSE2. The
-// wider copies contract multiply-adds into FMA, so their last bits may differ from SSE2's. They
-// are optimised at -O3: at -O2, GCC 12 vectorises only loops whose trip count is a multiple of the
-// vector width, and the attention's loops run over 1-100 keys.
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && __GNUC__ >= 12 && \
-    !defined(__SANITIZE_ADDRESS__)
-#define INVD_PER_ISA \
-  __attribute__((optimize("O3"), target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default")))
-#else
-#define INVD_PER_ISA
-#endif
 
 // c (m x n) = a (m x k) b (k x n), all row-major and dense, k <= kMaxInner. Blocks of 4 rows x
 // 16 columns sit in registers while p runs over k, so that each load of b feeds four

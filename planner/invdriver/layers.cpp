@@ -1,8 +1,10 @@
 #include "planner/invdriver/layers.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "planner/invdriver/fast_kernels.h"
+#include "planner/invdriver/fast_norm.h"
 
 namespace invd {
 namespace {
@@ -97,6 +99,29 @@ torch::Tensor BevSamplingAttentionImpl::forward(const torch::Tensor& query,
   }
   auto out = sum.view({b, heads_ * dh, n}).transpose(1, 2);
   return norm(query + out_proj(out));
+}
+
+torch::nn::GroupNorm groupNorm(int64_t channels) {
+  int64_t groups = std::min<int64_t>(8, channels);
+  while (channels % groups != 0) --groups;
+  return torch::nn::GroupNorm(torch::nn::GroupNormOptions(groups, channels));
+}
+
+torch::nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride) {
+  return torch::nn::Conv2d(
+      torch::nn::Conv2dOptions(in, out, 3).stride(stride).padding(1).bias(false));
+}
+
+ConvResBlockImpl::ConvResBlockImpl(int64_t c) {
+  conv1 = register_module("conv1", conv3x3(c, c));
+  gn1 = register_module("gn1", groupNorm(c));
+  conv2 = register_module("conv2", conv3x3(c, c));
+  gn2 = register_module("gn2", groupNorm(c));
+}
+
+torch::Tensor ConvResBlockImpl::forward(const torch::Tensor& x) {
+  auto h = groupNormRelu(conv1(x), *gn1);
+  return groupNormRelu(conv2(h), *gn2, x);
 }
 
 MlpImpl::MlpImpl(int64_t in, int64_t hidden, int64_t out) {

@@ -55,6 +55,24 @@ class BevSamplingAttentionImpl : public torch::nn::Module {
 };
 TORCH_MODULE(BevSamplingAttention);
 
+// The convolutional residual block of the backbone and the BEV refinement: conv3x3-GN-ReLU-
+// conv3x3-GN, + identity, ReLU (GroupNorm of min(8, c) groups, or fewer to divide c). Each
+// GN-ReLU is fused on channels-last input without autograd (groupNormRelu, fast_norm.h).
+class ConvResBlockImpl : public torch::nn::Module {
+ public:
+  explicit ConvResBlockImpl(int64_t channels);
+  torch::Tensor forward(const torch::Tensor& x);
+  torch::nn::Conv2d conv1{nullptr}, conv2{nullptr};
+  torch::nn::GroupNorm gn1{nullptr}, gn2{nullptr};
+};
+TORCH_MODULE(ConvResBlock);
+
+// GroupNorm of min(8, channels) groups, or the largest count below that divides the channels.
+torch::nn::GroupNorm groupNorm(int64_t channels);
+
+// 3x3 convolution, padding 1, no bias.
+torch::nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride = 1);
+
 // Linear -> ReLU -> Linear.
 class MlpImpl : public torch::nn::Module {
  public:

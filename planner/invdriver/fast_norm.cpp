@@ -1,0 +1,106 @@
+#include "planner/invdriver/fast_norm.h"
+
+#include <ATen/Parallel.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "planner/invdriver/per_isa.h"
+
+namespace invd {
+namespace {
+
+// Per channel, the sum and the sum of squares of x (pixels x c, channels last), in double.
+INVD_PER_ISA void channelSums(const float* __restrict x, int64_t pixels, int64_t c,
+                              double* __restrict sum, double* __restrict squares) {
+  std::fill(sum, sum + c, 0.0);
+  std::fill(squares, squares + c, 0.0);
+  for (int64_t p = 0; p < pixels; ++p)
+    for (int64_t ch = 0; ch < c; ++ch) {
+      const double v = x[p * c + ch];
+      sum[ch] += v;
+      squares[ch] += v * v;
+    }
+}
+
+// out = max(x * scale + shift (+ residual), 0) per channel, pixels x c channels last.
+INVD_PER_ISA void scaleShiftRelu(const float* __restrict x, const float* __restrict residual,
+                                 float* __restrict out, int64_t pixels, int64_t c,
+                                 const float* __restrict scale, const float* __restrict shift) {
+  if (residual) {
+    for (int64_t p = 0; p < pixels; ++p)
+      for (int64_t ch = 0; ch < c; ++ch)
+        out[p * c + ch] =
+            std::max(x[p * c + ch] * scale[ch] + shift[ch] + residual[p * c + ch], 0.0f);
+  } else {
+    for (int64_t p = 0; p < pixels; ++p)
+      for (int64_t ch = 0; ch < c; ++ch)
+        out[p * c + ch] = std::max(x[p * c + ch] * scale[ch] + shift[ch], 0.0f);
+  }
+}
+
+}  // namespace
+
+bool usesFusedGroupNorm(const torch::Tensor& x, const torch::Tensor& residual) {
+  if (torch::GradMode::is_enabled() || x.dim() != 4 || x.scalar_type() != torch::kFloat ||
+      !x.device().is_cpu() || !x.is_contiguous(torch::MemoryFormat::ChannelsLast))
+    return false;
+  return !residual.defined() ||
+         (residual.sizes() == x.sizes() && residual.scalar_type() == torch::kFloat &&
+          residual.device().is_cpu() && residual.is_contiguous(torch::MemoryFormat::ChannelsLast));
+}
+
+torch::Tensor groupNormRelu(const torch::Tensor& x, int64_t groups, const torch::Tensor& weight,
+                            const torch::Tensor& bias, double eps, const torch::Tensor& residual) {
+  if (!usesFusedGroupNorm(x, residual)) {
+    auto y = torch::group_norm(x, groups, weight, bias, eps);
+    return torch::relu(residual.defined() ? residual + y : y);
+  }
+  const int64_t n = x.size(0), c = x.size(1), pixels = x.size(2) * x.size(3);
+  TORCH_CHECK(groups > 0 && c % groups == 0, "groupNormRelu: ", c, " channels, ", groups,
+              " groups");
+  const int64_t per_group = c / groups;
+  auto out = torch::empty_like(x);  // channels last, like x
+  const float* px = x.data_ptr<float>();
+  const float* pr = residual.defined() ? residual.data_ptr<float>() : nullptr;
+  const auto gamma = weight.defined() ? weight.to(torch::kFloat).contiguous() : torch::Tensor();
+  const auto beta = bias.defined() ? bias.to(torch::kFloat).contiguous() : torch::Tensor();
+  const float* pg = gamma.defined() ? gamma.data_ptr<float>() : nullptr;
+  const float* pb = beta.defined() ? beta.data_ptr<float>() : nullptr;
+  float* po = out.data_ptr<float>();
+  at::parallel_for(0, n, 1, [&](int64_t begin, int64_t end) {
+    std::vector<double> sum(static_cast<size_t>(c)), squares(static_cast<size_t>(c));
+    std::vector<float> scale(static_cast<size_t>(c)), shift(static_cast<size_t>(c));
+    for (int64_t i = begin; i < end; ++i) {
+      const float* xi = px + i * pixels * c;
+      channelSums(xi, pixels, c, sum.data(), squares.data());
+      const double count = double(pixels * per_group);
+      for (int64_t g = 0; g < groups; ++g) {
+        double s = 0, q = 0;
+        for (int64_t ch = g * per_group; ch < (g + 1) * per_group; ++ch) {
+          s += sum[size_t(ch)];
+          q += squares[size_t(ch)];
+        }
+        const double mean = s / count;
+        const double rstd = 1.0 / std::sqrt(std::max(q / count - mean * mean, 0.0) + eps);
+        for (int64_t ch = g * per_group; ch < (g + 1) * per_group; ++ch) {
+          const double a = rstd * (pg ? pg[ch] : 1.0f);
+          scale[size_t(ch)] = float(a);
+          shift[size_t(ch)] = float((pb ? pb[ch] : 0.0f) - mean * a);
+        }
+      }
+      scaleShiftRelu(xi, pr ? pr + i * pixels * c : nullptr, po + i * pixels * c, pixels, c,
+                     scale.data(), shift.data());
+    }
+  });
+  return out;
+}
+
+torch::Tensor groupNormRelu(const torch::Tensor& x, const torch::nn::GroupNormImpl& norm,
+                            const torch::Tensor& residual) {
+  return groupNormRelu(x, norm.options.num_groups(), norm.weight, norm.bias, norm.options.eps(),
+                       residual);
+}
+
+}  // namespace invd

@@ -1,0 +1,26 @@
+// GroupNorm followed by ReLU (after an optional residual), fused for inference on channels-last
+// activations: the backbone's and the BEV refinement's convolution blocks end this way, and each
+// of LibTorch's three steps is a pass over the activation (its channels-last GroupNorm is slow).
+#pragma once
+
+#include <torch/torch.h>
+
+namespace invd {
+
+// relu(residual + group_norm(x, groups, weight, bias, eps)), residual optional (undefined). One
+// pass for the statistics and one for the output when autograd is off, x is a float32 CPU
+// (N, C, H, W) tensor contiguous channels last, and residual (if any) matches it; otherwise
+// LibTorch's group_norm, add and relu, as the modules compute it. Statistics are summed in
+// double, so results agree with LibTorch's to float rounding.
+torch::Tensor groupNormRelu(const torch::Tensor& x, int64_t groups, const torch::Tensor& weight,
+                            const torch::Tensor& bias, double eps,
+                            const torch::Tensor& residual = torch::Tensor());
+
+// The same with a GroupNorm module's groups, affine parameters and eps.
+torch::Tensor groupNormRelu(const torch::Tensor& x, const torch::nn::GroupNormImpl& norm,
+                            const torch::Tensor& residual = torch::Tensor());
+
+// Whether groupNormRelu takes its fused pass for these operands (tests).
+bool usesFusedGroupNorm(const torch::Tensor& x, const torch::Tensor& residual);
+
+}  // namespace invd

@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "planner/invdriver/fast_kernels.h"
+#include "planner/invdriver/fast_sampling.h"
 
 namespace invd {
 

@@ -17,7 +17,7 @@ namespace invd {
 // is ~5x cheaper than sampling every (cell, height, camera) and masking.
 struct BevVisibility {
   // The fast inference path (BevEncoder::setFastKernels): the lists stay empty, the layers lift
-  // with liftToQueries (fast_kernels.h), which reads the dense grid and skips points of weight 0,
+  // with liftToQueries (fast_sampling.h), which reads the dense grid and skips points of weight 0,
   // and refine the grid channels last.
   bool fast = false;
   torch::Tensor valid;               // (B, N, C, Z) bool

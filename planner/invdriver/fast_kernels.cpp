@@ -150,29 +150,6 @@ void attendHead(const float* q, const float* k, const float* v, float* out, int6
   }
 }
 
-// acc[0..c) += weight * the bilinear sample of value (h, w, c) channels last at grid point (gx,
-// gy) in [-1, 1], with grid_sampler's conventions (align_corners false, zeros outside).
-void addBilinear(const float* value, int64_t h, int64_t w, int64_t c, float gx, float gy,
-                 float weight, float* acc) {
-  // grid_sampler's source index with align_corners false: ((g + 1) * size - 1) / 2.
-  const float x = ((gx + 1.0f) * float(w) - 1.0f) * 0.5f;
-  const float y = ((gy + 1.0f) * float(h) - 1.0f) * 0.5f;
-  const float x0f = std::floor(x), y0f = std::floor(y);
-  const int64_t x0 = int64_t(x0f), y0 = int64_t(y0f);
-  const float fx = x - x0f, fy = y - y0f;
-  for (int dy = 0; dy < 2; ++dy) {
-    const int64_t yi = y0 + dy;
-    if (yi < 0 || yi >= h) continue;
-    for (int dx = 0; dx < 2; ++dx) {
-      const int64_t xi = x0 + dx;
-      if (xi < 0 || xi >= w) continue;
-      const float cw = weight * (dx ? fx : 1.0f - fx) * (dy ? fy : 1.0f - fy);
-      const float* v = value + (yi * w + xi) * c;
-      for (int64_t ch = 0; ch < c; ++ch) acc[ch] += cw * v[ch];
-    }
-  }
-}
-
 }  // namespace
 
 bool usesFusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v) {
@@ -254,75 +231,6 @@ torch::Tensor batchedMatmul(const torch::Tensor& a, const torch::Tensor& b) {
   at::parallel_for(0, count, grain, [&](int64_t begin, int64_t end) {
     for (int64_t i = begin; i < end; ++i)
       gemmRowMajor(pa + i * m * k, pb + i * k * n, po + i * m * n, m, k, n);
-  });
-  return out;
-}
-
-torch::Tensor weightedBilinearSample(const torch::Tensor& value, const torch::Tensor& grid,
-                                     const torch::Tensor& weights) {
-  TORCH_CHECK(value.dim() == 4 && grid.dim() == 4 && grid.size(3) == 2 && weights.dim() == 3,
-              "weightedBilinearSample: value (N, H, W, C), grid (N, Q, K, 2), weights (N, Q, K)");
-  const int64_t n = value.size(0), h = value.size(1), w = value.size(2), c = value.size(3);
-  const int64_t q = grid.size(1), k = grid.size(2);
-  TORCH_CHECK(
-      grid.size(0) == n && weights.size(0) == n && weights.size(1) == q && weights.size(2) == k,
-      "weightedBilinearSample: the sizes of value, grid and weights disagree");
-  TORCH_CHECK(!torch::GradMode::is_enabled(), "weightedBilinearSample: no autograd");
-  const auto vc = value.to(torch::kFloat).contiguous();
-  const auto gc = grid.to(torch::kFloat).contiguous(), wc = weights.to(torch::kFloat).contiguous();
-  auto out = torch::empty({n, c, q}, value.options().dtype(torch::kFloat));
-  const float* pv = vc.data_ptr<float>();
-  const float* pg = gc.data_ptr<float>();
-  const float* pw = wc.data_ptr<float>();
-  float* po = out.data_ptr<float>();
-  at::parallel_for(0, n * q, 64, [&](int64_t begin, int64_t end) {
-    std::vector<float> acc(static_cast<size_t>(c), 0.0f);
-    for (int64_t i = begin; i < end; ++i) {
-      const int64_t m = i / q, j = i % q;
-      std::fill(acc.begin(), acc.end(), 0.0f);
-      for (int64_t p = 0; p < k; ++p) {
-        const float* g = pg + (i * k + p) * 2;
-        addBilinear(pv + m * h * w * c, h, w, c, g[0], g[1], pw[i * k + p], acc.data());
-      }
-      for (int64_t ch = 0; ch < c; ++ch) po[(m * c + ch) * q + j] = acc[size_t(ch)];
-    }
-  });
-  return out;
-}
-
-torch::Tensor liftToQueries(const torch::Tensor& value, const torch::Tensor& grid,
-                            const torch::Tensor& weights) {
-  TORCH_CHECK(value.dim() == 4 && grid.dim() == 4 && grid.size(3) == 2 && weights.dim() == 4,
-              "liftToQueries: value (B*S, H, W, C), grid (B*S, Q, Z, 2), weights (B, Q, S, Z)");
-  const int64_t b = weights.size(0), q = weights.size(1), views = weights.size(2),
-                z = weights.size(3);
-  const int64_t h = value.size(1), w = value.size(2), c = value.size(3);
-  TORCH_CHECK(value.size(0) == b * views && grid.size(0) == b * views && grid.size(1) == q &&
-                  grid.size(2) == z,
-              "liftToQueries: the sizes of value, grid and weights disagree");
-  TORCH_CHECK(!torch::GradMode::is_enabled(), "liftToQueries: no autograd");
-  const auto vc = value.to(torch::kFloat).contiguous();
-  const auto gc = grid.to(torch::kFloat).contiguous(), wc = weights.to(torch::kFloat).contiguous();
-  auto out = torch::empty({b, q, c}, value.options().dtype(torch::kFloat));
-  const float* pv = vc.data_ptr<float>();
-  const float* pg = gc.data_ptr<float>();
-  const float* pw = wc.data_ptr<float>();
-  float* po = out.data_ptr<float>();
-  at::parallel_for(0, b * q, 32, [&](int64_t begin, int64_t end) {
-    for (int64_t i = begin; i < end; ++i) {
-      const int64_t bi = i / q, j = i % q;
-      float* acc = po + i * c;
-      std::fill(acc, acc + c, 0.0f);
-      for (int64_t s = 0; s < views; ++s) {
-        const int64_t m = bi * views + s;
-        for (int64_t p = 0; p < z; ++p) {
-          const float weight = pw[(i * views + s) * z + p];
-          if (weight == 0.0f) continue;
-          const float* g = pg + ((m * q + j) * z + p) * 2;
-          addBilinear(pv + m * h * w * c, h, w, c, g[0], g[1], weight, acc);
-        }
-      }
-    }
   });
   return out;
 }

@@ -22,22 +22,6 @@ inline constexpr const char* kSmallMatmulProfileName = "invd.batched_matmul";
 // Whether batchedMatmul takes its own path for these operands (tests, benchmarks).
 bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b);
 
-// Weighted bilinear sampling, the core of BEV sampling attention, fused: for each matrix n,
-// query q and channel c, sum_k weights[n, q, k] * bilinear(value[n, :, :, c], grid[n, q, k]) with
-// grid_sampler's conventions (x then y in [-1, 1], align_corners false, zeros outside).
-// value (N, H, W, C) channels last, grid (N, Q, K, 2), weights (N, Q, K) -> (N, C, Q). Equals
-// grid_sampler(value as (N, C, H, W), grid) * weights summed over K, without its (N, C, Q, K)
-// intermediate. Float32 CPU tensors with autograd off only (throws otherwise).
-torch::Tensor weightedBilinearSample(const torch::Tensor& value, const torch::Tensor& grid,
-                                     const torch::Tensor& weights);
-
-// BEV lifting, fused: out[b, q, :] = sum over views s and points p of weights[b, q, s, p] *
-// bilinear(value[b * S + s], grid[b * S + s, q, p]), grid_sampler's conventions as above. value
-// (B*S, H, W, C) channels last, grid (B*S, Q, P, 2), weights (B, Q, S, P) -> (B, Q, C). Points of
-// weight 0 are skipped. Float32 CPU tensors with autograd off only.
-torch::Tensor liftToQueries(const torch::Tensor& value, const torch::Tensor& grid,
-                            const torch::Tensor& weights);
-
 // Multi-head scaled dot-product attention in one pass, for inference: per matrix n and head h,
 // out[n, :, h] = softmax(scale * q[n, :, h] k[n, :, h]^T) v[n, :, h], where [.., h] is head h's
 // dh = d / heads columns. q (N, Lq, d), k and v (N, Lk, d), float32 CPU, unit stride along d

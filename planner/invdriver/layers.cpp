@@ -5,6 +5,7 @@
 
 #include "planner/invdriver/fast_kernels.h"
 #include "planner/invdriver/fast_norm.h"
+#include "planner/invdriver/fast_sampling.h"
 
 namespace invd {
 namespace {
@@ -74,29 +75,25 @@ torch::Tensor BevSamplingAttentionImpl::forward(const torch::Tensor& query,
   auto q = query_pos.defined() ? query + query_pos : query;
   auto per_cell = value_proj(bev.flatten(2).transpose(1, 2))  // (B, H*W, d)
                       .view({b, hb, wb, heads_, dh});
+  const bool fused = fast_kernels_ && !torch::GradMode::is_enabled() &&
+                     query.scalar_type() == torch::kFloat && query.device().is_cpu();
+  if (fused) {
+    // One pass from the raw offsets and logits to the (B, N, d) sums (fast_sampling.h).
+    auto out = sampleAroundReferences(per_cell.view({b, hb, wb, dim_}), offsets(q), weights(q),
+                                      reference, heads_);
+    return norm(query + out_proj(out));
+  }
   auto off = offsets(q).view({b, n, heads_, points_, 2});
   auto scale = torch::tensor({1.0 / double(wb), 1.0 / double(hb)}, query.options());
   auto loc = reference.view({b, n, 1, 1, 2}) + off * scale;  // [0, 1]
   auto grid = (loc * 2 - 1).permute({0, 2, 1, 3, 4}).reshape({b * heads_, n, points_, 2});
   auto logits = weights(q).view({b, n, heads_, points_});
-  torch::Tensor sum;  // (B*h, dh, N)
-  const bool fused = fast_kernels_ && !torch::GradMode::is_enabled() &&
-                     query.scalar_type() == torch::kFloat && query.device().is_cpu();
-  if (fused) {
-    // Values per head, channels last: (B*h, H, W, dh).
-    auto value = per_cell.permute({0, 3, 1, 2, 4}).reshape({b * heads_, hb, wb, dh});
-    auto w = softmaxLastDim(logits).permute({0, 2, 1, 3}).reshape({b * heads_, n, points_});
-    sum = weightedBilinearSample(value, grid, w);
-  } else {
-    // Values per head: (B*h, dh, H, W).
-    auto value = per_cell.permute({0, 3, 4, 1, 2}).reshape({b * heads_, dh, hb, wb});
-    auto sampled = torch::grid_sampler(value, grid, /*bilinear*/ 0, /*zeros*/ 0,
-                                       /*align_corners=*/false);  // (B*h, dh, N, K)
-    auto w = (fast_kernels_ ? softmaxLastDim(logits) : torch::softmax(logits, -1))
-                 .permute({0, 2, 1, 3})
-                 .reshape({b * heads_, 1, n, points_});
-    sum = (sampled * w).sum(-1);
-  }
+  // Values per head: (B*h, dh, H, W).
+  auto value = per_cell.permute({0, 3, 4, 1, 2}).reshape({b * heads_, dh, hb, wb});
+  auto sampled = torch::grid_sampler(value, grid, /*bilinear*/ 0, /*zeros*/ 0,
+                                     /*align_corners=*/false);  // (B*h, dh, N, K)
+  auto w = torch::softmax(logits, -1).permute({0, 2, 1, 3}).reshape({b * heads_, 1, n, points_});
+  auto sum = (sampled * w).sum(-1);  // (B*h, dh, N)
   auto out = sum.view({b, heads_ * dh, n}).transpose(1, 2);
   return norm(query + out_proj(out));
 }

@@ -43,8 +43,8 @@ class BevSamplingAttentionImpl : public torch::nn::Module {
   BevSamplingAttentionImpl(int64_t dim, int64_t heads, int64_t points);
   torch::Tensor forward(const torch::Tensor& query, const torch::Tensor& query_pos,
                         const torch::Tensor& reference, const torch::Tensor& bev);
-  // Off: torch::grid_sampler and torch::softmax instead of weightedBilinearSample and
-  // softmaxLastDim (fast_kernels.h) without autograd (the A/B baseline).
+  // Off: torch::grid_sampler and torch::softmax instead of sampleAroundReferences
+  // (fast_sampling.h) without autograd (the A/B baseline).
   void setFastKernels(bool on) { fast_kernels_ = on; }
   torch::nn::Linear offsets{nullptr}, weights{nullptr}, value_proj{nullptr}, out_proj{nullptr};
   torch::nn::LayerNorm norm{nullptr};

@@ -8,6 +8,7 @@
 
 #include "planner/invdriver/config.h"
 #include "planner/invdriver/fast_kernels.h"
+#include "planner/invdriver/fast_sampling.h"
 #include "planner/invdriver/model.h"
 #include "planner/invdriver/profile.h"
 
@@ -127,19 +128,30 @@ TEST(FusedAttention, OnlyWithoutAutograd) {
   EXPECT_TRUE(usesFusedAttention(one, most, most));
 }
 
-TEST(WeightedBilinearSample, EqualsGridSamplerWeightedOverItsPoints) {
+TEST(SampleAroundReferences, EqualsGridSamplerAtTheOffsetsWeightedBySoftmax) {
   torch::manual_seed(7);
   torch::NoGradGuard no_grad;
-  const int64_t n = 3, c = 5, h = 7, w = 9, q = 11, k = 4;
-  const auto value = torch::randn({n, c, h, w});
-  const auto grid = torch::rand({n, q, k, 2}) * 2.4 - 1.2;  // some points outside the map
-  const auto weights = torch::rand({n, q, k});
-  const auto sampled = torch::grid_sampler(value, grid, 0, 0, false);  // (N, C, Q, K)
-  const auto want = (sampled * weights.unsqueeze(1)).sum(-1);
-  const auto got = weightedBilinearSample(value.permute({0, 2, 3, 1}), grid, weights);
+  const int64_t b = 2, heads = 4, dh = 3, h = 7, w = 9, n = 11, k = 5, c = heads * dh;
+  const auto value = torch::randn({b, h, w, c});                 // channels last
+  const auto offsets = torch::randn({b, n, heads * k * 2}) * 3;  // some points off the map
+  const auto logits = torch::randn({b, n, heads * k}) * 2;
+  const auto reference = torch::rand({b, n, 2});
+  // BevSamplingAttention's LibTorch path.
+  const auto scale = torch::tensor({1.0 / double(w), 1.0 / double(h)});
+  const auto loc = reference.view({b, n, 1, 1, 2}) + offsets.view({b, n, heads, k, 2}) * scale;
+  const auto grid = (loc * 2 - 1).permute({0, 2, 1, 3, 4}).reshape({b * heads, n, k, 2});
+  const auto per_head = value.view({b, h, w, heads, dh}).permute({0, 3, 4, 1, 2});
+  const auto sampled = torch::grid_sampler(per_head.reshape({b * heads, dh, h, w}), grid, 0, 0,
+                                           false);  // (B*h, dh, N, K)
+  const auto weights = torch::softmax(logits.view({b, n, heads, k}), -1)
+                           .permute({0, 2, 1, 3})
+                           .reshape({b * heads, 1, n, k});
+  const auto want = (sampled * weights).sum(-1).view({b, c, n}).transpose(1, 2);
+  const auto got = sampleAroundReferences(value, offsets, logits, reference, heads);
   ASSERT_EQ(got.sizes(), want.sizes());
   EXPECT_LT(maxDiff(got, want), 1e-5);
-  EXPECT_THROW(weightedBilinearSample(value, grid.narrow(1, 0, 5), weights), std::exception);
+  EXPECT_GT(want.abs().max().item<double>(), 0.1);
+  EXPECT_THROW(sampleAroundReferences(value, offsets, logits, reference, 3), std::exception);
 }
 
 TEST(LiftToQueries, EqualsEachViewSampledWeightedAndAdded) {

@@ -161,7 +161,7 @@ bool usesFusedAttention(const torch::Tensor& q, const torch::Tensor& k, const to
 }
 
 torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v,
-                             int64_t heads, double scale) {
+                             int64_t heads, double scale, const torch::Tensor& out_to) {
   TORCH_CHECK(usesFusedAttention(q, k, v),
               "fusedAttention: q (N, Lq, d), k and v (N, Lk, d), float32 CPU, no autograd");
   const int64_t n = q.size(0), lq = q.size(1), lk = k.size(1), d = q.size(2);
@@ -170,7 +170,11 @@ torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, con
   RECORD_FUNCTION(kFusedAttentionProfileName, std::vector<c10::IValue>({q, k, v}));
   auto unit = [](const torch::Tensor& t) { return t.stride(2) == 1 ? t : t.contiguous(); };
   const auto qc = unit(q), kc = unit(k), vc = unit(v);
-  auto out = torch::empty({n, lq, d}, q.options());
+  TORCH_CHECK(
+      !out_to.defined() || (out_to.sizes() == q.sizes() && out_to.scalar_type() == torch::kFloat &&
+                            out_to.device().is_cpu() && out_to.stride(2) == 1),
+      "fusedAttention: out must be (N, Lq, d) float32 with unit stride along d");
+  auto out = out_to.defined() ? out_to : torch::empty({n, lq, d}, q.options());
   const int64_t dh = d / heads;
   const float* pq = qc.data_ptr<float>();
   const float* pk = kc.data_ptr<float>();
@@ -184,8 +188,8 @@ torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, con
     for (int64_t t = begin; t < end; ++t) {
       const int64_t m = t / heads, h = t % heads;
       attendHead(pq + m * qc.stride(0) + h * dh, pk + m * kc.stride(0) + h * dh,
-                 pv + m * vc.stride(0) + h * dh, po + (m * lq) * d + h * dh, lq, lk, dh,
-                 qc.stride(1), kc.stride(1), vc.stride(1), d, s, scratch.data());
+                 pv + m * vc.stride(0) + h * dh, po + m * out.stride(0) + h * dh, lq, lk, dh,
+                 qc.stride(1), kc.stride(1), vc.stride(1), out.stride(1), s, scratch.data());
     }
   });
   return out;

@@ -29,8 +29,10 @@ bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b);
 // Each head's scores stay in a scratch block of 32 x Lk floats, and both products are the small
 // register-blocked loop of batchedMatmul: none of the (N, heads, Lq, Lk) scores, nor the
 // per-head transposed copies of q, k, v and out, are tensors. Autograd off only.
+// With `out` given ((N, Lq, d) float32, unit stride along d, rows may be strided), the result is
+// written there and `out` returned.
 torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v,
-                             int64_t heads, double scale);
+                             int64_t heads, double scale, const torch::Tensor& out = {});
 
 // Whether fusedAttention takes these operands: autograd off, float32 CPU, 3-D, matching sizes,
 // 1 to 128 keys and head width at most 128.

@@ -38,12 +38,10 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
                                               const torch::Tensor& mask) {
   const int64_t b = query.size(0), nq = query.size(1), nk = key.size(1);
   const int64_t dh = dim_ / heads_;
-  if (fast_kernels_ && !mask.defined() && !(dropout_ > 0 && is_training()) &&
-      usesFusedAttention(query, key, value)) {
+  if (fusedPath(query, key, value, mask)) {
     torch::Tensor q, k;
     if (key.is_same(query)) {  // self-attention: one product for both projections
-      auto qk = torch::linear(query, torch::cat({q_proj->weight, k_proj->weight}),
-                              torch::cat({q_proj->bias, k_proj->bias}));
+      auto qk = projectQueryKey(query);
       q = qk.narrow(2, 0, dim_);
       k = qk.narrow(2, dim_, dim_);
     } else {
@@ -68,6 +66,60 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
   auto attn = fast_kernels_ ? softmaxLastDim(scores) : torch::softmax(scores, -1);
   if (dropout_ > 0 && is_training()) attn = torch::dropout(attn, dropout_, true);
   auto out = product(attn, v).transpose(1, 2).reshape({b, nq, dim_});
+  return out_proj(out);
+}
+
+bool MultiHeadAttentionImpl::fusedPath(const torch::Tensor& query, const torch::Tensor& key,
+                                       const torch::Tensor& value,
+                                       const torch::Tensor& mask) const {
+  return fast_kernels_ && !mask.defined() && !(dropout_ > 0 && is_training()) &&
+         usesFusedAttention(query, key, value);
+}
+
+torch::Tensor MultiHeadAttentionImpl::projectQueryKey(const torch::Tensor& x) {
+  std::vector<int64_t> stamp;
+  for (const auto* t : {&q_proj->weight, &k_proj->weight, &q_proj->bias, &k_proj->bias}) {
+    stamp.push_back(reinterpret_cast<int64_t>(t->data_ptr()));
+    stamp.push_back(int64_t(t->_version()));
+  }
+  if (stamp != qk_stamp_ || !qk_weight_.defined()) {
+    qk_weight_ = torch::cat({q_proj->weight, k_proj->weight});
+    qk_bias_ = torch::cat({q_proj->bias, k_proj->bias});
+    qk_stamp_ = std::move(stamp);
+  }
+  return torch::linear(x, qk_weight_, qk_bias_);
+}
+
+torch::Tensor MultiHeadAttentionImpl::forwardPerResidue(const torch::Tensor& qk,
+                                                        const torch::Tensor& value,
+                                                        int64_t period) {
+  TORCH_CHECK(
+      qk.dim() == 3 && qk.sizes() == value.sizes() && period > 0 && qk.size(1) % period == 0,
+      "forwardPerResidue: qk and value (B, R, d), R a multiple of ", period);
+  const int64_t b = qk.size(0), r = qk.size(1), d = qk.size(2), g = r / period;
+  // Row i = member * period + residue: the residue's members are rows period apart.
+  auto regroup = [&](const torch::Tensor& t) {  // (B, R, c) -> (B*period, g, c), copied
+    return t.reshape({b, g, period, t.size(2)}).transpose(1, 2).reshape({b * period, g, -1});
+  };
+  auto residues = [&](const torch::Tensor& t, int64_t i) {  // (period, g, c) strided view
+    return t[i].view({g, period, t.size(2)}).transpose(0, 1);
+  };
+  const auto probe = residues(qk, 0);
+  if (!fusedPath(probe, probe, probe, {})) {
+    const auto grouped = regroup(qk);
+    return forward(grouped, grouped, regroup(value))
+        .view({b, period, g, d})
+        .transpose(1, 2)
+        .reshape({b, r, d});
+  }
+  const auto joint = projectQueryKey(qk), v = v_proj(value);
+  auto out = torch::empty({b, r, d}, qk.options());
+  const double scale = 1.0 / std::sqrt(double(dim_ / heads_));
+  for (int64_t i = 0; i < b; ++i) {
+    const auto both = residues(joint, i);
+    fusedAttention(both.narrow(2, 0, dim_), both.narrow(2, dim_, dim_), residues(v, i), heads_,
+                   scale, residues(out, i));
+  }
   return out_proj(out);
 }
 

@@ -4,6 +4,8 @@
 
 #include <torch/torch.h>
 
+#include <vector>
+
 #include "planner/invdriver/config.h"
 
 namespace invd {
@@ -16,6 +18,13 @@ class MultiHeadAttentionImpl : public torch::nn::Module {
   // query (B, Nq, d), key and value (B, Nk, d) -> (B, Nq, d).
   torch::Tensor forward(const torch::Tensor& query, const torch::Tensor& key,
                         const torch::Tensor& value, const torch::Tensor& mask = {});
+  // Self-attention among the rows that share their index modulo `period`: queries and keys from
+  // qk, values from value, both (B, R, d) with R a multiple of period. Rows i and j attend each
+  // other iff i % period == j % period (the map decoder's instances, per point index). Equals
+  // forward() on the (B*period, R/period, d) regrouped rows, regrouped back; on the fused
+  // inference path (fusedAttention) without those copies.
+  torch::Tensor forwardPerResidue(const torch::Tensor& qk, const torch::Tensor& value,
+                                  int64_t period);
 
   int64_t dim() const { return dim_; }
   int64_t heads() const { return heads_; }
@@ -26,9 +35,16 @@ class MultiHeadAttentionImpl : public torch::nn::Module {
   torch::nn::Linear q_proj{nullptr}, k_proj{nullptr}, v_proj{nullptr}, out_proj{nullptr};
 
  private:
+  bool fusedPath(const torch::Tensor& query, const torch::Tensor& key, const torch::Tensor& value,
+                 const torch::Tensor& mask) const;
+  // (B, N, 2d): the q and k projections of one input in one product. The joint weights are
+  // concatenated once and again only when a projection's parameters change.
+  torch::Tensor projectQueryKey(const torch::Tensor& x);
   int64_t dim_, heads_;
   double dropout_;
   bool fast_kernels_ = true;
+  torch::Tensor qk_weight_, qk_bias_;
+  std::vector<int64_t> qk_stamp_;
 };
 TORCH_MODULE(MultiHeadAttention);
 

@@ -38,6 +38,11 @@ torch::Tensor AttentionBlockImpl::forward(const torch::Tensor& q, const torch::T
   return norm(q + attn(qq, kk, kv, mask));
 }
 
+torch::Tensor AttentionBlockImpl::forwardPerResidue(const torch::Tensor& x,
+                                                    const torch::Tensor& pos, int64_t period) {
+  return norm(x + attn->forwardPerResidue(pos.defined() ? x + pos : x, x, period));
+}
+
 BevSamplingAttentionImpl::BevSamplingAttentionImpl(int64_t dim, int64_t heads, int64_t points)
     : dim_(dim), heads_(heads), points_(points) {
   offsets = register_module("offsets", torch::nn::Linear(dim, heads * points * 2));

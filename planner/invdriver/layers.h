@@ -29,6 +29,9 @@ class AttentionBlockImpl : public torch::nn::Module {
   AttentionBlockImpl(int64_t dim, int64_t heads, double dropout = 0.0);
   torch::Tensor forward(const torch::Tensor& q, const torch::Tensor& q_pos, const torch::Tensor& kv,
                         const torch::Tensor& kv_pos, const torch::Tensor& mask = {});
+  // Self-attention among the rows of x (B, R, d) that share their index modulo `period`
+  // (MultiHeadAttention::forwardPerResidue): LN(x + MHA(x + pos, x + pos, x)) per residue.
+  torch::Tensor forwardPerResidue(const torch::Tensor& x, const torch::Tensor& pos, int64_t period);
   MultiHeadAttention attn{nullptr};
   torch::nn::LayerNorm norm{nullptr};
 };

@@ -4,8 +4,7 @@
 
 namespace invd {
 
-MapDecoderLayerImpl::MapDecoderLayerImpl(const InvDriverConfig& c)
-    : instances_(c.map_instances), points_(c.map_points) {
+MapDecoderLayerImpl::MapDecoderLayerImpl(const InvDriverConfig& c) : points_(c.map_points) {
   const int64_t d = c.embed_dim;
   inter = register_module("inter", AttentionBlock(d, c.num_heads, c.dropout));
   cross = register_module("cross", BevSamplingAttention(d, c.num_heads, c.sampling_points));
@@ -16,16 +15,11 @@ MapDecoderLayerImpl::MapDecoderLayerImpl(const InvDriverConfig& c)
 torch::Tensor MapDecoderLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& pos,
                                            const torch::Tensor& reference,
                                            const torch::Tensor& bev) {
-  const int64_t b = x.size(0), d = x.size(2), g = instances_, p = points_;
-  // Decoupled inter-instance self-attention: for each point index, across instances.
-  auto per_point = [&](const torch::Tensor& t) {
-    return t.view({b, g, p, d}).transpose(1, 2).reshape({b * p, g, d});
-  };
-  auto y = profiledStage("invd::map_decoder/inter", [&] {
-    const auto xs = per_point(x), ps = per_point(pos);
-    auto z = inter(xs, ps, xs, ps);
-    return z.view({b, p, g, d}).transpose(1, 2).reshape({b, g * p, d});
-  });
+  const int64_t p = points_;
+  // Decoupled inter-instance self-attention: for each point index, across instances (query
+  // i * P + j is point j of instance i).
+  auto y =
+      profiledStage("invd::map_decoder/inter", [&] { return inter->forwardPerResidue(x, pos, p); });
   y = profiledStage("invd::map_decoder/cross", [&] { return cross(y, pos, reference, bev); });
   if (!intra.is_empty())
     y = profiledStage("invd::map_decoder/intra", [&] { return intra(y, p, pos); });

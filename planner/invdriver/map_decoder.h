@@ -34,7 +34,7 @@ class MapDecoderLayerImpl : public torch::nn::Module {
   Ffn ffn{nullptr};
 
  private:
-  int64_t instances_, points_;
+  int64_t points_;
 };
 TORCH_MODULE(MapDecoderLayer);
 

@@ -140,3 +140,55 @@ TEST(IntraAttention, RandomBlockingMatchesAcrossModesAndOnlyInTraining) {
 
 }  // namespace
 }  // namespace invd
+
+namespace invd {
+namespace {
+
+// forward() with LibTorch's kernels on the rows regrouped by residue (B*P, G, d), regrouped back:
+// the plain definition.
+torch::Tensor perResidueByCopies(MultiHeadAttention& mha, const torch::Tensor& qk,
+                                 const torch::Tensor& v, int64_t p) {
+  const int64_t b = qk.size(0), r = qk.size(1), d = qk.size(2), g = r / p;
+  auto regroup = [&](const torch::Tensor& t) {
+    return t.reshape({b, g, p, d}).transpose(1, 2).reshape({b * p, g, d});
+  };
+  mha->setFastKernels(false);  // LibTorch's kernels, no cached weights
+  auto out = mha(regroup(qk), regroup(qk), regroup(v));
+  mha->setFastKernels(true);
+  return out.view({b, p, g, d}).transpose(1, 2).reshape({b, r, d});
+}
+
+TEST(MultiHeadAttention, PerResidueEqualsTheRegroupedRowsOnEveryPath) {
+  torch::manual_seed(21);
+  MultiHeadAttention mha(16, 4);
+  mha->eval();
+  const int64_t b = 2, g = 9, p = 5;
+  const auto qk = torch::randn({b, g * p, 16}), v = torch::randn({b, g * p, 16});
+  {
+    torch::NoGradGuard no_grad;  // the fused path, without copies
+    const auto want = perResidueByCopies(mha, qk, v, p);
+    EXPECT_LT(maxDiff(mha->forwardPerResidue(qk, v, p), want), 1e-5);
+    // Rows of another residue do not reach this one.
+    auto other = v.clone();
+    other.select(1, 1).add_(10.0);  // row 1: residue 1
+    const auto changed = mha->forwardPerResidue(qk, other, p);
+    const auto base = mha->forwardPerResidue(qk, v, p);
+    for (int64_t row = 0; row < g * p; ++row) {
+      const double diff = maxDiff(changed.select(1, row), base.select(1, row));
+      if (row % p == 1)
+        EXPECT_GT(diff, 1e-3) << row;
+      else
+        EXPECT_EQ(diff, 0.0) << row;
+    }
+    // The joint q/k weights follow a parameter change.
+    mha->q_proj->weight.add_(0.3);
+    EXPECT_LT(maxDiff(mha->forwardPerResidue(qk, v, p), perResidueByCopies(mha, qk, v, p)), 1e-5);
+  }
+  const auto with_grad = mha->forwardPerResidue(qk, v, p);  // LibTorch's path
+  torch::NoGradGuard no_grad;
+  EXPECT_LT(maxDiff(with_grad, perResidueByCopies(mha, qk, v, p)), 1e-5);
+  EXPECT_THROW(mha->forwardPerResidue(qk.narrow(1, 0, 7), v.narrow(1, 0, 7), p), std::exception);
+}
+
+}  // namespace
+}  // namespace invd

@@ -8,6 +8,8 @@
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <tuple>
+#include <utility>
 #include <vector>
 
 #include "planner/invdriver/inference.h"
@@ -101,6 +103,10 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
+std::pair<double, double> meanAndP95(const std::vector<double>& v) {
+  return {mean(v), percentile(v, 0.95)};
+}
+
 // Wall times (ms) of `iterations` runs of `a` and `b`, alternating, each first on every other
 // round, so that neither gains from the other's warm caches. `after_a` runs after each `a`.
 std::pair<std::vector<double>, std::vector<double>> timeAlternately(
@@ -152,8 +158,7 @@ InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, 
   r.planner_ms_min = *std::min_element(total.begin(), total.end());
   r.model_ms_mean = mean(model);
   r.preprocess_ms_mean = mean(pre);
-  r.reference_ms_mean = mean(ref);
-  r.reference_ms_p95 = percentile(ref, 0.95);
+  std::tie(r.reference_ms_mean, r.reference_ms_p95) = meanAndP95(ref);
   return r;
 }
 
@@ -176,10 +181,8 @@ AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int t
   const auto [ta, tb] = timeAlternately([&] { a.plan(obs); }, [&] { b.plan(obs); }, iterations);
   r.threads = threads;
   r.iterations = int(ta.size());
-  r.masked_ms_mean = mean(ta);
-  r.masked_ms_p95 = percentile(ta, 0.95);
-  r.unmasked_ms_mean = mean(tb);
-  r.unmasked_ms_p95 = percentile(tb, 0.95);
+  std::tie(r.masked_ms_mean, r.masked_ms_p95) = meanAndP95(ta);
+  std::tie(r.unmasked_ms_mean, r.unmasked_ms_p95) = meanAndP95(tb);
   r.speedup = r.unmasked_ms_mean / std::max(r.masked_ms_mean, 1e-9);
   return r;
 }
@@ -207,10 +210,8 @@ BlasCoreBenchResult benchBlasCores(const InvDriverConfig& config, int threads, i
   selectBlasCore(r.core);  // leave the process as it was
   r.available = true;
   r.iterations = int(own.size());
-  r.core_ms_mean = mean(own);
-  r.core_ms_p95 = percentile(own, 0.95);
-  r.avx512_ms_mean = mean(avx512);
-  r.avx512_ms_p95 = percentile(avx512, 0.95);
+  std::tie(r.core_ms_mean, r.core_ms_p95) = meanAndP95(own);
+  std::tie(r.avx512_ms_mean, r.avx512_ms_p95) = meanAndP95(avx512);
   return r;
 }
 

@@ -25,8 +25,7 @@ torch::Tensor BackboneImpl::forward(const torch::Tensor& images) {
   TORCH_CHECK(images.dim() == 5, "Backbone: images must be (B, C, 3, H, W)");
   const int64_t b = images.size(0), c = images.size(1);
   auto x = images.flatten(0, 1);
-  if (fast_kernels_ && !torch::GradMode::is_enabled() && x.device().is_cpu())
-    x = x.contiguous(torch::MemoryFormat::ChannelsLast);
+  if (fastInference(x)) x = x.contiguous(torch::MemoryFormat::ChannelsLast);
   // body->forward(x), with each stage's GroupNorm and ReLU as one step (fast_norm.h).
   for (auto it = body->begin(); it != body->end(); ++it) {
     const auto* norm = it->ptr()->as<torch::nn::GroupNormImpl>();

@@ -5,26 +5,25 @@
 #include <torch/torch.h>
 
 #include "planner/invdriver/config.h"
+#include "planner/invdriver/kernel_switch.h"
 
 namespace invd {
 
-class BackboneImpl : public torch::nn::Module {
+class BackboneImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   explicit BackboneImpl(const InvDriverConfig& config);
   // images (B, C, 3, H, W) normalised -> features (B, C, d, H/16, W/16) (rounded up).
   torch::Tensor forward(const torch::Tensor& images);
   int64_t stride() const { return stride_; }
-  // On (the default), inference with autograd off runs the convolutions channels last, which
-  // oneDNN takes without reordering every activation to its blocked layout and back; off keeps
-  // LibTorch's default layout (the `bench` reference).
-  void setFastKernels(bool on) { fast_kernels_ = on; }
+  // With the switch on (the default; FastKernelSwitch), inference with autograd off runs the
+  // convolutions channels last, which oneDNN takes without reordering every activation to its
+  // blocked layout and back; off keeps LibTorch's default layout (the `bench` reference).
 
   torch::nn::Sequential body{nullptr};
   torch::nn::Conv2d proj{nullptr};
 
  private:
   int64_t stride_ = 1;
-  bool fast_kernels_ = true;
 };
 TORCH_MODULE(Backbone);
 

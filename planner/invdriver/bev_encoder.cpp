@@ -28,13 +28,13 @@ BevLayerImpl::BevLayerImpl(const InvDriverConfig& c)
 torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor& pos,
                                     const torch::Tensor& value, const BevVisibility& vis) {
   const int64_t b = q.size(0), n = q.size(1), d = q.size(2);
-  auto v = value_proj(value.permute({0, 2, 3, 1}));  // (B*C, Hf, Wf, d)
+  auto v = linear(value_proj, value.permute({0, 2, 3, 1}));  // (B*C, Hf, Wf, d)
   // Learned per-camera/per-height weights, softmax over the valid points only; a cell no camera
   // sees gets zero.
-  auto logits = weights(q + pos).view({b, n, cams_, heights_});
+  auto logits = linear(weights, q + pos).view({b, n, cams_, heights_});
   logits = logits.masked_fill(vis.valid.logical_not(), -1e4);
   auto w = torch::softmax(logits.flatten(2), -1).view({b, n, cams_, heights_});
-  auto x = norm(q + out_proj(lift(v, w, vis)));
+  auto x = norm(q + linear(out_proj, lift(v, w, vis)));
   // Convolutional refinement on the grid.
   if (!refine->is_empty()) {
     // Channels last on the fast path: the (B, N, d) rows are that layout already, and oneDNN
@@ -139,19 +139,15 @@ BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
   return vis;
 }
 
-bool BevEncoderImpl::fusedPath(const torch::Tensor& features) const {
-  return fast_kernels_ && !torch::GradMode::is_enabled() &&
-         features.scalar_type() == torch::kFloat && features.device().is_cpu();
-}
-
 torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
                                       const torch::Tensor& intrinsics,
                                       const torch::Tensor& extrinsics) {
   TORCH_CHECK(features.dim() == 5 && features.size(1) == config_.num_cameras,
               "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
-  const BevVisibility vis = visibility(intrinsics.to(features.scalar_type()),
-                                       extrinsics.to(features.scalar_type()), fusedPath(features));
+  const BevVisibility vis =
+      visibility(intrinsics.to(features.scalar_type()), extrinsics.to(features.scalar_type()),
+                 fastInference(features));
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
   auto pos = pos_enc(cells01).unsqueeze(0);
   auto x = queries.unsqueeze(0).expand({b, -1, -1});

@@ -28,7 +28,7 @@ struct BevVisibility {
 };
 
 // One BEV encoder layer: spatial cross-attention -> residual conv blocks -> FFN.
-class BevLayerImpl : public torch::nn::Module {
+class BevLayerImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   BevLayerImpl(const InvDriverConfig& config);
   // q (B, N, d), pos (1, N, d), value (B*C, d, Hf, Wf).
@@ -47,7 +47,7 @@ class BevLayerImpl : public torch::nn::Module {
 };
 TORCH_MODULE(BevLayer);
 
-class BevEncoderImpl : public torch::nn::Module {
+class BevEncoderImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   explicit BevEncoderImpl(const InvDriverConfig& config);
   // features (B, C, d, Hf, Wf), intrinsics (B, C, 3, 3) in pixels of the model input image,
@@ -61,9 +61,8 @@ class BevEncoderImpl : public torch::nn::Module {
   // With fast = true only valid and dense_grid are filled (the fused lifting reads no more).
   BevVisibility visibility(const torch::Tensor& intrinsics, const torch::Tensor& extrinsics,
                            bool fast = false) const;
-  // Off: LibTorch's kernels only (FastInference tests, `bench` reference); on by default, and
-  // then inference with autograd off takes the fast path of BevVisibility.
-  void setFastKernels(bool on) { fast_kernels_ = on; }
+  // With the switch on (the default; FastKernelSwitch), inference with autograd off takes the
+  // fast path of BevVisibility.
   // Cell centres, (N, 2) metres, row-major over (y, x).
   torch::Tensor cellCentres() const;
 
@@ -72,9 +71,7 @@ class BevEncoderImpl : public torch::nn::Module {
   torch::nn::ModuleList layers{nullptr};
 
  private:
-  bool fusedPath(const torch::Tensor& features) const;
   InvDriverConfig config_;
-  bool fast_kernels_ = true;
 };
 TORCH_MODULE(BevEncoder);
 

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "planner/invdriver/fast_kernels.h"
+#include "planner/invdriver/fast_linear.h"
 
 namespace invd {
 namespace {
@@ -45,34 +46,35 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
       q = qk.narrow(2, 0, dim_);
       k = qk.narrow(2, dim_, dim_);
     } else {
-      q = q_proj(query);
-      k = k_proj(key);
+      q = linear(q_proj, query);
+      k = linear(k_proj, key);
     }
-    return out_proj(fusedAttention(q, k, v_proj(value), heads_, 1.0 / std::sqrt(double(dh))));
+    return linear(out_proj,
+                  fusedAttention(q, k, linear(v_proj, value), heads_, 1.0 / std::sqrt(double(dh))));
   }
   // Contiguous (B, h, N, dh) operands: LibTorch's batched matmul is ~2x slower on the strided
   // views.
-  auto q = (q_proj(query) * (1.0 / std::sqrt(double(dh))))
+  auto q = (linear(q_proj, query) * (1.0 / std::sqrt(double(dh))))
                .view({b, nq, heads_, dh})
                .transpose(1, 2)
                .contiguous();
-  auto k = k_proj(key).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
-  auto v = v_proj(value).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
+  auto k = linear(k_proj, key).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
+  auto v = linear(v_proj, value).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
   auto product = [this](const torch::Tensor& a, const torch::Tensor& b) {
-    return fast_kernels_ ? batchedMatmul(a, b) : torch::matmul(a, b);
+    return fastKernels() ? batchedMatmul(a, b) : torch::matmul(a, b);
   };
   auto scores = product(q, k.transpose(-2, -1));
   if (mask.defined()) scores = scores + mask;
-  auto attn = fast_kernels_ ? softmaxLastDim(scores) : torch::softmax(scores, -1);
+  auto attn = fastKernels() ? softmaxLastDim(scores) : torch::softmax(scores, -1);
   if (dropout_ > 0 && is_training()) attn = torch::dropout(attn, dropout_, true);
   auto out = product(attn, v).transpose(1, 2).reshape({b, nq, dim_});
-  return out_proj(out);
+  return linear(out_proj, out);
 }
 
 bool MultiHeadAttentionImpl::fusedPath(const torch::Tensor& query, const torch::Tensor& key,
                                        const torch::Tensor& value,
                                        const torch::Tensor& mask) const {
-  return fast_kernels_ && !mask.defined() && !(dropout_ > 0 && is_training()) &&
+  return fastKernels() && !mask.defined() && !(dropout_ > 0 && is_training()) &&
          usesFusedAttention(query, key, value);
 }
 
@@ -87,7 +89,7 @@ torch::Tensor MultiHeadAttentionImpl::projectQueryKey(const torch::Tensor& x) {
     qk_bias_ = torch::cat({q_proj->bias, k_proj->bias});
     qk_stamp_ = std::move(stamp);
   }
-  return torch::linear(x, qk_weight_, qk_bias_);
+  return linearRows(x, qk_weight_, qk_bias_);
 }
 
 torch::Tensor MultiHeadAttentionImpl::forwardPerResidue(const torch::Tensor& qk,
@@ -112,7 +114,7 @@ torch::Tensor MultiHeadAttentionImpl::forwardPerResidue(const torch::Tensor& qk,
         .transpose(1, 2)
         .reshape({b, r, d});
   }
-  const auto joint = projectQueryKey(qk), v = v_proj(value);
+  const auto joint = projectQueryKey(qk), v = linear(v_proj, value);
   auto out = torch::empty({b, r, d}, qk.options());
   const double scale = 1.0 / std::sqrt(double(dim_ / heads_));
   for (int64_t i = 0; i < b; ++i) {
@@ -120,7 +122,7 @@ torch::Tensor MultiHeadAttentionImpl::forwardPerResidue(const torch::Tensor& qk,
     fusedAttention(both.narrow(2, 0, dim_), both.narrow(2, dim_, dim_), residues(v, i), heads_,
                    scale, residues(out, i));
   }
-  return out_proj(out);
+  return linear(out_proj, out);
 }
 
 torch::Tensor blockDiagonalMask(int64_t groups, int64_t group_size,

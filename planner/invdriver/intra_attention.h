@@ -7,12 +7,13 @@
 #include <vector>
 
 #include "planner/invdriver/config.h"
+#include "planner/invdriver/kernel_switch.h"
 
 namespace invd {
 
 // Scaled dot-product multi-head attention with q/k/v/out projections. `mask` is additive (0 or
 // -inf) and broadcasts to (B, heads, Nq, Nk); LibTorch's bool-mask pitfall does not apply here.
-class MultiHeadAttentionImpl : public torch::nn::Module {
+class MultiHeadAttentionImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   MultiHeadAttentionImpl(int64_t dim, int64_t heads, double dropout = 0.0);
   // query (B, Nq, d), key and value (B, Nk, d) -> (B, Nq, d).
@@ -28,9 +29,8 @@ class MultiHeadAttentionImpl : public torch::nn::Module {
 
   int64_t dim() const { return dim_; }
   int64_t heads() const { return heads_; }
-  // Off: torch::matmul and torch::softmax even where batchedMatmul and softmaxLastDim
-  // (fast_kernels.h) would take their faster paths (the A/B baseline of `invdrive bench planner`).
-  void setFastKernels(bool on) { fast_kernels_ = on; }
+  // The switch (FastKernelSwitch) off: LibTorch's linear, matmul and softmax even where
+  // linearRows, fusedAttention, batchedMatmul and softmaxLastDim would take their faster paths.
 
   torch::nn::Linear q_proj{nullptr}, k_proj{nullptr}, v_proj{nullptr}, out_proj{nullptr};
 
@@ -42,7 +42,6 @@ class MultiHeadAttentionImpl : public torch::nn::Module {
   torch::Tensor projectQueryKey(const torch::Tensor& x);
   int64_t dim_, heads_;
   double dropout_;
-  bool fast_kernels_ = true;
   torch::Tensor qk_weight_, qk_bias_;
   std::vector<int64_t> qk_stamp_;
 };

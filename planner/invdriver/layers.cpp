@@ -19,9 +19,9 @@ FfnImpl::FfnImpl(int64_t dim, int64_t hidden, double dropout) : dropout_(dropout
 }
 
 torch::Tensor FfnImpl::forward(const torch::Tensor& x) {
-  auto h = torch::relu(fc1(x));
+  auto h = linear(fc1, x, /*relu=*/true);
   if (dropout_ > 0 && is_training()) h = torch::dropout(h, dropout_, true);
-  return norm(x + fc2(h));
+  return norm(x + linear(fc2, h));
 }
 
 AttentionBlockImpl::AttentionBlockImpl(int64_t dim, int64_t heads, double dropout) {
@@ -78,15 +78,13 @@ torch::Tensor BevSamplingAttentionImpl::forward(const torch::Tensor& query,
   const int64_t b = query.size(0), n = query.size(1);
   const int64_t hb = bev.size(2), wb = bev.size(3), dh = dim_ / heads_;
   auto q = query_pos.defined() ? query + query_pos : query;
-  auto per_cell = value_proj(bev.flatten(2).transpose(1, 2))  // (B, H*W, d)
+  auto per_cell = linear(value_proj, bev.flatten(2).transpose(1, 2))  // (B, H*W, d)
                       .view({b, hb, wb, heads_, dh});
-  const bool fused = fast_kernels_ && !torch::GradMode::is_enabled() &&
-                     query.scalar_type() == torch::kFloat && query.device().is_cpu();
-  if (fused) {
+  if (fastInference(query)) {
     // One pass from the raw offsets and logits to the (B, N, d) sums (fast_sampling.h).
-    auto out = sampleAroundReferences(per_cell.view({b, hb, wb, dim_}), offsets(q), weights(q),
-                                      reference, heads_);
-    return norm(query + out_proj(out));
+    auto out = sampleAroundReferences(per_cell.view({b, hb, wb, dim_}), linear(offsets, q),
+                                      linear(weights, q), reference, heads_);
+    return norm(query + linear(out_proj, out));
   }
   auto off = offsets(q).view({b, n, heads_, points_, 2});
   auto scale = torch::tensor({1.0 / double(wb), 1.0 / double(hb)}, query.options());
@@ -131,7 +129,9 @@ MlpImpl::MlpImpl(int64_t in, int64_t hidden, int64_t out) {
   fc2 = register_module("fc2", torch::nn::Linear(hidden, out));
 }
 
-torch::Tensor MlpImpl::forward(const torch::Tensor& x) { return fc2(torch::relu(fc1(x))); }
+torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
+  return linear(fc2, linear(fc1, x, /*relu=*/true));
+}
 
 torch::Tensor sineEncoding(const torch::Tensor& pos01, int64_t num_freqs) {
   auto freqs = torch::pow(2.0, torch::arange(num_freqs, pos01.options())) * kPi;  // (F)

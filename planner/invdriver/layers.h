@@ -6,11 +6,12 @@
 #include <torch/torch.h>
 
 #include "planner/invdriver/intra_attention.h"
+#include "planner/invdriver/kernel_switch.h"
 
 namespace invd {
 
 // x -> LayerNorm(x + W2 relu(W1 x)).
-class FfnImpl : public torch::nn::Module {
+class FfnImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   FfnImpl(int64_t dim, int64_t hidden, double dropout = 0.0);
   torch::Tensor forward(const torch::Tensor& x);
@@ -41,20 +42,18 @@ TORCH_MODULE(AttentionBlock);
 // offsets (in BEV cells) around each query's reference point, softmax weights from the query.
 // LN(query + out). Reference points are normalised to [0, 1] over (x, y) of the perception
 // range; the map is (B, d, H = y cells, W = x cells).
-class BevSamplingAttentionImpl : public torch::nn::Module {
+class BevSamplingAttentionImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   BevSamplingAttentionImpl(int64_t dim, int64_t heads, int64_t points);
   torch::Tensor forward(const torch::Tensor& query, const torch::Tensor& query_pos,
                         const torch::Tensor& reference, const torch::Tensor& bev);
-  // Off: torch::grid_sampler and torch::softmax instead of sampleAroundReferences
+  // The switch off: torch::grid_sampler and torch::softmax instead of sampleAroundReferences
   // (fast_sampling.h) without autograd (the A/B baseline).
-  void setFastKernels(bool on) { fast_kernels_ = on; }
   torch::nn::Linear offsets{nullptr}, weights{nullptr}, value_proj{nullptr}, out_proj{nullptr};
   torch::nn::LayerNorm norm{nullptr};
 
  private:
   int64_t dim_, heads_, points_;
-  bool fast_kernels_ = true;
 };
 TORCH_MODULE(BevSamplingAttention);
 
@@ -77,7 +76,7 @@ torch::nn::GroupNorm groupNorm(int64_t channels);
 torch::nn::Conv2d conv3x3(int64_t in, int64_t out, int64_t stride = 1);
 
 // Linear -> ReLU -> Linear.
-class MlpImpl : public torch::nn::Module {
+class MlpImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   MlpImpl(int64_t in, int64_t hidden, int64_t out);
   torch::Tensor forward(const torch::Tensor& x);

@@ -67,13 +67,9 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
 
 void InvDriverModelImpl::setReferenceKernels(bool reference) {
   for (const auto& m : modules())
-    if (auto* attention = dynamic_cast<MultiHeadAttentionImpl*>(m.get()))
-      attention->setFastKernels(!reference);
-    else if (auto* sampling = dynamic_cast<BevSamplingAttentionImpl*>(m.get()))
-      sampling->setFastKernels(!reference);
+    if (auto* kernels = dynamic_cast<FastKernelSwitch*>(m.get()))
+      kernels->setFastKernels(!reference);
   map_decoder->setConstantQueryCache(!reference);
-  bev_encoder->setFastKernels(!reference);
-  backbone->setFastKernels(!reference);
 }
 
 int64_t parameterCount(const torch::nn::Module& m) {

@@ -13,6 +13,7 @@
 
 #include "planner/invdriver/bench.h"
 #include "planner/invdriver/fast_kernels.h"
+#include "planner/invdriver/fast_linear.h"
 #include "planner/invdriver/inference.h"
 
 namespace invd {
@@ -43,12 +44,22 @@ double fusedAttentionMacs(const prof::LegacyEvent& e) {
          double(shapes[0][2]);
 }
 
+// x (..., K) and weight (N, K): numel(x) * N.
+double fastLinearMacs(const prof::LegacyEvent& e) {
+  const auto shapes = e.shapes();
+  if (shapes.size() < 2 || shapes[0].empty() || shapes[1].size() != 2) return 0;
+  double macs = double(shapes[1][0]);
+  for (int64_t s : shapes[0]) macs *= double(s);
+  return macs;
+}
+
 // The multiply-adds of an operator the profiler has no FLOP count for, or -1 if it does not
 // count them.
 double ownKernelMacs(const prof::LegacyEvent& e) {
   const std::string name = e.name();
   if (name == kSmallMatmulProfileName) return smallMatmulMacs(e);
   if (name == kFusedAttentionProfileName) return fusedAttentionMacs(e);
+  if (name == kFastLinearProfileName) return fastLinearMacs(e);
   return -1;
 }
 

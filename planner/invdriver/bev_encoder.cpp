@@ -34,7 +34,7 @@ torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor&
   auto logits = linear(weights, q + pos).view({b, n, cams_, heights_});
   logits = logits.masked_fill(vis.valid.logical_not(), -1e4);
   auto w = torch::softmax(logits.flatten(2), -1).view({b, n, cams_, heights_});
-  auto x = norm(q + linear(out_proj, lift(v, w, vis)));
+  auto x = addNorm(norm, q, linear(out_proj, lift(v, w, vis)));
   // Convolutional refinement on the grid.
   if (!refine->is_empty()) {
     // Channels last on the fast path: the (B, N, d) rows are that layout already, and oneDNN
@@ -139,17 +139,41 @@ BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
   return vis;
 }
 
+const torch::Tensor& BevEncoderImpl::cellEncoding() {
+  std::vector<torch::Tensor> inputs = pos_enc->parameters();
+  inputs.push_back(cells01);
+  auto stamp = versionStamp(inputs);
+  if (stamp != cache_.pos_stamp || !cache_.pos.defined()) {
+    cache_.pos = pos_enc(cells01).unsqueeze(0);
+    cache_.pos_stamp = std::move(stamp);
+  }
+  return cache_.pos;
+}
+
+const BevVisibility& BevEncoderImpl::fastVisibility(const torch::Tensor& intrinsics,
+                                                    const torch::Tensor& extrinsics) {
+  if (!cache_.intrinsics.defined() || !torch::equal(cache_.intrinsics, intrinsics) ||
+      !torch::equal(cache_.extrinsics, extrinsics)) {
+    cache_.vis = visibility(intrinsics, extrinsics, /*fast=*/true);
+    cache_.intrinsics = intrinsics.clone();
+    cache_.extrinsics = extrinsics.clone();
+  }
+  return cache_.vis;
+}
+
 torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
                                       const torch::Tensor& intrinsics,
                                       const torch::Tensor& extrinsics) {
   TORCH_CHECK(features.dim() == 5 && features.size(1) == config_.num_cameras,
               "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
+  const auto intr = intrinsics.to(features.scalar_type());
+  const auto extr = extrinsics.to(features.scalar_type());
+  const bool cached = fastInference(features) && !is_training();
   const BevVisibility vis =
-      visibility(intrinsics.to(features.scalar_type()), extrinsics.to(features.scalar_type()),
-                 fastInference(features));
+      cached ? fastVisibility(intr, extr) : visibility(intr, extr, fastInference(features));
+  const auto pos = cached ? cellEncoding() : pos_enc(cells01).unsqueeze(0);
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
-  auto pos = pos_enc(cells01).unsqueeze(0);
   auto x = queries.unsqueeze(0).expand({b, -1, -1});
   for (const auto& layer : *layers) x = layer->as<BevLayer>()->forward(x, pos, value, vis);
   const int64_t hb = config_.bev_size_y, wb = config_.bev_size_x;

@@ -71,7 +71,19 @@ class BevEncoderImpl : public torch::nn::Module, public FastKernelSwitch {
   torch::nn::ModuleList layers{nullptr};
 
  private:
+  // On the fast path outside training, the cells' position encoding and the rig's visibility are
+  // computed again only when their inputs change: the encoder's parameters, or the intrinsics
+  // and extrinsics (compared by value; for a fixed rig they never do).
+  struct ConstantCache {
+    std::vector<int64_t> pos_stamp;
+    torch::Tensor pos, intrinsics, extrinsics;
+    BevVisibility vis;
+  };
+  const torch::Tensor& cellEncoding();
+  const BevVisibility& fastVisibility(const torch::Tensor& intrinsics,
+                                      const torch::Tensor& extrinsics);
   InvDriverConfig config_;
+  ConstantCache cache_;
 };
 TORCH_MODULE(BevEncoder);
 

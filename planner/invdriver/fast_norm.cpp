@@ -40,7 +40,86 @@ INVD_PER_ISA void scaleShiftRelu(const float* __restrict x, const float* __restr
   }
 }
 
+constexpr int64_t kMaxLayerNormWidth = 1024;
+
+constexpr int64_t kLanes = 16;
+
+// The sum of n floats in kLanes partial sums, so that the loop vectorises without reassociation.
+inline float laneSum(const float* __restrict v, int64_t n) {
+  float part[kLanes] = {};
+  int64_t j = 0;
+  for (; j + kLanes <= n; j += kLanes)
+    for (int64_t l = 0; l < kLanes; ++l) part[l] += v[j + l];
+  float sum = 0.0f;
+  for (; j < n; ++j) sum += v[j];
+  for (float p : part) sum += p;
+  return sum;
+}
+
+// rows x d: out = (x + y - mean) * rstd * weight + bias per row (weight, bias may be null);
+// scratch holds d floats.
+INVD_PER_ISA void addNormRows(const float* __restrict x, const float* __restrict y,
+                              float* __restrict out, int64_t rows, int64_t d,
+                              const float* __restrict weight, const float* __restrict bias,
+                              float eps, float* __restrict scratch) {
+  for (int64_t r = 0; r < rows; ++r, x += d, y += d, out += d) {
+    for (int64_t j = 0; j < d; ++j) out[j] = x[j] + y[j];
+    const float mean = laneSum(out, d) / float(d);
+    for (int64_t j = 0; j < d; ++j) scratch[j] = (out[j] - mean) * (out[j] - mean);
+    const float rstd = 1.0f / std::sqrt(laneSum(scratch, d) / float(d) + eps);
+    for (int64_t j = 0; j < d; ++j) {
+      const float v = (out[j] - mean) * rstd;
+      out[j] = (weight ? v * weight[j] : v) + (bias ? bias[j] : 0.0f);
+    }
+  }
+}
+
 }  // namespace
+
+bool usesFusedLayerNorm(const torch::Tensor& x, const torch::Tensor& y) {
+  if (torch::GradMode::is_enabled() || x.dim() < 1) return false;
+  for (const auto* t : {&x, &y})
+    if (t->scalar_type() != torch::kFloat || !t->device().is_cpu() || !t->is_contiguous())
+      return false;
+  return x.sizes() == y.sizes() && x.size(-1) >= 1 && x.size(-1) <= kMaxLayerNormWidth;
+}
+
+torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
+                                const torch::Tensor& weight, const torch::Tensor& bias,
+                                double eps) {
+  const int64_t d = x.dim() > 0 ? x.size(-1) : 0;
+  const auto affine_ok = [d](const torch::Tensor& t) {
+    return !t.defined() || (t.scalar_type() == torch::kFloat && t.numel() == d);
+  };
+  if (!usesFusedLayerNorm(x, y) || !affine_ok(weight) || !affine_ok(bias))
+    return torch::layer_norm(x + y, {d}, weight, bias, eps);
+  auto out = torch::empty_like(x);
+  const auto w = weight.defined() ? weight.contiguous() : weight;
+  const auto b = bias.defined() ? bias.contiguous() : bias;
+  const float* px = x.data_ptr<float>();
+  const float* py = y.data_ptr<float>();
+  const float* pw = w.defined() ? w.data_ptr<float>() : nullptr;
+  const float* pb = b.defined() ? b.data_ptr<float>() : nullptr;
+  float* po = out.data_ptr<float>();
+  const int64_t rows = x.numel() / d;
+  // About 16k floats per task, so that small inputs stay on one thread.
+  const int64_t grain = std::max<int64_t>(1, 16384 / d);
+  at::parallel_for(0, rows, grain, [&](int64_t begin, int64_t end) {
+    std::vector<float> scratch(static_cast<size_t>(d));
+    addNormRows(px + begin * d, py + begin * d, po + begin * d, end - begin, d, pw, pb, float(eps),
+                scratch.data());
+  });
+  return out;
+}
+
+torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
+                                const torch::nn::LayerNormImpl& norm) {
+  const auto& shape = norm.options.normalized_shape();
+  TORCH_CHECK(shape.size() == 1, "residualLayerNorm: one normalised dimension, not ", shape.size());
+  if (!usesFusedLayerNorm(x, y) || x.size(-1) != shape[0])
+    return torch::layer_norm(x + y, shape, norm.weight, norm.bias, norm.options.eps());
+  return residualLayerNorm(x, y, norm.weight, norm.bias, norm.options.eps());
+}
 
 bool usesFusedGroupNorm(const torch::Tensor& x, const torch::Tensor& residual) {
   if (torch::GradMode::is_enabled() || x.dim() != 4 || x.scalar_type() != torch::kFloat ||

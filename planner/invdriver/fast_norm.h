@@ -1,6 +1,8 @@
-// GroupNorm followed by ReLU (after an optional residual), fused for inference on channels-last
-// activations: the backbone's and the BEV refinement's convolution blocks end this way, and each
-// of LibTorch's three steps is a pass over the activation (its channels-last GroupNorm is slow).
+// Normalisations fused for inference. GroupNorm followed by ReLU (after an optional residual) on
+// channels-last activations: the backbone's and the BEV refinement's convolution blocks end this
+// way, and each of LibTorch's three steps is a pass over the activation (its channels-last
+// GroupNorm is slow). The residual add and LayerNorm that end every attention block and FFN of the
+// decoders: two LibTorch operators and passes over rows of 64 floats, where one will do.
 #pragma once
 
 #include <torch/torch.h>
@@ -22,5 +24,18 @@ torch::Tensor groupNormRelu(const torch::Tensor& x, const torch::nn::GroupNormIm
 
 // Whether groupNormRelu takes its fused pass for these operands (tests).
 bool usesFusedGroupNorm(const torch::Tensor& x, const torch::Tensor& residual);
+
+// layer_norm(x + y) over the last dimension of d: one pass per row when autograd is off and x and
+// y are float32 CPU tensors of the same sizes, contiguous, with d <= 1024; otherwise LibTorch's
+// add and layer_norm. Moments in float over the row, as LibTorch's; results agree to rounding.
+torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
+                                const torch::Tensor& weight, const torch::Tensor& bias, double eps);
+
+// The same with a LayerNorm module's affine parameters and eps (one normalised dimension).
+torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
+                                const torch::nn::LayerNormImpl& norm);
+
+// Whether residualLayerNorm takes its fused pass for these operands (tests).
+bool usesFusedLayerNorm(const torch::Tensor& x, const torch::Tensor& y);
 
 }  // namespace invd

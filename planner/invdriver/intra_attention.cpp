@@ -79,11 +79,7 @@ bool MultiHeadAttentionImpl::fusedPath(const torch::Tensor& query, const torch::
 }
 
 torch::Tensor MultiHeadAttentionImpl::projectQueryKey(const torch::Tensor& x) {
-  std::vector<int64_t> stamp;
-  for (const auto* t : {&q_proj->weight, &k_proj->weight, &q_proj->bias, &k_proj->bias}) {
-    stamp.push_back(reinterpret_cast<int64_t>(t->data_ptr()));
-    stamp.push_back(int64_t(t->_version()));
-  }
+  auto stamp = versionStamp({q_proj->weight, k_proj->weight, q_proj->bias, k_proj->bias});
   if (stamp != qk_stamp_ || !qk_weight_.defined()) {
     qk_weight_ = torch::cat({q_proj->weight, k_proj->weight});
     qk_bias_ = torch::cat({q_proj->bias, k_proj->bias});
@@ -171,7 +167,7 @@ torch::Tensor IntraAttentionImpl::forward(const torch::Tensor& x, int64_t group_
     }
     out = attn(qk, qk, x, mask);
   }
-  return norm(x + out);
+  return addNorm(norm, x, out);
 }
 
 }  // namespace invd

@@ -59,7 +59,7 @@ struct IntraAttentionOptions {
 //   grouped:      (B, G*P, d) -> (B*G, P, d), attend inside each group (default, fast);
 //   dense_masked: one attention over all G*P queries with -inf off the diagonal blocks (reference);
 //   full:         one attention over all G*P queries, no mask (the paper's unmasked ablation).
-class IntraAttentionImpl : public torch::nn::Module {
+class IntraAttentionImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   explicit IntraAttentionImpl(const IntraAttentionOptions& options);
   // x (B, G*P, d) with instance g's points at rows g*P .. g*P+P-1; pos (same shape, optional) is

@@ -1,6 +1,7 @@
 #include "planner/invdriver/kernel_switch.h"
 
 #include "planner/invdriver/fast_linear.h"
+#include "planner/invdriver/fast_norm.h"
 
 namespace invd {
 
@@ -14,6 +15,23 @@ torch::Tensor FastKernelSwitch::linear(const torch::nn::Linear& layer, const tor
   if (fast_kernels_) return linearRows(x, *layer, relu);
   auto y = torch::linear(x, layer->weight, layer->bias);  // LinearImpl::forward
   return relu ? torch::relu(y) : y;
+}
+
+torch::Tensor FastKernelSwitch::addNorm(const torch::nn::LayerNorm& norm, const torch::Tensor& x,
+                                        const torch::Tensor& y) const {
+  if (fast_kernels_) return residualLayerNorm(x, y, *norm);
+  const auto& o = norm->options;  // LayerNormImpl::forward
+  return torch::layer_norm(x + y, o.normalized_shape(), norm->weight, norm->bias, o.eps());
+}
+
+std::vector<int64_t> versionStamp(const std::vector<torch::Tensor>& tensors) {
+  std::vector<int64_t> stamp;
+  stamp.reserve(2 * tensors.size());
+  for (const auto& t : tensors) {
+    stamp.push_back(reinterpret_cast<int64_t>(t.data_ptr()));
+    stamp.push_back(int64_t(t._version()));
+  }
+  return stamp;
 }
 
 }  // namespace invd

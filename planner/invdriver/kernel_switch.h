@@ -5,6 +5,8 @@
 
 #include <torch/torch.h>
 
+#include <vector>
+
 namespace invd {
 
 class FastKernelSwitch {
@@ -20,9 +22,18 @@ class FastKernelSwitch {
   // which itself keeps LibTorch's linear with autograd on; otherwise what the module computes.
   torch::Tensor linear(const torch::nn::Linear& layer, const torch::Tensor& x,
                        bool relu = false) const;
+  // norm(x + y): through residualLayerNorm (fast_norm.h) when the switch is on, which itself
+  // keeps LibTorch's add and layer_norm with autograd on; otherwise what the modules compute.
+  torch::Tensor addNorm(const torch::nn::LayerNorm& norm, const torch::Tensor& x,
+                        const torch::Tensor& y) const;
 
  private:
   bool fast_kernels_ = true;
 };
+
+// The identity (data pointer) and version counter of each tensor: an equal stamp means that none
+// was replaced or changed in place since, so that a result computed from them can be reused (the
+// fast path's caches of constant results).
+std::vector<int64_t> versionStamp(const std::vector<torch::Tensor>& tensors);
 
 }  // namespace invd

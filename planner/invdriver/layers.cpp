@@ -21,7 +21,7 @@ FfnImpl::FfnImpl(int64_t dim, int64_t hidden, double dropout) : dropout_(dropout
 torch::Tensor FfnImpl::forward(const torch::Tensor& x) {
   auto h = linear(fc1, x, /*relu=*/true);
   if (dropout_ > 0 && is_training()) h = torch::dropout(h, dropout_, true);
-  return norm(x + linear(fc2, h));
+  return addNorm(norm, x, linear(fc2, h));
 }
 
 AttentionBlockImpl::AttentionBlockImpl(int64_t dim, int64_t heads, double dropout) {
@@ -35,12 +35,12 @@ torch::Tensor AttentionBlockImpl::forward(const torch::Tensor& q, const torch::T
   auto qq = q_pos.defined() ? q + q_pos : q;
   // Self-attention keeps one tensor for queries and keys (the fused path projects it once).
   auto kk = kv.is_same(q) && kv_pos.is_same(q_pos) ? qq : kv_pos.defined() ? kv + kv_pos : kv;
-  return norm(q + attn(qq, kk, kv, mask));
+  return addNorm(norm, q, attn(qq, kk, kv, mask));
 }
 
 torch::Tensor AttentionBlockImpl::forwardPerResidue(const torch::Tensor& x,
                                                     const torch::Tensor& pos, int64_t period) {
-  return norm(x + attn->forwardPerResidue(pos.defined() ? x + pos : x, x, period));
+  return addNorm(norm, x, attn->forwardPerResidue(pos.defined() ? x + pos : x, x, period));
 }
 
 BevSamplingAttentionImpl::BevSamplingAttentionImpl(int64_t dim, int64_t heads, int64_t points)
@@ -84,7 +84,7 @@ torch::Tensor BevSamplingAttentionImpl::forward(const torch::Tensor& query,
     // One pass from the raw offsets and logits to the (B, N, d) sums (fast_sampling.h).
     auto out = sampleAroundReferences(per_cell.view({b, hb, wb, dim_}), linear(offsets, q),
                                       linear(weights, q), reference, heads_);
-    return norm(query + linear(out_proj, out));
+    return addNorm(norm, query, linear(out_proj, out));
   }
   auto off = offsets(q).view({b, n, heads_, points_, 2});
   auto scale = torch::tensor({1.0 / double(wb), 1.0 / double(hb)}, query.options());

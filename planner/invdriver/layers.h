@@ -25,7 +25,7 @@ TORCH_MODULE(Ffn);
 
 // Dense attention + residual + LayerNorm: LN(q + MHA(q + q_pos, kv + kv_pos, kv)). Used for
 // cross-attention and for self-attention over small sets (pass the same tensor twice).
-class AttentionBlockImpl : public torch::nn::Module {
+class AttentionBlockImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   AttentionBlockImpl(int64_t dim, int64_t heads, double dropout = 0.0);
   torch::Tensor forward(const torch::Tensor& q, const torch::Tensor& q_pos, const torch::Tensor& kv,

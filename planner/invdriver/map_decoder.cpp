@@ -47,17 +47,12 @@ MapDecoderImpl::MapDecoderImpl(const InvDriverConfig& c) : config_(c) {
 }
 
 std::vector<int64_t> MapDecoderImpl::parameterStamp() {
-  std::vector<int64_t> stamp;
-  auto add = [&stamp](const torch::Tensor& t) {
-    stamp.push_back(reinterpret_cast<int64_t>(t.data_ptr()));
-    stamp.push_back(int64_t(t._version()));
-  };
-  add(instance_embed);
-  add(point_embed);
-  for (const auto& t : reference->parameters()) add(t);
+  std::vector<torch::Tensor> inputs = reference->parameters();
+  inputs.push_back(instance_embed);
+  inputs.push_back(point_embed);
   if (!query_init.is_empty())
-    for (const auto& t : query_init->parameters()) add(t);
-  return stamp;
+    for (const auto& t : query_init->parameters()) inputs.push_back(t);
+  return versionStamp(inputs);
 }
 
 std::pair<torch::Tensor, torch::Tensor> MapDecoderImpl::initialQueries(const torch::Tensor& x,

@@ -225,6 +225,24 @@ TEST(FastInference, TheCachedMapQueriesFollowAParameterChange) {
   EXPECT_LT(maxDiff(after, reference(in).map_points), 1e-4);
 }
 
+TEST(FastInference, TheCachedRigVisibilityFollowsTheExtrinsics) {
+  const InvDriverConfig c = cpuConfig();
+  auto [fast, reference] = ModelPair(c, 6);
+  ModelInput in = randomInput(c, 1);
+  torch::NoGradGuard no_grad;
+  const auto before = fast(in).bev.clone();
+  // Every camera 0.8 m higher (ego z up; the translation of ego -> camera): the pillar points land
+  // in other pixels.
+  in.extrinsics = in.extrinsics.clone();
+  in.extrinsics.select(-1, 3).narrow(-1, 0, 3) +=
+      torch::matmul(in.extrinsics.narrow(-2, 0, 3).narrow(-1, 0, 3),
+                    torch::tensor({0.0f, 0.0f, -0.8f}).view({3, 1}))
+          .squeeze(-1);
+  const auto after = fast(in).bev;
+  EXPECT_GT(maxDiff(after, before), 1e-3);
+  EXPECT_LT(maxDiff(after, reference(in).bev), 1e-4) << "a stale cache keeps the old visibility";
+}
+
 TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
   const InferenceProfile p = profileInference(cpuConfig(), 1, 1, 1);
   std::vector<std::string> top;
@@ -247,14 +265,20 @@ TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
   // The ceiling the GFLOP/s are read against: a product that ran.
   EXPECT_GT(p.ceiling.sgemm_gflops, 0.1);
   EXPECT_NE(profileMarkdown(p).find("GFLOP/s"), std::string::npos);
-  // The small batched products are counted too: LibTorch's kernels do the same multiply-adds, plus
-  // the map decoder's query initialisation that the fast path caches (its q, k, v and output
-  // projections, its two attention products, and the 2-output reference layer).
+  // The own kernels' products are counted too: LibTorch's kernels do the same multiply-adds, plus
+  // what the fast path caches. That is the map decoder's query initialisation (its q, k, v and
+  // output projections, its two attention products, and the 2-output reference layer), the BEV
+  // cells' position encoding (a 32 -> d -> d MLP) and the projection of every pillar point into
+  // the six cameras (4x4 extrinsics, then 3x3 intrinsics).
   const InvDriverConfig c = cpuConfig();
   const double n = double(c.map_instances) * c.map_points, d = c.embed_dim;
   const double query_init = 4 * n * d * d + 2 * n * c.map_points * d + n * d * 2;
+  const double cells = double(c.bev_size_x) * c.bev_size_y;
+  const double points = cells * double(c.pillar_heights.size());
+  const double bev_constants =
+      cells * (32 * d + d * d) + double(c.num_cameras) * points * (4 * 4 + 3 * 3);
   const InferenceProfile ref = profileInference(c, 1, 1, 1, /*reference_kernels=*/true);
-  EXPECT_NEAR(ref.macs - p.macs, query_init, 1e-6 * ref.macs);
+  EXPECT_NEAR(ref.macs - p.macs, query_init + bev_constants, 1e-6 * ref.macs);
 }
 
 }  // namespace

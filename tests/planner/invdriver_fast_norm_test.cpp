@@ -1,4 +1,5 @@
-// The fused GroupNorm-ReLU of the convolution blocks gives LibTorch's group_norm, add and relu.
+// The fused GroupNorm-ReLU of the convolution blocks gives LibTorch's group_norm, add and relu;
+// the fused residual LayerNorm of the decoders gives LibTorch's add and layer_norm.
 #include <gtest/gtest.h>
 
 #include <tuple>
@@ -49,6 +50,45 @@ TEST(GroupNormRelu, LeavesOtherLayoutsAndAutogradToLibTorch) {
   auto y = groupNormRelu(xl, 4, weight, bias, 1e-5);
   y.sum().backward();
   EXPECT_TRUE(xl.grad().defined());
+}
+
+TEST(ResidualLayerNorm, MatchesLibTorchsAddAndLayerNorm) {
+  torch::manual_seed(13);
+  torch::NoGradGuard no_grad;
+  // The decoders' rows, and widths that fill no vector.
+  for (const auto& [rows, d] : {std::tuple{2000, 64}, {1250, 64}, {7, 5}, {33, 100}}) {
+    const auto x = torch::randn({1, rows, d}) * 4 + 2, y = torch::randn({1, rows, d});
+    const auto weight = torch::randn({d}), bias = torch::randn({d});
+    ASSERT_TRUE(usesFusedLayerNorm(x, y));
+    const auto want = torch::layer_norm(x + y, {d}, weight, bias, 1e-5);
+    EXPECT_LT(maxDiff(residualLayerNorm(x, y, weight, bias, 1e-5), want), 1e-4) << rows << "x" << d;
+    EXPECT_LT(
+        maxDiff(residualLayerNorm(x, y, {}, {}, 1e-5), torch::layer_norm(x + y, {d}, {}, {}, 1e-5)),
+        1e-4);
+    torch::nn::LayerNorm module(torch::nn::LayerNormOptions({d}));
+    module->weight.copy_(weight);
+    module->bias.copy_(bias);
+    EXPECT_LT(maxDiff(residualLayerNorm(x, y, *module), module(x + y)), 1e-4);
+  }
+}
+
+TEST(ResidualLayerNorm, LeavesStridedInputAndAutogradToLibTorch) {
+  torch::manual_seed(14);
+  const auto x = torch::randn({50, 64}), weight = torch::randn({64}), bias = torch::randn({64});
+  const auto strided = torch::randn({50, 128}).narrow(1, 0, 64);
+  {
+    torch::NoGradGuard no_grad;
+    EXPECT_FALSE(usesFusedLayerNorm(x, strided));
+    EXPECT_FALSE(usesFusedLayerNorm(x, x.narrow(0, 0, 10)));
+    EXPECT_LT(maxDiff(residualLayerNorm(x, strided, weight, bias, 1e-5),
+                      torch::layer_norm(x + strided, {64}, weight, bias, 1e-5)),
+              1e-6);
+  }
+  const auto xg = x.clone().requires_grad_();
+  EXPECT_FALSE(usesFusedLayerNorm(xg, x));
+  residualLayerNorm(xg, x, weight, bias, 1e-5).pow(2).sum().backward();
+  ASSERT_TRUE(xg.grad().defined());
+  EXPECT_GT(xg.grad().abs().sum().item<double>(), 0.0);
 }
 
 }  // namespace

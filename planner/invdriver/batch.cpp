@@ -112,18 +112,46 @@ SampleTargets makeTargets(const DatasetSample& s, const InvDriverConfig& cfg) {
   return t;
 }
 
+namespace {
+
+// (3, 256): each byte's normalised value per channel, (byte / 255 - mean) / std, computed by the
+// operations that once ran on every pixel (OpenCV's scaling, then LibTorch's subtract and
+// divide), so that a lookup gives the same floats. Immutable once built.
+const torch::Tensor& normalisedBytes() {
+  static const torch::Tensor table = [] {
+    cv::Mat bytes(1, 256, CV_8UC3);
+    for (int v = 0; v < 256; ++v) bytes.at<cv::Vec3b>(0, v) = cv::Vec3b::all(uint8_t(v));
+    cv::Mat f;
+    bytes.convertTo(f, CV_32FC3, 1.0 / 255.0);
+    const auto hwc = torch::from_blob(f.data, {256, 3}, torch::kFloat);
+    const auto mean = torch::tensor({kImageMean[0], kImageMean[1], kImageMean[2]});
+    const auto stdv = torch::tensor({kImageStd[0], kImageStd[1], kImageStd[2]});
+    return ((hwc - mean) / stdv).t().contiguous();
+  }();
+  return table;
+}
+
+}  // namespace
+
 torch::Tensor imageTensor(const CameraImage& im, int64_t w, int64_t h) {
   cv::Mat rgb(im.height, im.width, CV_8UC3, const_cast<uint8_t*>(im.rgb.data()));
   cv::Mat sized = rgb;
   if (im.width != w || im.height != h)
     cv::resize(rgb, sized, cv::Size(int(w), int(h)), 0, 0,
                (w < im.width && h < im.height) ? cv::INTER_AREA : cv::INTER_LINEAR);
-  cv::Mat f;
-  sized.convertTo(f, CV_32FC3, 1.0 / 255.0);
-  auto hwc = torch::from_blob(f.data, {h, w, 3}, torch::kFloat);
-  static const auto mean = torch::tensor({kImageMean[0], kImageMean[1], kImageMean[2]});
-  static const auto stdv = torch::tensor({kImageStd[0], kImageStd[1], kImageStd[2]});
-  return ((hwc - mean) / stdv).permute({2, 0, 1}).contiguous();  // (3, H, W), owns its data
+  if (!sized.isContinuous()) sized = sized.clone();
+  // One pass from the interleaved bytes to the (3, H, W) planes through the byte table.
+  auto chw = torch::empty({3, h, w});
+  const float* table = normalisedBytes().data_ptr<float>();
+  const uint8_t* src = sized.ptr<uint8_t>();
+  float* dst = chw.data_ptr<float>();
+  const int64_t pixels = h * w;
+  for (int64_t c = 0; c < 3; ++c) {
+    const float* lut = table + c * 256;
+    float* plane = dst + c * pixels;
+    for (int64_t i = 0; i < pixels; ++i) plane[i] = lut[src[3 * i + c]];
+  }
+  return chw;  // (3, H, W)
 }
 
 std::pair<torch::Tensor, torch::Tensor> cameraMatrices(const double* K, const double* camera_to_ego,

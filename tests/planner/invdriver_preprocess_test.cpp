@@ -99,5 +99,22 @@ TEST(Preprocess, ImagesAreImageNetNormalised) {
   EXPECT_NEAR(t[2][1][3].item<double>(), (124 / 255.0 - 0.406) / 0.225, 1e-5);
 }
 
+TEST(Preprocess, EveryByteGivesThePerPixelArithmeticsFloat) {
+  // A random image at the model's size: the table lookup gives, bit for bit, what scaling every
+  // byte by 1/255 in float, subtracting the mean and dividing by the deviation gives.
+  const int w = 176, h = 99;
+  torch::manual_seed(31);
+  const auto bytes = torch::randint(0, 256, {h, w, 3}, torch::kUInt8);
+  CameraImage im{
+      "CAM_FRONT", w, h,
+      std::vector<uint8_t>(bytes.data_ptr<uint8_t>(), bytes.data_ptr<uint8_t>() + h * w * 3)};
+  const auto mean = torch::tensor({kImageMean[0], kImageMean[1], kImageMean[2]});
+  const auto stdv = torch::tensor({kImageStd[0], kImageStd[1], kImageStd[2]});
+  const auto want = ((bytes.to(torch::kFloat) * (1.0 / 255.0) - mean) / stdv).permute({2, 0, 1});
+  const auto got = imageTensor(im, w, h);
+  EXPECT_TRUE(torch::equal(got, want.contiguous())) << (got - want).abs().max().item<double>();
+  EXPECT_EQ(got[1][98][175].item<float>(), want[1][98][175].item<float>());
+}
+
 }  // namespace
 }  // namespace invd

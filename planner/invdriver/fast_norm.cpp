@@ -1,6 +1,7 @@
 #include "planner/invdriver/fast_norm.h"
 
 #include <ATen/Parallel.h>
+#include <ATen/record_function.h>
 
 #include <algorithm>
 #include <cmath>
@@ -93,6 +94,7 @@ torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
   };
   if (!usesFusedLayerNorm(x, y) || !affine_ok(weight) || !affine_ok(bias))
     return torch::layer_norm(x + y, {d}, weight, bias, eps);
+  RECORD_FUNCTION(kResidualLayerNormProfileName, std::vector<c10::IValue>({x, y}));
   auto out = torch::empty_like(x);
   const auto w = weight.defined() ? weight.contiguous() : weight;
   const auto b = bias.defined() ? bias.contiguous() : bias;

@@ -35,6 +35,9 @@ torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
 torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
                                 const torch::nn::LayerNormImpl& norm);
 
+// The profiler's name of that pass.
+inline constexpr const char* kResidualLayerNormProfileName = "invd.residual_layer_norm";
+
 // Whether residualLayerNorm takes its fused pass for these operands (tests).
 bool usesFusedLayerNorm(const torch::Tensor& x, const torch::Tensor& y);
 

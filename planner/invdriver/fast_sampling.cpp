@@ -6,14 +6,16 @@
 #include <cmath>
 #include <vector>
 
+#include "planner/invdriver/per_isa.h"
+
 namespace invd {
 namespace {
 
 // acc[0..c) += weight * the bilinear sample of value (h, w, c), channels last with pixels
 // pixel_stride floats apart, at grid point (gx, gy) in [-1, 1], with grid_sampler's conventions
 // (align_corners false, zeros outside).
-void addBilinear(const float* value, int64_t h, int64_t w, int64_t c, float gx, float gy,
-                 float weight, float* acc, int64_t pixel_stride) {
+inline void addBilinear(const float* value, int64_t h, int64_t w, int64_t c, float gx, float gy,
+                        float weight, float* acc, int64_t pixel_stride) {
   // grid_sampler's source index with align_corners false: ((g + 1) * size - 1) / 2.
   const float x = ((gx + 1.0f) * float(w) - 1.0f) * 0.5f;
   const float y = ((gy + 1.0f) * float(h) - 1.0f) * 0.5f;
@@ -29,6 +31,56 @@ void addBilinear(const float* value, int64_t h, int64_t w, int64_t c, float gx, 
       const float cw = weight * (dx ? fx : 1.0f - fx) * (dy ? fy : 1.0f - fy);
       const float* v = value + (yi * w + xi) * pixel_stride;
       for (int64_t ch = 0; ch < c; ++ch) acc[ch] += cw * v[ch];
+    }
+  }
+}
+
+// Rows [begin, end) of liftToQueries (its loop, compiled per instruction set).
+INVD_PER_ISA void liftRows(const float* pv, const float* pg, const float* pw, float* po,
+                           int64_t begin, int64_t end, int64_t q, int64_t views, int64_t z,
+                           int64_t h, int64_t w, int64_t c) {
+  for (int64_t i = begin; i < end; ++i) {
+    const int64_t bi = i / q, j = i % q;
+    float* acc = po + i * c;
+    std::fill(acc, acc + c, 0.0f);
+    for (int64_t s = 0; s < views; ++s) {
+      const int64_t m = bi * views + s;
+      for (int64_t p = 0; p < z; ++p) {
+        const float weight = pw[(i * views + s) * z + p];
+        if (weight == 0.0f) continue;
+        const float* g = pg + ((m * q + j) * z + p) * 2;
+        addBilinear(pv + m * h * w * c, h, w, c, g[0], g[1], weight, acc, c);
+      }
+    }
+  }
+}
+
+// Rows [begin, end) of sampleAroundReferences (its loop, compiled per instruction set); weight
+// holds k floats.
+INVD_PER_ISA void sampleRows(const float* pv, const float* po, const float* pl, const float* pr,
+                             float* pout, int64_t begin, int64_t end, int64_t n, int64_t heads,
+                             int64_t k, int64_t h, int64_t w, int64_t c, float* weight) {
+  const int64_t dh = c / heads;
+  const float sx = 1.0f / float(w), sy = 1.0f / float(h);
+  for (int64_t i = begin; i < end; ++i) {
+    const float* off = po + i * heads * k * 2;
+    const float* logit = pl + i * heads * k;
+    const float* ref = pr + i * 2;
+    const float* map = pv + (i / n) * h * w * c;
+    float* acc = pout + i * c;
+    std::fill(acc, acc + c, 0.0f);
+    for (int64_t head = 0; head < heads; ++head) {
+      const float* l = logit + head * k;
+      const float top = *std::max_element(l, l + k);
+      float total = 0.0f;
+      for (int64_t p = 0; p < k; ++p) total += weight[p] = std::exp(l[p] - top);
+      for (int64_t p = 0; p < k; ++p) {
+        const float* o = off + (head * k + p) * 2;
+        // The reference moved by the offset in cells, as grid_sampler coordinates.
+        const float gx = (ref[0] + o[0] * sx) * 2.0f - 1.0f;
+        const float gy = (ref[1] + o[1] * sy) * 2.0f - 1.0f;
+        addBilinear(map + head * dh, h, w, dh, gx, gy, weight[p] / total, acc + head * dh, c);
+      }
     }
   }
 }
@@ -54,20 +106,7 @@ torch::Tensor liftToQueries(const torch::Tensor& value, const torch::Tensor& gri
   const float* pw = wc.data_ptr<float>();
   float* po = out.data_ptr<float>();
   at::parallel_for(0, b * q, 32, [&](int64_t begin, int64_t end) {
-    for (int64_t i = begin; i < end; ++i) {
-      const int64_t bi = i / q, j = i % q;
-      float* acc = po + i * c;
-      std::fill(acc, acc + c, 0.0f);
-      for (int64_t s = 0; s < views; ++s) {
-        const int64_t m = bi * views + s;
-        for (int64_t p = 0; p < z; ++p) {
-          const float weight = pw[(i * views + s) * z + p];
-          if (weight == 0.0f) continue;
-          const float* g = pg + ((m * q + j) * z + p) * 2;
-          addBilinear(pv + m * h * w * c, h, w, c, g[0], g[1], weight, acc, c);
-        }
-      }
-    }
+    liftRows(pv, pg, pw, po, begin, end, q, views, z, h, w, c);
   });
   return out;
 }
@@ -96,32 +135,9 @@ torch::Tensor sampleAroundReferences(const torch::Tensor& value, const torch::Te
   const float* pl = lc.data_ptr<float>();
   const float* pr = rc.data_ptr<float>();
   float* pout = out.data_ptr<float>();
-  const int64_t dh = c / heads;
-  const float sx = 1.0f / float(w), sy = 1.0f / float(h);
   at::parallel_for(0, b * n, 64, [&](int64_t begin, int64_t end) {
     std::vector<float> weight(static_cast<size_t>(k));
-    for (int64_t i = begin; i < end; ++i) {
-      const float* off = po + i * heads * k * 2;
-      const float* logit = pl + i * heads * k;
-      const float* ref = pr + i * 2;
-      const float* map = pv + (i / n) * h * w * c;
-      float* acc = pout + i * c;
-      std::fill(acc, acc + c, 0.0f);
-      for (int64_t head = 0; head < heads; ++head) {
-        const float* l = logit + head * k;
-        const float top = *std::max_element(l, l + k);
-        float total = 0.0f;
-        for (int64_t p = 0; p < k; ++p) total += weight[size_t(p)] = std::exp(l[p] - top);
-        for (int64_t p = 0; p < k; ++p) {
-          const float* o = off + (head * k + p) * 2;
-          // The reference moved by the offset in cells, as grid_sampler coordinates.
-          const float gx = (ref[0] + o[0] * sx) * 2.0f - 1.0f;
-          const float gy = (ref[1] + o[1] * sy) * 2.0f - 1.0f;
-          addBilinear(map + head * dh, h, w, dh, gx, gy, weight[size_t(p)] / total, acc + head * dh,
-                      c);
-        }
-      }
-    }
+    sampleRows(pv, po, pl, pr, pout, begin, end, n, heads, k, h, w, c, weight.data());
   });
   return out;
 }

@@ -1,5 +1,5 @@
 // INVD_PER_ISA: compile a hot loop once per x86-64 instruction set, picked when the program
-// loads, for the planner's own inference kernels (fast_kernels.cpp, fast_norm.cpp).
+// loads, for the planner's own inference kernels (the fast_*.cpp files).
 #pragma once
 
 // GCC 12 and later on x86-64 compile one copy of a function per instruction set and pick the

@@ -125,9 +125,9 @@ int64_t headScratch(int64_t lk, int64_t dh) { return 2 * lk * dh + kQueryBlock *
 
 // One head of one matrix: out rows (lq x dh, row stride so) = softmax(scale q k^T) v, with q, k,
 // v rows of dh floats at row strides sq, sk, sv; both products are gemmRowMajor's.
-void attendHead(const float* q, const float* k, const float* v, float* out, int64_t lq, int64_t lk,
-                int64_t dh, int64_t sq, int64_t sk, int64_t sv, int64_t so, float scale,
-                float* scratch) {
+INVD_PER_ISA void attendHead(const float* q, const float* k, const float* v, float* out, int64_t lq,
+                             int64_t lk, int64_t dh, int64_t sq, int64_t sk, int64_t sv, int64_t so,
+                             float scale, float* scratch) {
   float* kt = scratch;               // dh x lk
   float* vh = kt + dh * lk;          // lk x dh
   float* qh = vh + lk * dh;          // kQueryBlock x dh

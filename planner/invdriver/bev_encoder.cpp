@@ -152,9 +152,12 @@ const torch::Tensor& BevEncoderImpl::cellEncoding() {
 
 const BevVisibility& BevEncoderImpl::fastVisibility(const torch::Tensor& intrinsics,
                                                     const torch::Tensor& extrinsics) {
-  if (!cache_.intrinsics.defined() || !torch::equal(cache_.intrinsics, intrinsics) ||
+  auto stamp = versionStamp({pillars});
+  if (!cache_.intrinsics.defined() || stamp != cache_.pillar_stamp ||
+      !torch::equal(cache_.intrinsics, intrinsics) ||
       !torch::equal(cache_.extrinsics, extrinsics)) {
     cache_.vis = visibility(intrinsics, extrinsics, /*fast=*/true);
+    cache_.pillar_stamp = std::move(stamp);
     cache_.intrinsics = intrinsics.clone();
     cache_.extrinsics = extrinsics.clone();
   }

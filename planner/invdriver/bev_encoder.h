@@ -72,10 +72,10 @@ class BevEncoderImpl : public torch::nn::Module, public FastKernelSwitch {
 
  private:
   // On the fast path outside training, the cells' position encoding and the rig's visibility are
-  // computed again only when their inputs change: the encoder's parameters, or the intrinsics
-  // and extrinsics (compared by value; for a fixed rig they never do).
+  // computed again only when their inputs change: the encoder's parameters and buffers, or the
+  // intrinsics and extrinsics (compared by value; for a fixed rig they never do).
   struct ConstantCache {
-    std::vector<int64_t> pos_stamp;
+    std::vector<int64_t> pos_stamp, pillar_stamp;
     torch::Tensor pos, intrinsics, extrinsics;
     BevVisibility vis;
   };

@@ -141,7 +141,7 @@ torch::Tensor imageTensor(const CameraImage& im, int64_t w, int64_t h) {
                (w < im.width && h < im.height) ? cv::INTER_AREA : cv::INTER_LINEAR);
   if (!sized.isContinuous()) sized = sized.clone();
   // One pass from the interleaved bytes to the (3, H, W) planes through the byte table.
-  auto chw = torch::empty({3, h, w});
+  auto chw = torch::empty({3, h, w}, torch::kFloat);
   const float* table = normalisedBytes().data_ptr<float>();
   const uint8_t* src = sized.ptr<uint8_t>();
   float* dst = chw.data_ptr<float>();

@@ -117,8 +117,7 @@ torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
 torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
                                 const torch::nn::LayerNormImpl& norm) {
   const auto& shape = norm.options.normalized_shape();
-  TORCH_CHECK(shape.size() == 1, "residualLayerNorm: one normalised dimension, not ", shape.size());
-  if (!usesFusedLayerNorm(x, y) || x.size(-1) != shape[0])
+  if (shape.size() != 1 || !usesFusedLayerNorm(x, y) || x.size(-1) != shape[0])
     return torch::layer_norm(x + y, shape, norm.weight, norm.bias, norm.options.eps());
   return residualLayerNorm(x, y, norm.weight, norm.bias, norm.options.eps());
 }

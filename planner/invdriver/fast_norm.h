@@ -31,7 +31,8 @@ bool usesFusedGroupNorm(const torch::Tensor& x, const torch::Tensor& residual);
 torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
                                 const torch::Tensor& weight, const torch::Tensor& bias, double eps);
 
-// The same with a LayerNorm module's affine parameters and eps (one normalised dimension).
+// The same with a LayerNorm module's affine parameters and eps; LibTorch's when the module
+// normalises more than one dimension.
 torch::Tensor residualLayerNorm(const torch::Tensor& x, const torch::Tensor& y,
                                 const torch::nn::LayerNormImpl& norm);
 

@@ -83,6 +83,9 @@ TEST(ResidualLayerNorm, LeavesStridedInputAndAutogradToLibTorch) {
     EXPECT_LT(maxDiff(residualLayerNorm(x, strided, weight, bias, 1e-5),
                       torch::layer_norm(x + strided, {64}, weight, bias, 1e-5)),
               1e-6);
+    torch::nn::LayerNorm wide(torch::nn::LayerNormOptions({2, 64}));  // two dimensions
+    const auto x3 = x.view({25, 2, 64});
+    EXPECT_LT(maxDiff(residualLayerNorm(x3, x3, *wide), wide(x3 + x3)), 1e-6);
   }
   const auto xg = x.clone().requires_grad_();
   EXPECT_FALSE(usesFusedLayerNorm(xg, x));

@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <regex>
 #include <set>
 
 #include "sim/loop/config.h"
+#include "sim/loop/yaml_reader.h"
 
 namespace invd {
 namespace fs = std::filesystem;
@@ -121,7 +121,6 @@ AblationConfig loadAblation(const std::string& path) {
   c.file = path;
   Map top(root, path, "");
   c.name = top.value<std::string>("name", c.name);
-  const std::regex plain("[A-Za-z0-9][A-Za-z0-9._-]*");
   const YAML::Node rows = top.get("rows");
   if (!rows || !rows.IsSequence() || rows.size() < 2)
     fail(path, rows ? rows : root, "rows", "needs a list of at least two rows");
@@ -130,7 +129,7 @@ AblationConfig loadAblation(const std::string& path) {
     Map r(rows[i], path, "rows[" + std::to_string(i) + "]");
     AblationRow row;
     row.name = r.value<std::string>("name", "", true);
-    if (!std::regex_match(row.name, plain))
+    if (!isPlainName(row.name))
       fail(path, r.get("name"), r.key("name"), "must match [A-Za-z0-9][A-Za-z0-9._-]*");
     if (!names.insert(row.name).second)
       fail(path, r.get("name"), r.key("name"), row.name + " is given twice");

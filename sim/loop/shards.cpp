@@ -4,18 +4,23 @@
 #include <fstream>
 #include <map>
 #include <numeric>
-#include <regex>
 
 #include "sim/loop/config.h"
 
 namespace invd {
 
 ShardSpec parseShard(const std::string& text) {
-  static const std::regex form("([0-9]{1,5})/([0-9]{1,5})");
-  std::smatch m;
-  if (!std::regex_match(text, m, form))
+  // I/N, each 1-5 decimal digits.
+  const auto digits = [](const std::string& t) {
+    return !t.empty() && t.size() <= 5 &&
+           std::all_of(t.begin(), t.end(), [](char ch) { return ch >= '0' && ch <= '9'; });
+  };
+  const size_t slash = text.find('/');
+  const std::string index = text.substr(0, slash);
+  const std::string count = slash == std::string::npos ? "" : text.substr(slash + 1);
+  if (!digits(index) || !digits(count))
     throw ConfigError("--shard: '" + text + "' must be I/N, e.g. 0/4");
-  ShardSpec s{std::stoi(m[1]), std::stoi(m[2])};
+  ShardSpec s{std::stoi(index), std::stoi(count)};
   if (s.count < 1 || s.count > 10000 || s.index >= s.count)
     throw ConfigError("--shard: '" + text + "' needs 0 <= I < N <= 10000");
   return s;

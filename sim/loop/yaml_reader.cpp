@@ -1,7 +1,7 @@
 #include "sim/loop/yaml_reader.h"
 
+#include <algorithm>
 #include <filesystem>
-#include <regex>
 
 namespace invd {
 namespace fs = std::filesystem;
@@ -52,10 +52,18 @@ void YamlReader::finish() const {
   }
 }
 
+bool isPlainName(const std::string& name) {
+  const auto alnum = [](char ch) {
+    return (ch >= 'A' && ch <= 'Z') || (ch >= 'a' && ch <= 'z') || (ch >= '0' && ch <= '9');
+  };
+  if (name.empty() || !alnum(name[0])) return false;
+  return std::all_of(name.begin(), name.end(),
+                     [&](char ch) { return alnum(ch) || ch == '.' || ch == '_' || ch == '-'; });
+}
+
 std::string plainName(YamlReader& r) {
   const std::string n = r.value<std::string>("name", "", true);
-  static const std::regex plain("[A-Za-z0-9][A-Za-z0-9._-]*");
-  if (!std::regex_match(n, plain))
+  if (!isPlainName(n))
     r.fail(r.get("name"), "name", "'" + n + "' must match [A-Za-z0-9][A-Za-z0-9._-]*");
   return n;
 }

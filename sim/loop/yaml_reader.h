@@ -61,6 +61,9 @@ class YamlReader {
   std::set<std::string> used_;
 };
 
+// Whether `name` is one plain path component: [A-Za-z0-9][A-Za-z0-9._-]*.
+bool isPlainName(const std::string& name);
+
 // A scenario's or suite's `name`: it names files and folders under --out, so it is one plain
 // path component, [A-Za-z0-9][A-Za-z0-9._-]* (required).
 std::string plainName(YamlReader& r);

@@ -172,9 +172,8 @@ torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
   const auto intr = intrinsics.to(features.scalar_type());
   const auto extr = extrinsics.to(features.scalar_type());
-  const bool cached = fastInference(features) && !is_training();
-  const BevVisibility vis =
-      cached ? fastVisibility(intr, extr) : visibility(intr, extr, fastInference(features));
+  const bool fast = fastInference(features), cached = fast && !is_training();
+  const BevVisibility vis = cached ? fastVisibility(intr, extr) : visibility(intr, extr, fast);
   const auto pos = cached ? cellEncoding() : pos_enc(cells01).unsqueeze(0);
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
   auto x = queries.unsqueeze(0).expand({b, -1, -1});

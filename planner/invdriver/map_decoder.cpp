@@ -72,7 +72,7 @@ MapDecoderOutput MapDecoderImpl::forward(const torch::Tensor& bev) {
   auto pos = q.narrow(1, 0, d).unsqueeze(0);
   auto x = q.narrow(1, d, d).unsqueeze(0);
   torch::Tensor ref;
-  if (cache_on_ && !is_training() && !torch::GradMode::is_enabled()) {
+  if (fastKernels() && !is_training() && !torch::GradMode::is_enabled()) {
     auto stamp = parameterStamp();
     if (stamp != cache_stamp_ || !cached_x_.defined()) {
       std::tie(cached_x_, cached_ref_) = initialQueries(x, pos);

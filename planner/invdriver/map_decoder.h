@@ -38,13 +38,13 @@ class MapDecoderLayerImpl : public torch::nn::Module {
 };
 TORCH_MODULE(MapDecoderLayer);
 
-class MapDecoderImpl : public torch::nn::Module {
+class MapDecoderImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   explicit MapDecoderImpl(const InvDriverConfig& config);
   MapDecoderOutput forward(const torch::Tensor& bev);
-  // On (default): without autograd, the query initialisation, which depends on the parameters
-  // only, is computed once and reused until a parameter changes.
-  void setConstantQueryCache(bool on) { cache_on_ = on; }
+  // With the switch on (the default; FastKernelSwitch), outside training and without autograd,
+  // the query initialisation, which depends on the parameters only, is computed once and reused
+  // until a parameter changes.
 
   torch::Tensor instance_embed, point_embed;  // (M_I, 2d), (M_I * M_P, 2d): pos | content
   torch::nn::Linear reference{nullptr};
@@ -59,7 +59,6 @@ class MapDecoderImpl : public torch::nn::Module {
   std::vector<int64_t> parameterStamp();
 
   InvDriverConfig config_;
-  bool cache_on_ = true;
   std::vector<int64_t> cache_stamp_;
   torch::Tensor cached_x_, cached_ref_;
 };

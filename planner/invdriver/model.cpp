@@ -69,7 +69,6 @@ void InvDriverModelImpl::setReferenceKernels(bool reference) {
   for (const auto& m : modules())
     if (auto* kernels = dynamic_cast<FastKernelSwitch*>(m.get()))
       kernels->setFastKernels(!reference);
-  map_decoder->setConstantQueryCache(!reference);
 }
 
 int64_t parameterCount(const torch::nn::Module& m) {

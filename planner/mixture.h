@@ -40,6 +40,9 @@ class MixturePlanner : public PrivilegedPlanner {
                  const MixtureOptions& options);
   std::string name() const override;
   bool needsImages() const override { return learner_->needsImages(); }
+  bool needsSceneMap() const override {
+    return learner_->needsSceneMap() || teacher_->needsSceneMap();
+  }
 
   std::function<void(const MixtureCall&)> on_plan;
   int calls() const { return calls_; }

@@ -31,6 +31,8 @@ class Planner {
   // sumo-expert: SUMO drives the ego; plan() is not called.
   virtual bool sumoDrivesEgo() const { return false; }
   virtual bool needsImages() const { return false; }
+  // Whether it reads Scene::map (the map elements near the ego); privileged planners only.
+  virtual bool needsSceneMap() const { return false; }
   virtual Plan plan(const Observation& obs) = 0;
 };
 

@@ -78,6 +78,9 @@ struct DatasetArgs {
   double perturb = 0;  // perturbations (ChauffeurNet), with any driver
   int threads = 1;
   std::string shard;  // "I/N": collect the I-th of N slices of the suite
+  // No camera images in the samples (nothing is rendered): data for planners that do not read
+  // images (ground-truth perception, the ego-MLP); much faster to collect.
+  bool no_images = false;
 };
 
 LoopConfig loopConfigFrom(const std::string& path);

@@ -159,6 +159,7 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
       d.beta = beta;
       d.perturb = c.perturb;
       d.threads = c.threads;
+      d.no_images = groundTruthPerception(model);  // the learner reads the scene, not images
       if (cmdDataset(d, program) != 0) return 2;
     }
     const fs::path next = dir / "invdriver.pt";

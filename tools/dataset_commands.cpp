@@ -25,6 +25,7 @@ namespace {
 std::vector<std::string> childArgs(const DatasetArgs& a) {
   std::vector<std::string> args{"--width", std::to_string(a.width), "--height",
                                 std::to_string(a.height)};
+  if (a.no_images) args.push_back("--no-images");
   if (!a.drive.empty() || a.perturb > 0) {
     const std::string drive = a.drive.empty() ? a.teacher : a.drive;
     args.insert(args.end(),
@@ -87,9 +88,10 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
     samples += r.value("samples", 0);
     errors += r.value("status", "") != "ok";
   }
-  nlohmann::json index{{"suite", suite},     {"rollouts", results},
-                       {"samples", samples}, {"shard_version", kShardVersion},
-                       {"width", a.width},   {"height", a.height}};
+  nlohmann::json index{{"suite", suite},        {"rollouts", results},
+                       {"samples", samples},    {"shard_version", kShardVersion},
+                       {"width", a.width},      {"height", a.height},
+                       {"images", !a.no_images}};
   if (!a.drive.empty() || a.perturb > 0)
     index["on_policy"] = {{"drive", a.drive.empty() ? a.teacher : a.drive},
                           {"weights", a.weights},
@@ -155,15 +157,19 @@ int cmdDatasetOne(const DatasetArgs& a) {
     SceneRenderer renderer(renderConfigFor(varied, a.width, a.height));
     const CameraRig rig = renderer.config().rig();
     RunContext ctx{varied, *net, map, seed, loop, false};
+    DatasetOptions options;
+    options.images = !a.no_images;
     Shard shard;
     if (mixture) {
+      if (a.no_images && mixture->needsImages())
+        throw ConfigError("--no-images: the learner " + mixture->name() + " reads camera images");
       ctx.cameras = [&renderer, rig](const Scene& s) { return renderer.render(s, rig); };
-      shard = recordMixtureRollout(ctx, *mixture, renderer, rig);
+      shard = recordMixtureRollout(ctx, *mixture, renderer, rig, options);
       result["teacher_calls"] = mixture->teacherCalls();
       result["perturbed_calls"] = mixture->perturbedCalls();
       result["calls"] = mixture->calls();
     } else {
-      shard = recordExpertRollout(ctx, renderer, rig);
+      shard = recordExpertRollout(ctx, renderer, rig, options);
     }
     fs::create_directories(shard_path.parent_path());
     writeShard(shard, shard_path.string());

@@ -8,6 +8,7 @@
 
 #include "planner/baselines.h"
 #include "tools/commands.h"
+#include "tools/network_generator.h"
 #include "tools/python_planner.h"
 
 namespace {
@@ -88,6 +89,15 @@ int main(int argc, char** argv) {
       ->check(CLI::ExistingDirectory);
   merge_cmd->add_option("--out", merge_out, "merged output folder")->required();
 
+  std::string generate_spec, generate_out;
+  auto* generate_cmd = app.add_subcommand(
+      "generate", "scenarios on generated networks (netgenerate) from a spec file");
+  generate_cmd->add_option("spec", generate_spec, "generator spec YAML (scenarios/generated/)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  generate_cmd->add_option("--out", generate_out, "folder for nets/, scenarios/ and suite.yaml")
+      ->required();
+
   invd::CompareArgs cmp;
   auto* cmp_cmd = invd::addCompareCommand(app, cmp);
 
@@ -138,6 +148,8 @@ int main(int argc, char** argv) {
         ->check(CLI::Range(0.0, 1.0));
     cmd->add_option("--threads", d.threads, "torch threads of the learner")
         ->check(CLI::Range(1, 64));
+    cmd->add_flag("--no-images", d.no_images,
+                  "record no camera images (data for ground-truth perception or the ego-MLP)");
   };
   on_policy(ds_cmd, ds);
   invd::DatasetArgs ds_one;
@@ -278,6 +290,7 @@ int main(int argc, char** argv) {
     if (*cmp_cmd) return invd::cmdCompare(cmp, selfPath());
     if (*ablate_cmd) return invd::cmdAblate(ablate_file, ablate_out, selfPath(), ablate_dry);
     if (*merge_cmd) return invd::cmdMerge(merge_dirs, merge_out);
+    if (*generate_cmd) return invd::cmdGenerate(generate_spec, generate_out);
     if (*bench_cmd) return invd::cmdBench(bench, selfPath());
   } catch (const CLI::Error& e) {
     spdlog::error("{}", e.what());

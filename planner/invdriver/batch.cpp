@@ -5,6 +5,7 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "planner/invdriver/perception_noise.h"
 #include "sim/world/polyline.h"
 
 namespace invd {
@@ -242,11 +243,72 @@ ModelInput observationInput(const Observation& obs, const CameraRig& rig,
   return in;
 }
 
+GroundTruthScene groundTruthScene(const std::vector<SampleTargets>& perceived,
+                                  const InvDriverConfig& cfg) {
+  // Slots for the batch's largest scene (at least one), at most the config's M_I and N_O: the
+  // scenes here hold a few agents and map elements, and empty slots cost as much as full ones.
+  const int64_t n = int64_t(perceived.size());
+  int64_t mi = 1, na = 1;
+  for (const SampleTargets& t : perceived) {
+    mi = std::max<int64_t>(mi, t.map_labels.numel());
+    na = std::max<int64_t>(na, t.agent_labels.numel());
+  }
+  mi = std::min<int64_t>(mi, cfg.map_instances);
+  na = std::min<int64_t>(na, cfg.agent_queries);
+  GroundTruthScene g;
+  g.map_points = torch::zeros({n, mi, cfg.map_points, 2});
+  g.map_labels = torch::full({n, mi}, int64_t(-1), torch::kLong);
+  g.agent_boxes = torch::zeros({n, na, 8});
+  g.agent_labels = torch::full({n, na}, int64_t(-1), torch::kLong);
+  for (int64_t i = 0; i < n; ++i) {
+    const SampleTargets& t = perceived[size_t(i)];
+    const int64_t nm = std::min<int64_t>(mi, t.map_labels.numel());
+    if (nm > 0) {
+      g.map_points[i].narrow(0, 0, nm).copy_(t.map_points.narrow(0, 0, nm));
+      g.map_labels[i].narrow(0, 0, nm).copy_(t.map_labels.narrow(0, 0, nm));
+    }
+    const int64_t k = std::min<int64_t>(na, t.agent_labels.numel());
+    if (k > 0) {
+      g.agent_boxes[i].narrow(0, 0, k).copy_(
+          encodeBoxes(t.agent_boxes.narrow(0, 0, k), t.agent_velocity.narrow(0, 0, k)));
+      g.agent_labels[i].narrow(0, 0, k).copy_(t.agent_labels.narrow(0, 0, k));
+    }
+  }
+  return g;
+}
+
+namespace {
+
+// The targets with the perceived scene's agents (ground-truth perception under noise).
+SampleTargets withPerceivedAgents(SampleTargets t, const SampleTargets& perceived) {
+  t.agent_labels = perceived.agent_labels;
+  t.agent_boxes = perceived.agent_boxes;
+  t.agent_velocity = perceived.agent_velocity;
+  t.agent_future = perceived.agent_future;
+  t.agent_future_valid = perceived.agent_future_valid;
+  return t;
+}
+
+}  // namespace
+
+ModelInput groundTruthInput(const DatasetSample& scene, const InvDriverConfig& cfg,
+                            uint64_t noise_key) {
+  ModelInput in;
+  in.ego_status =
+      torch::tensor({float(scene.speed), float(scene.accel), float(scene.yaw_rate)}).view({1, 3});
+  in.command = torch::full({1}, int64_t(scene.command), torch::kLong);
+  in.target = torch::tensor({float(scene.target.x()), float(scene.target.y())}).view({1, 2});
+  in.gt = groundTruthScene({makeTargets(perceiveWithNoise(scene, cfg.noise, noise_key), cfg)}, cfg);
+  return in;
+}
+
 Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,
                 bool with_images) {
   Batch b;
   const int64_t n = int64_t(samples.size());
   std::vector<torch::Tensor> images, intr, extr;
+  std::vector<SampleTargets> perceived;
+  const bool gt = groundTruthPerception(cfg);
   b.input.ego_status = torch::empty({n, 3});
   b.input.command = torch::empty({n}, torch::kLong);
   b.input.target = torch::empty({n, 2});
@@ -266,7 +328,17 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
     b.input.target[i][0] = s.target.x();
     b.input.target[i][1] = s.target.y();
     b.targets.push_back(makeTargets(s, cfg));
+    if (gt) {
+      if (!anyNoise(cfg.noise)) {
+        perceived.push_back(b.targets.back());
+      } else {
+        perceived.push_back(makeTargets(
+            perceiveWithNoise(s, cfg.noise, noiseKey(shard.scenario, shard.seed, s.time)), cfg));
+        b.targets.back() = withPerceivedAgents(b.targets.back(), perceived.back());
+      }
+    }
   }
+  if (gt) b.input.gt = groundTruthScene(perceived, cfg);
   if (with_images && n > 0) {
     b.input.images = torch::stack(images);
     b.input.intrinsics = torch::stack(intr);

@@ -25,8 +25,11 @@ struct Batch {
 };
 
 // with_images = false leaves images, intrinsics and extrinsics undefined (ego-status-only
-// models): no JPEG is decoded. Throws ShardError if a sample's camera count differs from the
-// config's or an image does not decode.
+// models, ground-truth perception): no JPEG is decoded. On ground-truth perception input.gt is
+// the scene as the config's noise perceives it (perceiveWithNoise, keyed by scenario, seed and
+// time), and the targets' agents are those perceived agents (their futures move with them;
+// false agents have none), so that agent slot k is target agent k. Throws ShardError if a
+// sample's camera count differs from the config's or an image does not decode.
 Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,
                 bool with_images = true);
 
@@ -34,6 +37,17 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
 // resampled to cfg.map_points) and cfg.agent_queries agents (nearest first); agent futures as
 // offsets from the current centre (cfg.motion_points steps), ego future (cfg.plan_points).
 SampleTargets makeTargets(const DatasetSample& sample, const InvDriverConfig& cfg);
+
+// The ground-truth scene input (model.h) of samples' targets, padded to the largest count of
+// map elements and of agents in the samples (at least 1; at most the config's M_I and N_O).
+GroundTruthScene groundTruthScene(const std::vector<SampleTargets>& perceived,
+                                  const InvDriverConfig& cfg);
+
+// A model input of ground-truth perception for one scene as a privileged planner is told it
+// (batch 1): ego status, command and target from the sample, with the config's noise keyed by
+// `noise_key`.
+ModelInput groundTruthInput(const DatasetSample& scene, const InvDriverConfig& cfg,
+                            uint64_t noise_key);
 
 // One sample's six images as (C, 3, H, W) float at the config's size, ImageNet-normalised, and
 // the matching intrinsics (C, 3, 3) (K scaled with the resize) and extrinsics (C, 4, 4).

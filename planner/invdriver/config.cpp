@@ -18,7 +18,7 @@ namespace {
   X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)           \
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
-  X(navigation) X(ego_status) X(plan_prior) X(plan_prior_anchor)
+  X(navigation) X(ego_status) X(plan_prior) X(plan_prior_anchor) X(perception)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \
@@ -31,6 +31,8 @@ namespace {
   X(velocity_code_weight) X(score_threshold) X(collision_lateral) X(collision_longitudinal)    \
   X(collision_radius) X(boundary_distance) X(direction_distance) X(direction_min_motion)      \
   X(aux_layers) X(constraint_targets)
+
+#define INVD_NOISE_FIELDS(X) X(position) X(heading) X(miss) X(false_agents) X(map_points) X(seed)
 // clang-format on
 
 template <typename T>
@@ -146,6 +148,18 @@ void validate(const InvDriverConfig& c) {
     finite(name, v);
     if (v < 0) fail(std::string(name) + " must be >= 0, got " + std::to_string(v));
   }
+  for (const auto& [name, v] :
+       std::vector<std::pair<const char*, double>>{{"noise.position", c.noise.position},
+                                                   {"noise.heading", c.noise.heading},
+                                                   {"noise.miss", c.noise.miss},
+                                                   {"noise.false_agents", c.noise.false_agents},
+                                                   {"noise.map_points", c.noise.map_points}}) {
+    finite(name, v);
+    if (v < 0) fail(std::string(name) + " must be >= 0, got " + std::to_string(v));
+  }
+  if (c.noise.miss > 1) fail("noise.miss must be in [0, 1]");
+  if (c.perception != "camera" && c.perception != "ground_truth")
+    fail("perception must be camera or ground_truth, got '" + c.perception + "'");
   if (c.loss.constraint_targets != "gt" && c.loss.constraint_targets != "pred")
     fail("loss.constraint_targets must be gt or pred, got '" + c.loss.constraint_targets + "'");
   positive("embed_dim", c.embed_dim);
@@ -198,6 +212,7 @@ void validate(const InvDriverConfig& c) {
 
 bool usesCommand(const InvDriverConfig& c) { return c.navigation != "target"; }
 bool usesTarget(const InvDriverConfig& c) { return c.navigation != "command"; }
+bool groundTruthPerception(const InvDriverConfig& c) { return c.perception == "ground_truth"; }
 int64_t planMode(const InvDriverConfig& c, int64_t command) { return usesCommand(c) ? command : 0; }
 
 nlohmann::json toJson(const InvDriverConfig& c) {
@@ -213,6 +228,11 @@ nlohmann::json toJson(const InvDriverConfig& c) {
   INVD_LOSS_FIELDS(INVD_PUT)
 #undef INVD_PUT
   j["loss"] = l;
+  nlohmann::json n;
+#define INVD_PUT(f) n[#f] = c.noise.f;
+  INVD_NOISE_FIELDS(INVD_PUT)
+#undef INVD_PUT
+  j["noise"] = n;
   return j;
 }
 
@@ -224,7 +244,7 @@ InvDriverConfig fromJson(const nlohmann::json& j) {
     readField(j, "profile", &p, "");
     c = profileByName(p);
   }
-  std::set<std::string> known = {"profile", "attention_mode", "loss"};
+  std::set<std::string> known = {"profile", "attention_mode", "loss", "noise"};
 #define INVD_GET(f) \
   known.insert(#f); \
   if (j.contains(#f)) readField(j, #f, &c.f, "");
@@ -251,6 +271,19 @@ InvDriverConfig fromJson(const nlohmann::json& j) {
     for (auto it = l.begin(); it != l.end(); ++it)
       if (!known_loss.count(it.key()))
         throw std::invalid_argument("InvDriverConfig: unknown key 'loss." + it.key() + "'");
+  }
+  if (j.contains("noise")) {
+    const nlohmann::json& n = j.at("noise");
+    if (!n.is_object()) throw std::invalid_argument("InvDriverConfig: noise is not an object");
+    std::set<std::string> known_noise;
+#define INVD_GET(f)       \
+  known_noise.insert(#f); \
+  if (n.contains(#f)) readField(n, #f, &c.noise.f, "noise.");
+    INVD_NOISE_FIELDS(INVD_GET)
+#undef INVD_GET
+    for (auto it = n.begin(); it != n.end(); ++it)
+      if (!known_noise.count(it.key()))
+        throw std::invalid_argument("InvDriverConfig: unknown key 'noise." + it.key() + "'");
   }
   validate(c);
   return c;

@@ -57,8 +57,28 @@ struct LossConfig {
   bool aux_layers = false;
 };
 
+// Seeded perception error for perception: ground_truth (off when every value is 0): what the
+// planner is told differs from the scene by position and heading jitter (Gaussian standard
+// deviations), missed agents, false agents and map point jitter. The same seed, sample and
+// values give the same noisy input (planner/perception_noise.h).
+struct PerceptionNoiseConfig {
+  double position = 0;      // m, per agent centre axis
+  double heading = 0;       // rad, per agent
+  double miss = 0;          // probability an agent is left out
+  double false_agents = 0;  // mean count of invented agents per sample (Poisson)
+  double map_points = 0;    // m, per map point axis
+  int seed = 0;
+};
+
 struct InvDriverConfig {
   std::string profile = "cpu";
+
+  // Where the map and agent queries come from: "camera" (the paper's system: six images ->
+  // backbone -> BEV -> map and agent decoders) or "ground_truth" (a privileged planner: the
+  // sample's map polylines and agent boxes are encoded as the queries; no backbone, no BEV;
+  // prediction and planning unchanged). MODEL.md "Perception modes".
+  std::string perception = "camera";
+  PerceptionNoiseConfig noise;  // ground_truth only
 
   // Transformer widths.
   int embed_dim = 64;
@@ -140,6 +160,8 @@ void validate(const InvDriverConfig& c);
 // Whether the command selects the plan mode / the target point enters the planning head.
 bool usesCommand(const InvDriverConfig& c);
 bool usesTarget(const InvDriverConfig& c);
+// perception: ground_truth.
+bool groundTruthPerception(const InvDriverConfig& c);
 // The plan mode that is the plan for a command (Command's order): the command itself, or 0 when
 // the navigation input is the target point alone.
 int64_t planMode(const InvDriverConfig& c, int64_t command);

@@ -64,8 +64,31 @@ std::unique_ptr<InvDriverPlanner> InvDriverPlanner::fromCheckpoint(
   return std::make_unique<InvDriverPlanner>(readCheckpointConfig(checkpoint), rig, options);
 }
 
+bool InvDriverPlanner::needsImages() const { return !groundTruthPerception(impl_->config); }
+
+Plan InvDriverPlanner::planScene(const DatasetSample& scene, uint64_t noise_key) {
+  Impl& m = *impl_;
+  if (!groundTruthPerception(m.config))
+    throw std::logic_error("InvDriverPlanner: planScene needs perception ground_truth");
+  torch::InferenceMode guard;
+  auto t0 = Clock::now();
+  const ModelInput in = groundTruthInput(scene, m.config, noise_key);
+  m.timing.preprocess_ms = msSince(t0);
+  auto t1 = Clock::now();
+  ModelOutput out = m.model(in);
+  m.timing.model_ms = msSince(t1);
+  auto t2 = Clock::now();
+  Plan plan = m.postprocess(out, in.command);
+  m.timing.postprocess_ms = msSince(t2);
+  return plan;
+}
+
 Plan InvDriverPlanner::plan(const Observation& obs) {
   Impl& m = *impl_;
+  if (groundTruthPerception(m.config))
+    throw std::logic_error(
+        "InvDriverPlanner: perception ground_truth is privileged: it plans "
+        "from the scene (InvDriverGtPlanner)");
   torch::InferenceMode guard;
   auto t0 = Clock::now();
   const ModelInput in = profiledStage("invd::preprocess", [&] {

@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "planner/dataset.h"
 #include "planner/invdriver/config.h"
 #include "planner/planner.h"
 #include "sim/world/camera_rig.h"
@@ -37,13 +38,18 @@ class InvDriverPlanner : public Planner {
                                                           InvDriverPlannerOptions options = {});
 
   std::string name() const override { return "invdriver"; }
-  bool needsImages() const override { return true; }
+  // Camera perception only; on ground-truth perception the scene comes through planScene.
+  bool needsImages() const override;
   // All K_I modes, each scored by planModeScores (decode.h: 1 minus the largest risk of a
   // predicted agent in its way), chosen = the command's mode (the command selects the mode, not
   // the score), debug: map elements and agents with their futures, most likely first (ego
   // frame), above the score thresholds. Throws std::invalid_argument if a camera image is missing
-  // or its size differs from the rig's.
+  // or its size differs from the rig's, std::logic_error on ground-truth perception.
   Plan plan(const Observation& obs) override;
+  // Ground-truth perception: the plan for a scene as labelScene describes it (ego status,
+  // command and target included), seen through the config's noise keyed by `noise_key`. Throws
+  // std::logic_error on camera perception.
+  Plan planScene(const DatasetSample& scene, uint64_t noise_key);
 
   const InvDriverConfig& config() const;
   int64_t parameterCount() const;

@@ -1,6 +1,7 @@
 #include "planner/invdriver/learned_planners.h"
 
 #include "planner/invdriver/ego_mlp_planner.h"
+#include "planner/invdriver/gt_planner.h"
 #include "planner/invdriver/inference.h"
 
 namespace invd {
@@ -11,7 +12,10 @@ std::unique_ptr<Planner> makeLearnedPlanner(const std::string& name,
   if (name != "invdriver") return nullptr;
   InvDriverPlannerOptions o;
   o.threads = options.threads;
-  return InvDriverPlanner::fromCheckpoint(options.weights, options.rig, o);
+  auto planner = InvDriverPlanner::fromCheckpoint(options.weights, options.rig, o);
+  if (groundTruthPerception(planner->config()))  // privileged: the loop hands it the Scene
+    return std::make_unique<InvDriverGtPlanner>(std::move(planner));
+  return planner;
 }
 
 }  // namespace invd

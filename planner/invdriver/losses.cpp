@@ -164,6 +164,40 @@ LossTerms mapLosses(const torch::Tensor& points01, const torch::Tensor& logits,
   return out;
 }
 
+// Best of N_I modes (lowest ADE over the valid steps) of predictions pred_idx against the
+// futures of targets gt_idx of one sample: L1 into reg, mode focal loss into mcls, count into nmot.
+void addMotionLoss(const torch::Tensor& motion, const torch::Tensor& motion_logits,
+                   const SampleTargets& t, const torch::Tensor& pred_idx_all,
+                   const torch::Tensor& gt_idx, const LossConfig& l, torch::Tensor& reg,
+                   torch::Tensor& mcls, int64_t& nmot) {
+  if (!t.agent_future.defined() || gt_idx.numel() == 0) return;
+  const int64_t modes = motion.size(1), steps = motion.size(2);
+  TORCH_CHECK(t.agent_future.size(1) == steps, "agentLosses: targets have ", t.agent_future.size(1),
+              " future steps, the model ", steps);
+  auto fut = t.agent_future.to(motion.options()).index_select(0, gt_idx);          // (k, T, 2)
+  auto valid = t.agent_future_valid.to(motion.options()).index_select(0, gt_idx);  // (k, T)
+  auto has = valid.sum(1) > 0;
+  if (!has.any().item<bool>()) return;
+  auto sel = has.nonzero().squeeze(1);
+  fut = fut.index_select(0, sel);
+  valid = valid.index_select(0, sel);
+  auto pred_idx = pred_idx_all.index_select(0, sel);
+  auto pm = motion.index_select(0, pred_idx);  // (k', N_I, T, 2)
+  torch::Tensor best;
+  {
+    torch::NoGradGuard no_grad;
+    auto err = (pm - fut.unsqueeze(1)).norm(2, -1) * valid.unsqueeze(1);  // (k', N_I, T)
+    best = (err.sum(-1) / valid.sum(-1, true).clamp_min(1)).argmin(1);
+  }
+  const int64_t kk = sel.numel();
+  auto bt = pm.gather(1, best.view({kk, 1, 1, 1}).expand({kk, 1, steps, 2})).squeeze(1);
+  reg = reg + ((bt - fut).abs() * valid.unsqueeze(-1)).sum();
+  auto onehot = torch::one_hot(best, modes).to(motion.scalar_type());
+  mcls = mcls + sigmoidFocalLoss(motion_logits.index_select(0, pred_idx), onehot, l.focal_alpha,
+                                 l.focal_gamma);
+  nmot += kk;
+}
+
 LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
                       const torch::Tensor& motion, const torch::Tensor& motion_logits,
                       const std::vector<SampleTargets>& targets, const InvDriverConfig& c) {
@@ -171,7 +205,6 @@ LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
   const int64_t b = logits.size(0);
   TORCH_CHECK(int64_t(targets.size()) == b, "agentLosses: ", targets.size(), " targets for batch ",
               b);
-  const int64_t modes = motion.size(2), steps = motion.size(3);
   auto code_w = torch::ones({kBoxCode}, boxes.options());
   code_w.narrow(0, 6, 2).fill_(l.velocity_code_weight);
   auto cls_targets = torch::zeros_like(logits);
@@ -199,32 +232,7 @@ LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
                   .sum();
     npos += k;
 
-    // Motion: best of N_I modes (lowest ADE over the valid steps) against the matched future.
-    if (!t.agent_future.defined()) continue;
-    TORCH_CHECK(t.agent_future.size(1) == steps, "agentLosses: targets have ",
-                t.agent_future.size(1), " future steps, the model ", steps);
-    auto fut = t.agent_future.to(boxes.options()).index_select(0, match.gt);          // (k, T, 2)
-    auto valid = t.agent_future_valid.to(boxes.options()).index_select(0, match.gt);  // (k, T)
-    auto has = valid.sum(1) > 0;
-    if (!has.any().item<bool>()) continue;
-    auto sel = has.nonzero().squeeze(1);
-    fut = fut.index_select(0, sel);
-    valid = valid.index_select(0, sel);
-    auto pred_idx = match.pred.index_select(0, sel);
-    auto pm = motion[i].index_select(0, pred_idx);  // (k', N_I, T, 2)
-    torch::Tensor best;
-    {
-      torch::NoGradGuard no_grad;
-      auto err = (pm - fut.unsqueeze(1)).norm(2, -1) * valid.unsqueeze(1);  // (k', N_I, T)
-      best = (err.sum(-1) / valid.sum(-1, true).clamp_min(1)).argmin(1);
-    }
-    const int64_t kk = sel.numel();
-    auto bt = pm.gather(1, best.view({kk, 1, 1, 1}).expand({kk, 1, steps, 2})).squeeze(1);
-    reg = reg + ((bt - fut).abs() * valid.unsqueeze(-1)).sum();
-    auto onehot = torch::one_hot(best, modes).to(boxes.scalar_type());
-    mcls = mcls + sigmoidFocalLoss(motion_logits[i].index_select(0, pred_idx), onehot,
-                                   l.focal_alpha, l.focal_gamma);
-    nmot += kk;
+    addMotionLoss(motion[i], motion_logits[i], t, match.pred, match.gt, l, reg, mcls, nmot);
   }
   const double np = double(std::max<int64_t>(npos, 1)), nm = double(std::max<int64_t>(nmot, 1));
   LossTerms out;
@@ -375,14 +383,36 @@ ConstraintInputs groundTruthConstraints(const std::vector<SampleTargets>& target
 
 }  // namespace
 
+LossTerms groundTruthMotionLosses(const torch::Tensor& motion, const torch::Tensor& motion_logits,
+                                  const std::vector<SampleTargets>& targets,
+                                  const InvDriverConfig& c) {
+  TORCH_CHECK(int64_t(targets.size()) == motion.size(0),
+              "groundTruthMotionLosses: ", targets.size(), " targets for batch ", motion.size(0));
+  auto reg = scalar0(motion), mcls = scalar0(motion);
+  int64_t nmot = 0;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const SampleTargets& t = targets[i];
+    const int64_t n = t.agent_labels.defined() ? t.agent_labels.numel() : 0;
+    const auto idx = torch::arange(std::min<int64_t>(n, motion.size(1)), torch::kLong);
+    addMotionLoss(motion[int64_t(i)], motion_logits[int64_t(i)], t, idx, idx, c.loss, reg, mcls,
+                  nmot);
+  }
+  const double nm = double(std::max<int64_t>(nmot, 1));
+  return {{"motion_reg", c.loss.motion_reg * reg / nm},
+          {"motion_cls", c.loss.motion_cls * mcls / nm}};
+}
+
 LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
                         const InvDriverConfig& c, bool plan_losses) {
   const LossConfig& l = c.loss;
-  LossTerms terms = mapLosses(out.map_points, out.map_logits, targets, c);
-  for (auto& kv :
-       agentLosses(out.agent_logits, out.agent_boxes, out.motion, out.motion_logits, targets, c))
-    terms[kv.first] = kv.second;
-  if (l.aux_layers) {
+  const bool on_gt = groundTruthPerception(c);
+  LossTerms terms = on_gt ? groundTruthMotionLosses(out.motion, out.motion_logits, targets, c)
+                          : mapLosses(out.map_points, out.map_logits, targets, c);
+  if (!on_gt)
+    for (auto& kv :
+         agentLosses(out.agent_logits, out.agent_boxes, out.motion, out.motion_logits, targets, c))
+      terms[kv.first] = kv.second;
+  if (l.aux_layers && !on_gt) {
     // Deep supervision of the earlier decoder layers (each matched on its own).
     const auto& mp = out.map.layer_points;
     for (size_t i = 0; i + 1 < mp.size(); ++i) {

@@ -50,6 +50,12 @@ LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
                       const torch::Tensor& motion, const torch::Tensor& motion_logits,
                       const std::vector<SampleTargets>& targets, const InvDriverConfig& config);
 
+// perception: ground_truth: agent slot k is the target's agent k (no matching); motion_reg and
+// motion_cls only (computeLosses adds the planning terms and no map or detection term).
+LossTerms groundTruthMotionLosses(const torch::Tensor& motion, const torch::Tensor& motion_logits,
+                                  const std::vector<SampleTargets>& targets,
+                                  const InvDriverConfig& config);
+
 // --- pieces, exposed for tests -----------------------------------------------------------------
 
 // Sum of the sigmoid focal loss (mmdet's form) over all elements; targets in {0, 1}.

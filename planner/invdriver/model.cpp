@@ -11,27 +11,23 @@ namespace invd {
 
 InvDriverModelImpl::InvDriverModelImpl(const InvDriverConfig& config) : config_(config) {
   validate(config);
-  backbone = register_module("backbone", Backbone(config));
-  bev_encoder = register_module("bev_encoder", BevEncoder(config));
-  map_decoder = register_module("map_decoder", MapDecoder(config));
-  agent_decoder = register_module("agent_decoder", AgentDecoder(config));
+  if (groundTruthPerception(config)) {
+    gt_perception = register_module("gt_perception", GtPerception(config));
+  } else {
+    backbone = register_module("backbone", Backbone(config));
+    bev_encoder = register_module("bev_encoder", BevEncoder(config));
+    map_decoder = register_module("map_decoder", MapDecoder(config));
+    agent_decoder = register_module("agent_decoder", AgentDecoder(config));
+  }
   motion_decoder = register_module("motion_decoder", MotionDecoder(config));
   planning_head = register_module("planning_head", PlanningHead(config));
 }
 
-ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
+InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const ModelInput& in,
+                                                                     ModelOutput& out) {
   const auto& c = config_;
   TORCH_CHECK(in.images.dim() == 5 && in.images.size(1) == c.num_cameras && in.images.size(2) == 3,
               "InvDriverModel: images must be (B, ", c.num_cameras, ", 3, H, W)");
-  const int64_t b = in.images.size(0);
-  TORCH_CHECK(in.ego_status.sizes() == torch::IntArrayRef({b, 3}),
-              "InvDriverModel: ego_status must be (B, 3)");
-  TORCH_CHECK(in.command.numel() == b, "InvDriverModel: command must be (B)");
-  TORCH_CHECK(
-      !usesTarget(c) || (in.target.defined() && in.target.sizes() == torch::IntArrayRef({b, 2})),
-      "InvDriverModel: target must be (B, 2) for navigation ", c.navigation);
-
-  ModelOutput out;
   auto feats = profiledStage("invd::backbone", [&] { return backbone(in.images); });
   out.bev = profiledStage("invd::bev_encoder",
                           [&] { return bev_encoder(feats, in.intrinsics, in.extrinsics); });
@@ -41,23 +37,64 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   out.map_logits = out.map.logits;
   out.agent_logits = out.agents.logits;
   out.agent_boxes = out.agents.boxes;
-
   // Instance positions for positional encodings come from the predictions (no gradient).
-  auto map_centres = out.map.points.mean(2).detach();
-  auto agent_centres = out.agents.centres01.detach();
+  return {out.agents.features,
+          out.agents.centres01.detach(),
+          out.map.instance_features,
+          out.map.points.mean(2).detach(),
+          {},
+          {}};
+}
+
+InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveGroundTruth(const ModelInput& in,
+                                                                         ModelOutput& out) {
+  TORCH_CHECK(in.gt.map_points.defined() && in.gt.agent_boxes.defined(),
+              "InvDriverModel: perception ground_truth needs the ground-truth scene (input.gt)");
+  const GtPerceptionOutput g =
+      profiledStage("invd::gt_perception", [&] { return gt_perception(in.gt); });
+  out.map_points = g.map_points01;
+  out.map_logits = g.map_logits;
+  out.agent_logits = g.agent_logits;
+  out.agent_boxes = in.gt.agent_boxes;
+  out.map.points = g.map_points01;
+  out.map.logits = g.map_logits;
+  out.map.instance_features = g.map_features;
+  out.agents.logits = g.agent_logits;
+  out.agents.boxes = in.gt.agent_boxes;
+  out.agents.centres01 = g.agent_centres01;
+  out.agents.features = g.agent_features;
+  return {g.agent_features, g.agent_centres01, g.map_features,
+          g.map_centres01,  g.agent_mask,      g.map_mask};
+}
+
+ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
+  const auto& c = config_;
+  TORCH_CHECK(in.ego_status.dim() == 2, "InvDriverModel: ego_status must be (B, 3)");
+  const int64_t b = in.ego_status.size(0);
+  TORCH_CHECK(in.ego_status.sizes() == torch::IntArrayRef({b, 3}),
+              "InvDriverModel: ego_status must be (B, 3)");
+  TORCH_CHECK(in.command.numel() == b, "InvDriverModel: command must be (B)");
+  TORCH_CHECK(
+      !usesTarget(c) || (in.target.defined() && in.target.sizes() == torch::IntArrayRef({b, 2})),
+      "InvDriverModel: target must be (B, 2) for navigation ", c.navigation);
+
+  ModelOutput out;
+  const SceneQueries q =
+      groundTruthPerception(c) ? perceiveGroundTruth(in, out) : perceiveCameras(in, out);
+  const auto dtype = q.agent_features.scalar_type();
   auto motion = profiledStage("invd::motion_decoder", [&] {
-    return motion_decoder(out.agents.features, agent_centres, out.map.instance_features,
-                          map_centres);
+    return motion_decoder(q.agent_features, q.agent_centres01, q.map_features, q.map_centres01,
+                          q.map_mask);
   });
   out.motion = motion.trajectories;
   out.motion_logits = motion.logits;
 
   // Agent features for planning: the detection feature plus its strongest mode feature.
-  auto agent_feat = out.agents.features + std::get<0>(motion.mode_features.max(2));
-  const auto target = usesTarget(c) ? in.target.to(feats.scalar_type()) : torch::Tensor();
+  auto agent_feat = q.agent_features + std::get<0>(motion.mode_features.max(2));
+  const auto target = usesTarget(c) ? in.target.to(dtype) : torch::Tensor();
   out.plan = profiledStage("invd::planning_head", [&] {
-    return planning_head(in.ego_status.to(feats.scalar_type()), target, agent_feat, agent_centres,
-                         out.map.instance_features, map_centres);
+    return planning_head(in.ego_status.to(dtype), target, agent_feat, q.agent_centres01,
+                         q.map_features, q.map_centres01, q.agent_mask, q.map_mask);
   });
   auto mode = usesCommand(c) ? in.command.to(torch::kLong) : torch::zeros({b}, torch::kLong);
   mode = mode.to(out.plan.device()).view({b, 1, 1, 1}).expand({b, 1, c.plan_points, 2});
@@ -79,6 +116,20 @@ int64_t parameterCount(const torch::nn::Module& m) {
 
 ModelInput randomInput(const InvDriverConfig& c, int64_t batch) {
   ModelInput in;
+  in.ego_status = torch::zeros({batch, 3});
+  in.command = torch::full({batch}, 2, torch::kLong);
+  in.target = torch::zeros({batch, 2});
+  if (groundTruthPerception(c)) {  // a random scene: positions in range, some slots empty
+    const BevRange r = BevRange::of(c);
+    in.gt.map_points = r.denormalize(torch::rand({batch, c.map_instances, c.map_points, 2}));
+    in.gt.map_labels = torch::randint(-1, c.map_classes, {batch, c.map_instances}, torch::kLong);
+    in.gt.agent_boxes = torch::randn({batch, c.agent_queries, kBoxCode});
+    in.gt.agent_boxes.narrow(2, 0, 2).copy_(
+        r.denormalize(torch::rand({batch, c.agent_queries, 2})));
+    in.gt.agent_labels =
+        torch::randint(-1, c.agent_classes, {batch, c.agent_queries}, torch::kLong);
+    return in;
+  }
   in.images = torch::randn({batch, c.num_cameras, 3, c.image_height, c.image_width});
   const CameraRig rig = CameraRig::nuscenes(c.image_width, c.image_height);
   auto k = torch::zeros({c.num_cameras, 3, 3});
@@ -94,9 +145,6 @@ ModelInput randomInput(const InvDriverConfig& c, int64_t batch) {
   }
   in.intrinsics = k.unsqueeze(0).expand({batch, -1, -1, -1}).contiguous();
   in.extrinsics = t.unsqueeze(0).expand({batch, -1, -1, -1}).contiguous();
-  in.ego_status = torch::zeros({batch, 3});
-  in.command = torch::full({batch}, 2, torch::kLong);
-  in.target = torch::zeros({batch, 2});
   return in;
 }
 

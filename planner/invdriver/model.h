@@ -11,6 +11,7 @@
 #include "planner/invdriver/backbone.h"
 #include "planner/invdriver/bev_encoder.h"
 #include "planner/invdriver/config.h"
+#include "planner/invdriver/gt_perception.h"
 #include "planner/invdriver/map_decoder.h"
 #include "planner/invdriver/motion_decoder.h"
 #include "planner/invdriver/planning_head.h"
@@ -24,10 +25,12 @@ struct ModelInput {
   torch::Tensor ego_status;  // (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s)
   torch::Tensor command;     // (B) int64: 0 right, 1 left, 2 straight (Command's order)
   torch::Tensor target;      // (B, 2): navigation target point, ego frame, metres
+  // perception: ground_truth reads this instead of the images (which it leaves undefined).
+  GroundTruthScene gt;
 };
 
 struct ModelOutput {
-  torch::Tensor bev;            // (B, d, Hb, Wb)
+  torch::Tensor bev;            // (B, d, Hb, Wb); undefined on ground-truth perception
   torch::Tensor map_points;     // (B, M_I, M_P, 2) normalised [0, 1] over the range
   torch::Tensor map_logits;     // (B, M_I, 3)
   torch::Tensor agent_logits;   // (B, N_O, 6)
@@ -36,8 +39,8 @@ struct ModelOutput {
   torch::Tensor motion_logits;  // (B, N_O, N_I)
   torch::Tensor plan;           // (B, K_I, K_P, 2) ego-frame positions, metres
   torch::Tensor plan_chosen;    // (B, K_P, 2): the mode planMode() names
-  MapDecoderOutput map;         // with per-layer outputs
-  AgentDecoderOutput agents;    // with per-layer outputs
+  MapDecoderOutput map;         // with per-layer outputs (camera perception)
+  AgentDecoderOutput agents;    // with per-layer outputs (camera perception)
 };
 
 class InvDriverModelImpl : public torch::nn::Module {
@@ -50,14 +53,24 @@ class InvDriverModelImpl : public torch::nn::Module {
   // Outputs agree to float rounding either way.
   void setReferenceKernels(bool reference);
 
+  // Camera perception only (null on ground truth).
   Backbone backbone{nullptr};
   BevEncoder bev_encoder{nullptr};
   MapDecoder map_decoder{nullptr};
   AgentDecoder agent_decoder{nullptr};
+  GtPerception gt_perception{nullptr};  // ground-truth perception only
   MotionDecoder motion_decoder{nullptr};
   PlanningHead planning_head{nullptr};
 
  private:
+  // What prediction and planning read of the scene, from either perception.
+  struct SceneQueries {
+    torch::Tensor agent_features, agent_centres01, map_features, map_centres01;
+    torch::Tensor agent_mask, map_mask;  // undefined for camera perception
+  };
+  SceneQueries perceiveCameras(const ModelInput& in, ModelOutput& out);
+  SceneQueries perceiveGroundTruth(const ModelInput& in, ModelOutput& out);
+
   InvDriverConfig config_;
 };
 TORCH_MODULE(InvDriverModel);

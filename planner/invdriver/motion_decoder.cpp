@@ -12,8 +12,9 @@ MotionDecoderLayerImpl::MotionDecoderLayerImpl(const InvDriverConfig& c)
 
 torch::Tensor MotionDecoderLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& pos,
                                               const torch::Tensor& map_features,
-                                              const torch::Tensor& map_pos) {
-  auto y = map_cross(x, pos, map_features, map_pos);
+                                              const torch::Tensor& map_pos,
+                                              const torch::Tensor& map_mask) {
+  auto y = map_cross(x, pos, map_features, map_pos, map_mask);
   if (!intra.is_empty()) y = intra(y, points_, pos);
   return ffn(y);
 }
@@ -33,7 +34,8 @@ MotionDecoderImpl::MotionDecoderImpl(const InvDriverConfig& c) : config_(c) {
 MotionDecoderOutput MotionDecoderImpl::forward(const torch::Tensor& agent_features,
                                                const torch::Tensor& agent_centres01,
                                                const torch::Tensor& map_features,
-                                               const torch::Tensor& map_centres01) {
+                                               const torch::Tensor& map_centres01,
+                                               const torch::Tensor& map_mask) {
   const int64_t b = agent_features.size(0), a = agent_features.size(1), d = config_.embed_dim;
   const int64_t m = config_.motion_modes, p = config_.motion_points;
   // Point queries: agent feature + mode embedding + point embedding -> (B, A*M*P, d).
@@ -46,7 +48,7 @@ MotionDecoderOutput MotionDecoderImpl::forward(const torch::Tensor& agent_featur
                  .reshape({b, a * m * p, d});
   auto mpos = map_pos(map_centres01);
   for (const auto& layer : *layers)
-    x = layer->as<MotionDecoderLayer>()->forward(x, pos, map_features, mpos);
+    x = layer->as<MotionDecoderLayer>()->forward(x, pos, map_features, mpos, map_mask);
   auto steps = reg_head(x).view({b, a, m, p, 2});
   MotionDecoderOutput out;
   out.trajectories = steps.cumsum(3);

@@ -21,7 +21,8 @@ class MotionDecoderLayerImpl : public torch::nn::Module {
  public:
   explicit MotionDecoderLayerImpl(const InvDriverConfig& config);
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& pos,
-                        const torch::Tensor& map_features, const torch::Tensor& map_pos);
+                        const torch::Tensor& map_features, const torch::Tensor& map_pos,
+                        const torch::Tensor& map_mask = {});
   AttentionBlock map_cross{nullptr};
   IntraAttention intra{nullptr};  // null when prediction_intra is off
   Ffn ffn{nullptr};
@@ -35,11 +36,12 @@ class MotionDecoderImpl : public torch::nn::Module {
  public:
   explicit MotionDecoderImpl(const InvDriverConfig& config);
   // agent_features (B, N_O, d), agent_centres01 (B, N_O, 2), map_features (B, M_I, d),
-  // map_centres01 (B, M_I, 2).
+  // map_centres01 (B, M_I, 2); map_mask (B, 1, 1, M_I) additive, optional (empty map slots of
+  // ground-truth perception).
   MotionDecoderOutput forward(const torch::Tensor& agent_features,
                               const torch::Tensor& agent_centres01,
-                              const torch::Tensor& map_features,
-                              const torch::Tensor& map_centres01);
+                              const torch::Tensor& map_features, const torch::Tensor& map_centres01,
+                              const torch::Tensor& map_mask = {});
 
   torch::Tensor mode_embed, point_embed;  // (N_I, d), (N_P, d)
   PositionEncoder agent_pos{nullptr}, map_pos{nullptr};

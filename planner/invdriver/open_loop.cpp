@@ -7,10 +7,12 @@
 #include <iostream>
 
 #include "planner/baselines.h"
+#include "planner/invdriver/agent_removal_probe.h"
 #include "planner/invdriver/batch.h"
 #include "planner/invdriver/dataset_index.h"
 #include "planner/invdriver/ego_mlp.h"
 #include "planner/invdriver/image_swap_probe.h"
+#include "planner/invdriver/perception_noise.h"
 #include "planner/invdriver/runtime.h"
 
 namespace invd {
@@ -105,7 +107,9 @@ int evaluate(const EvalOptions& o) {
   ConstantVelocityPlanner cv_planner;
   const std::vector<size_t> draw_at = drawnSamples(idx.size(), o.bev_images);
   double model_secs = 0;
-  ImageSwapProbe probe;
+  ImageSwapProbe probe;       // camera perception: does the plan read the images?
+  AgentRemovalProbe removal;  // ground-truth perception: does it read the lead vehicle?
+  const bool gt = model && groundTruthPerception(cfg);
   const size_t bs = size_t(std::max(1, o.batch_size));
   const auto t_start = std::chrono::steady_clock::now();
   try {
@@ -119,12 +123,23 @@ int evaluate(const EvalOptions& o) {
       std::vector<OpenLoopPrediction> inv(refs.size()), mlp_p(refs.size());
       torch::NoGradGuard no_grad;
       if (model) {
-        const Batch batch = makeBatch(refs, cfg);
+        const Batch batch = makeBatch(refs, cfg, !gt);
         const auto t0 = std::chrono::steady_clock::now();
         const ModelOutput out = model->forward(batch.input);
         model_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         inv = decodePredictions(out, batch.input.command, cfg);
-        if (refs.size() > 1) probe.add(out, model, batch.input, cfg);
+        if (refs.size() > 1 && !gt) probe.add(out, model, batch.input, cfg);
+        for (const SampleRef& ref : refs) {
+          if (!gt) break;
+          const uint64_t key = noiseKey(ref.first->scenario, ref.first->seed, ref.second->time);
+          removal.add(*ref.second, [&](const DatasetSample& scene) {
+            const auto plan = model->forward(groundTruthInput(scene, cfg, key)).plan_chosen[0];
+            std::vector<Vec2> pts;
+            for (int64_t t = 0; t < plan.size(0); ++t)
+              pts.emplace_back(plan[t][0].item<double>(), plan[t][1].item<double>());
+            return pts;
+          });
+        }
       }
       if (mlp) mlp_p = egoMlpPredictions(mlp, refs, cfg);
       for (size_t j = 0; j < refs.size(); ++j) {
@@ -172,6 +187,7 @@ int evaluate(const EvalOptions& o) {
   r.invdriver = bool(model);
   r.model_seconds = model_secs;
   r.image_swap = probe.result();
+  r.agent_removal = removal.result();
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   writeOpenLoopReport(r, o.out_dir);
   std::cerr << "evaluate: wrote " << (fs::path(o.out_dir) / "open_loop.json").string() << " and "

@@ -60,6 +60,7 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
   if (r.invdriver && r.samples > 0)
     j["invdriver_ms_per_sample"] = 1000 * r.model_seconds / double(r.samples);
   if (r.invdriver) j["invdriver_image_swap"] = r.image_swap;
+  if (r.invdriver) j["invdriver_agent_removal"] = r.agent_removal;
   j["seconds"] = r.seconds;
   std::ofstream(fs::path(dir) / "open_loop.json") << j.dump(2) << "\n";
   std::ofstream md(fs::path(dir) / "open_loop.md");
@@ -73,6 +74,19 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
         "has no such output.\n\n"
      << "## By navigation command\n\n"
      << openLoopMarkdown(r.by_command) << "\n";
+  if (r.invdriver && !r.agent_removal.is_null()) {
+    const json& ar = r.agent_removal;
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "\nScene dependence: on %d samples with a lead vehicle in the ego's lane "
+                  "(median %.1f m ahead), removing it from the input moves InVDriver's planned "
+                  "points %.2f m (median; mean %.2f m) and makes the plan %.2f m longer "
+                  "(median).\n",
+                  ar["samples"].get<int>(), ar["lead_distance_m_median"].get<double>(),
+                  ar["moved_m_median"].get<double>(), ar["moved_m_mean"].get<double>(),
+                  ar["longer_m_median"].get<double>());
+    md << line;
+  }
   if (r.invdriver && !r.image_swap.is_null()) {
     const json& sw = r.image_swap;
     char line[320];

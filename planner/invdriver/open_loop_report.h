@@ -22,10 +22,11 @@ struct OpenLoopReport {
   std::string split, weights, ego_mlp_weights;
   size_t samples = 0;
   OpenLoopRows planners, by_command;
-  bool invdriver = false;     // InVDriver was evaluated: its timing and probe are written
-  double model_seconds = 0;   // InVDriver forward passes in all
-  nlohmann::json image_swap;  // ImageSwapProbe::result()
-  double seconds = 0;         // the whole evaluation
+  bool invdriver = false;        // InVDriver was evaluated: its timing and probe are written
+  double model_seconds = 0;      // InVDriver forward passes in all
+  nlohmann::json image_swap;     // ImageSwapProbe::result() (camera perception)
+  nlohmann::json agent_removal;  // AgentRemovalProbe::result() (ground-truth perception)
+  double seconds = 0;            // the whole evaluation
 };
 
 // Writes DIR/open_loop.json and DIR/open_loop.md.

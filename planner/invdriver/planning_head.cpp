@@ -13,9 +13,11 @@ PlanningLayerImpl::PlanningLayerImpl(const InvDriverConfig& c) : points_(c.plan_
 torch::Tensor PlanningLayerImpl::forward(const torch::Tensor& x, const torch::Tensor& pos,
                                          const torch::Tensor& agents,
                                          const torch::Tensor& agent_pos, const torch::Tensor& map,
-                                         const torch::Tensor& map_pos) {
-  auto y = agent_cross(x, pos, agents, agent_pos);
-  y = map_cross(y, pos, map, map_pos);
+                                         const torch::Tensor& map_pos,
+                                         const torch::Tensor& agent_mask,
+                                         const torch::Tensor& map_mask) {
+  auto y = agent_cross(x, pos, agents, agent_pos, agent_mask);
+  y = map_cross(y, pos, map, map_pos, map_mask);
   if (!intra.is_empty()) y = intra(y, points_, pos);
   return ffn(y);
 }
@@ -86,7 +88,9 @@ torch::Tensor PlanningHeadImpl::decode(const torch::Tensor& q, const torch::Tens
                                        const torch::Tensor& agent_centres01,
                                        const torch::Tensor& map_features,
                                        const torch::Tensor& map_centres01,
-                                       const torch::Tensor& anchors) {
+                                       const torch::Tensor& anchors,
+                                       const torch::Tensor& agent_mask,
+                                       const torch::Tensor& map_mask) {
   const int64_t b = q.size(0), n = q.size(1);
   const int64_t k = config_.plan_modes, p = config_.plan_points;
   const BevRange range = BevRange::of(config_);
@@ -102,23 +106,25 @@ torch::Tensor PlanningHeadImpl::decode(const torch::Tensor& q, const torch::Tens
   auto mpos = map_pos(map_centres01);
   auto x = q;
   for (const auto& layer : *layers)
-    x = layer->as<PlanningLayer>()->forward(x, pos, agent_features, apos, map_features, mpos);
+    x = layer->as<PlanningLayer>()->forward(x, pos, agent_features, apos, map_features, mpos,
+                                            agent_mask, map_mask);
   return head(x).view({b, k, p, 2}).cumsum(2);
 }
 
-torch::Tensor PlanningHeadImpl::forward(const torch::Tensor& ego_status,
-                                        const torch::Tensor& target,
-                                        const torch::Tensor& agent_features,
-                                        const torch::Tensor& agent_centres01,
-                                        const torch::Tensor& map_features,
-                                        const torch::Tensor& map_centres01) {
+torch::Tensor PlanningHeadImpl::forward(
+    const torch::Tensor& ego_status, const torch::Tensor& target,
+    const torch::Tensor& agent_features, const torch::Tensor& agent_centres01,
+    const torch::Tensor& map_features, const torch::Tensor& map_centres01,
+    const torch::Tensor& agent_mask, const torch::Tensor& map_mask) {
   const auto q = queries(ego_status, target);
   if (prior.is_empty())
-    return decode(q, agent_features, agent_centres01, map_features, map_centres01);
+    return decode(q, agent_features, agent_centres01, map_features, map_centres01, {}, agent_mask,
+                  map_mask);
   auto base = priorPlan(ego_status, target);
   if (config_.plan_prior_frozen) base = base.detach();
   const auto anchors = config_.plan_prior_anchor ? base.detach() : torch::Tensor();
-  return base + decode(q, agent_features, agent_centres01, map_features, map_centres01, anchors);
+  return base + decode(q, agent_features, agent_centres01, map_features, map_centres01, anchors,
+                       agent_mask, map_mask);
 }
 
 }  // namespace invd

@@ -19,7 +19,8 @@ class PlanningLayerImpl : public torch::nn::Module {
   explicit PlanningLayerImpl(const InvDriverConfig& config);
   torch::Tensor forward(const torch::Tensor& x, const torch::Tensor& pos,
                         const torch::Tensor& agents, const torch::Tensor& agent_pos,
-                        const torch::Tensor& map, const torch::Tensor& map_pos);
+                        const torch::Tensor& map, const torch::Tensor& map_pos,
+                        const torch::Tensor& agent_mask = {}, const torch::Tensor& map_mask = {});
   AttentionBlock agent_cross{nullptr}, map_cross{nullptr};
   IntraAttention intra{nullptr};  // null when planning_intra is off
   Ffn ffn{nullptr};
@@ -38,17 +39,20 @@ class PlanningHeadImpl : public torch::nn::Module {
   // ego_status (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s) (ignored when the
   // config's ego_status is off); target (B, 2) ego-frame metres or undefined; agent_features
   // (B, N_O, d) with centres (B, N_O, 2) in [0, 1]; map_features (B, M_I, d) with centres
-  // (B, M_I, 2) -> plan (B, K_I, K_P, 2) ego-frame positions in metres.
+  // (B, M_I, 2) -> plan (B, K_I, K_P, 2) ego-frame positions in metres. The masks (B, 1, 1, N)
+  // are additive and optional: the empty slots of ground-truth perception.
   torch::Tensor forward(const torch::Tensor& ego_status, const torch::Tensor& target,
                         const torch::Tensor& agent_features, const torch::Tensor& agent_centres01,
-                        const torch::Tensor& map_features, const torch::Tensor& map_centres01);
+                        const torch::Tensor& map_features, const torch::Tensor& map_centres01,
+                        const torch::Tensor& agent_mask = {}, const torch::Tensor& map_mask = {});
   // The decoder on given queries (for tests of the layers): (B, K_I*K_P, d) -> plan. anchors
   // (B, K_I, K_P, 2) ego-frame metres place each query's positional encoding; undefined: all
   // at the ego origin.
   torch::Tensor decode(const torch::Tensor& queries, const torch::Tensor& agent_features,
                        const torch::Tensor& agent_centres01, const torch::Tensor& map_features,
                        const torch::Tensor& map_centres01,
-                       const torch::Tensor& anchors = torch::Tensor());
+                       const torch::Tensor& anchors = torch::Tensor(),
+                       const torch::Tensor& agent_mask = {}, const torch::Tensor& map_mask = {});
 
   // The prior's trajectory per mode (B, K_I, K_P, 2); plan_prior only.
   torch::Tensor priorPlan(const torch::Tensor& ego_status, const torch::Tensor& target);

@@ -16,11 +16,14 @@ class InvDriverTrainee : public Trainee {
   torch::nn::Module& module() override { return *model_; }
   std::string kind() const override { return "invdriver"; }
   std::vector<std::string> terms() const override {
+    if (groundTruthPerception(model_->config()))
+      return {"motion_reg",     "motion_cls",    "plan_l1",
+              "plan_collision", "plan_boundary", "plan_direction"};
     return {"map_cls",        "map_pts",       "map_dir",       "det_cls",
             "det_box",        "motion_reg",    "motion_cls",    "plan_l1",
             "plan_collision", "plan_boundary", "plan_direction"};
   }
-  bool needsImages() const override { return true; }
+  bool needsImages() const override { return !groundTruthPerception(model_->config()); }
   LossTerms losses(const Batch& b, bool plan_losses) override {
     const ModelOutput out = model_->forward(b.input);
     LossTerms t = computeLosses(out, b.targets, model_->config(), plan_losses);

@@ -4,17 +4,12 @@
 #include <random>
 
 #include "planner/planner_factory.h"
+#include "planner/scene_labels.h"
 #include "sim/world/frames.h"
 #include "sim/world/polyline.h"
 
 namespace invd {
 namespace {
-
-const Vec2 kLo(-kRangeX, -kRangeY), kHi(kRangeX, kRangeY);
-
-bool inRange(const Vec2& p) {
-  return p.x() >= kLo.x() && p.x() <= kHi.x() && p.y() >= kLo.y() && p.y() <= kHi.y();
-}
 
 struct Snapshot {
   Pose2 ego;
@@ -71,39 +66,7 @@ Snapshot snapshot(const Scene& scene) {
 }  // namespace
 
 DatasetSample labelScene(const Scene& scene, const ExtractedMap& map) {
-  DatasetSample s;
-  const Pose2& ego = scene.ego.pose;
-  s.time = scene.time;
-  s.speed = scene.ego.speed;
-  s.accel = scene.ego.accel;
-  s.yaw_rate = scene.ego.yaw_rate;
-  s.command = scene.command;
-  s.target = worldToEgo(ego, scene.target);
-  for (const MapElement& el : map.near(ego.position(), std::hypot(kRangeX, kRangeY) + 1)) {
-    Polyline local;
-    for (const auto& p : el.points) local.push_back(worldToEgo(ego, p));
-    if (el.closed) {
-      const Polyline cut = clipPolygonToBox(local, kLo, kHi);
-      if (!cut.empty()) s.map.push_back({el.cls, resampleClosed(cut, kMapPoints), true});
-    } else {
-      for (const Polyline& part : clipToBox(local, kLo, kHi))
-        if (length(part) > 1.0) s.map.push_back({el.cls, resample(part, kMapPoints), false});
-    }
-  }
-  for (const Agent& a : scene.agents) {
-    const Vec2 c = worldToEgo(ego, a.box.centre());
-    if (!inRange(c)) continue;
-    SampleAgent g;
-    g.id = a.id;
-    g.cls = a.cls;
-    g.box = {c.x(), c.y(), wrapAngle(a.box.yaw - ego.yaw), a.box.length, a.box.width};
-    g.height = a.height;
-    const double cy = std::cos(ego.yaw), sy = std::sin(ego.yaw);
-    g.velocity = {cy * a.velocity.x() + sy * a.velocity.y(),
-                  -sy * a.velocity.x() + cy * a.velocity.y()};
-    s.agents.push_back(std::move(g));
-  }
-  return s;
+  return labelScene(scene, map.near(scene.ego.pose.position(), std::hypot(kRangeX, kRangeY) + 1));
 }
 
 Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const CameraRig& rig,
@@ -119,8 +82,10 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
     const size_t tick = history.size() - 1;
     if (tick % size_t(options.keyframe_ticks) != 0) return;
     DatasetSample s = labelScene(scene, ctx.map);
-    renderer.render(scene, rig, &images);
-    for (const auto& im : images) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
+    if (options.images) {
+      renderer.render(scene, rig, &images);
+      for (const auto& im : images) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
+    }
     shard.samples.push_back(std::move(s));
     keyframes.push_back({tick, scene.ego.pose});
   };
@@ -145,11 +110,12 @@ Shard recordMixtureRollout(const RunContext& ctx, MixturePlanner& planner, Scene
     if (history.empty()) history.push_back(snapshot(call.scene));  // the state before step 1
     DatasetSample s = labelScene(call.scene, ctx.map);
     const std::vector<CameraImage>* views = &call.obs.images;
-    if (views->empty()) {
+    if (views->empty() && options.images) {
       renderer.render(call.scene, rig, &images);
       views = &images;
     }
-    for (const auto& im : *views) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
+    if (options.images)
+      for (const auto& im : *views) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
     const Trajectory& label = call.teacher.best();
     for (int k = 0; k < kFutureSteps; ++k) {
       const bool have = size_t(k) < label.points.size();

@@ -12,6 +12,7 @@ namespace invd {
 struct DatasetOptions {
   int keyframe_ticks = 5;  // 0.5 s at 0.1 s steps
   int jpeg_quality = 90;
+  bool images = true;  // false: no views are rendered or stored (jpeg stays empty)
 };
 
 // Runs the scenario with SUMO driving the ego and records one sample per keyframe.

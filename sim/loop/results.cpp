@@ -119,10 +119,20 @@ std::string fmt(const nlohmann::json& v) {
   return v.dump();
 }
 
+// Whether any run's planner read the ground-truth scene (run-one's "privileged").
+bool anyPrivileged(const std::vector<nlohmann::json>& scenarios) {
+  for (const auto& s : scenarios)
+    if (s.value("privileged", false)) return true;
+  return false;
+}
+
 std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
   std::ostringstream md;
   md << "# " << r.suite << " — " << r.planner << "\n\n";
-  md << "Weights: " << (r.weights.empty() ? "none" : r.weights) << "\n\n## Suite\n\n";
+  md << "Weights: " << (r.weights.empty() ? "none" : r.weights) << "\n\n";
+  if (anyPrivileged(r.scenarios))
+    md << "Privileged: yes (the planner reads the ground-truth scene)\n\n";
+  md << "## Suite\n\n";
   md << "| figure | value |\n|---|---|\n";
   for (const auto& [k, v] : aggregate.items()) md << "| " << k << " | " << fmt(v) << " |\n";
   const std::vector<std::string> cols{"driving_score",
@@ -188,6 +198,7 @@ void writeSuiteOutputs(const SuiteReport& r, const std::string& dir) {
   j["suite"] = r.suite;
   j["planner"] = r.planner;
   j["weights"] = r.weights.empty() ? nlohmann::json() : nlohmann::json(r.weights);
+  j["privileged"] = anyPrivileged(r.scenarios);
   // The run-level provenance its scenarios share (provenance.h).
   for (const auto& s : r.scenarios)
     if (s.contains("provenance")) {

@@ -90,7 +90,8 @@ int runOne(const ScenarioSpec& spec, const RoadNetwork& net, Planner& planner,
     video->close();
     spdlog::info("video: {} frames ({})", video->frames(), video->codec());
   }
-  const nlohmann::json result = scenarioResult(spec.name, seed, run);
+  nlohmann::json result = scenarioResult(spec.name, seed, run);
+  result["privileged"] = planner.privileged();
   if (!a.out.empty() && !run.record.ticks.empty()) {  // before the result, which says "done"
     try {
       const Polyline route =

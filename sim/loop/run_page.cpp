@@ -186,6 +186,8 @@ std::string writeRunPage(const std::string& dir) {
   h << "<h1>" << htmlEscape(suite) << " — " << htmlEscape(planner) << "</h1>\n<p class=\"meta\">"
     << "weights " << htmlEscape(weightsName(results)) << "; " << agg.value("scenarios_ok", 0)
     << " runs ok, " << agg.value("scenarios_error", 0) << " failed";
+  if (results.value("privileged", false))
+    h << "; <b>privileged</b> (the planner reads the ground-truth scene)";
   const auto prov = results.value("provenance", nlohmann::json());
   if (prov.is_object() && prov.value("version", nlohmann::json()).is_string())
     h << "; invdrive " << htmlEscape(prov.value("version", std::string()));

@@ -32,7 +32,9 @@ void runClosedLoop(const RunContext& ctx, Planner& planner, RunRecord& rec,
                    const TickObserver& observer) {
   if (planner.needsImages() && !ctx.cameras)
     throw std::runtime_error(planner.name() + " needs camera images");
-  LoopStepper loop(ctx, planner.sumoDrivesEgo(), rec);
+  RunContext run_ctx = ctx;  // a planner on ground-truth perception reads Scene::map
+  run_ctx.scene_map = ctx.scene_map || planner.needsSceneMap();
+  LoopStepper loop(run_ctx, planner.sumoDrivesEgo(), rec);
   try {
     while (!loop.done()) {
       if (loop.wantsPlan()) {

@@ -10,6 +10,7 @@
 #include <iterator>
 #include <string>
 
+#include "planner/dataset.h"
 #include "sim/loop/provenance.h"
 #include "sim/loop/results.h"
 #include "sim/metrics/compare.h"
@@ -59,6 +60,14 @@ TEST(SuiteRunner, SmokeSuiteWithTwoWorkersWritesEveryOutput) {
     EXPECT_TRUE(fs::exists(out / "report_files" / (stem + ".bev.png"))) << stem;
   }
   EXPECT_EQ(j["aggregate"]["scenarios_ok"], 3);
+  // idm reads the ground-truth scene: the results and both reports say so.
+  EXPECT_EQ(j["privileged"], true);
+  for (const auto& s : j["scenarios"]) EXPECT_EQ(s["privileged"], true);
+  for (const char* page : {"report.md", "report.html"}) {
+    std::ifstream f(out / page);
+    const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+    EXPECT_NE(text.find("rivileged"), std::string::npos) << page;
+  }
 
   // `table` names a run with weights after them (ablations stay apart), a baseline plainly.
   auto learned = j;
@@ -147,6 +156,7 @@ TEST(SuiteRunner, APlannerThatThrowsIsAFaultAndTheRunGoesOn) {
   EXPECT_EQ(results[0]["metrics"]["planner_faults"], 0);
   const auto j = readJson(fs::path(testing::TempDir()) / "invd_suite_throw/out/results.json");
   EXPECT_GT(j["aggregate"]["planner_fault_rate"].get<double>(), 0.0);
+  EXPECT_EQ(j["privileged"], false);  // the throwing planner reads the Observation only
 }
 
 TEST(SuiteRunner, ACrashedRunScoresZeroIsListedAndPaired) {
@@ -405,6 +415,24 @@ TEST(DatasetCommand, BuildsInspectsResumesAndReportsADamagedShard) {
   }
   EXPECT_EQ(sh(kInvdrive + " dataset --inspect " + out.string()), 1);  // reported, not read
   EXPECT_EQ(sh(kInvdrive + " dataset " + suite + " --width 0 --out " + out.string()), 2);
+}
+
+TEST(DatasetCommand, NoImagesRecordsTheLabelsAndNoView) {
+  const fs::path out = freshDir("invd_dataset_no_images");
+  ASSERT_EQ(sh(kInvdrive + " dataset " + kSource +
+               "/scenarios/smoke/smoke-arterial-lead-brake.yaml --no-images --out " + out.string()),
+            0);
+  EXPECT_EQ(readJson(out / "index.json")["images"], false);
+  const Shard shard = readShard((out / "shards/smoke-arterial-lead-brake__s0.shard").string());
+  ASSERT_GT(shard.samples.size(), 10u);
+  size_t agents = 0, map = 0;
+  for (const auto& s : shard.samples) {
+    EXPECT_TRUE(s.jpeg.empty());
+    agents += s.agents.size();
+    map += s.map.size();
+  }
+  EXPECT_GT(agents, 0u);
+  EXPECT_GT(map, 0u);
 }
 
 }  // namespace

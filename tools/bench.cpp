@@ -184,7 +184,13 @@ void registerPlannerCase(const char* name,
       ->Unit(benchmark::kMillisecond);
 }
 
-void registerPlanner(const InvDriverConfig& config, int threads) {
+void registerPlanner(const InvDriverConfig& config, const InvDriverConfig& gt_config, int threads) {
+  registerPlannerCase("planner/ground_truth_planning", [gt_config, threads] {
+    const GroundTruthPlanningBenchResult r = benchGroundTruthPlanning(gt_config, threads, 50, 3);
+    return std::vector<std::pair<const char*, double>>{{"gt_planner_ms_mean", r.ms_mean},
+                                                       {"gt_planner_ms_p95", r.ms_p95},
+                                                       {"gt_parameters", double(r.parameters)}};
+  });
   registerPlannerCase("planner/intra_attention_100x20", [threads] {
     const AttentionBenchResult r = benchIntraAttention(100, 20, 64, 4, threads, 20);
     return std::vector<std::pair<const char*, double>>{{"grouped_ms", r.grouped_ms},
@@ -252,7 +258,8 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
   InvDriverConfig cpu;
   if (area == "planner") {
     cpu = loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml");
-    registerPlanner(cpu, a.threads);
+    registerPlanner(cpu, loadInvDriverConfig(sourceDir() + "/planner/configs/cpu-gt.yaml"),
+                    a.threads);
   }
   LoopBenchOptions loop;
   loop.root = sourceDir();
@@ -293,6 +300,8 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       for (const char* k : {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters",
                             "rss_mb", "reference_ms_mean", "reference_ms_p95", "plan_max_abs_diff"})
         out[k] = get(std::string("planner/inference_cpu_profile/") + k);
+      for (const char* k : {"gt_planner_ms_mean", "gt_planner_ms_p95", "gt_parameters"})
+        out[k] = get(std::string("planner/ground_truth_planning/") + k);
       for (const char* k : {"masked_call_ms", "masked_call_ms_p95", "unmasked_call_ms",
                             "unmasked_call_ms_p95", "call_speedup"})
         out[k] = get(std::string("planner/masked_vs_unmasked_call/") + k);

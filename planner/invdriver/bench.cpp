@@ -215,4 +215,51 @@ BlasCoreBenchResult benchBlasCores(const InvDriverConfig& config, int threads, i
   return r;
 }
 
+GroundTruthPlanningBenchResult benchGroundTruthPlanning(const InvDriverConfig& config, int threads,
+                                                        int iterations, int warmup) {
+  if (!groundTruthPerception(config))
+    throw std::invalid_argument("benchGroundTruthPlanning needs perception ground_truth");
+  InvDriverPlannerOptions opts;
+  opts.threads = threads;
+  InvDriverPlanner planner(config, CameraRig::nuscenes(config.image_width, config.image_height),
+                           opts);
+  DatasetSample scene;
+  scene.speed = 8;
+  scene.target = {30, 0};
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 24; ++i) {  // lane lines and boundaries at several offsets and headings
+    SampleMapElement el;
+    el.cls = MapClass(i % 3);
+    const double y0 = 14 * u(rng), slope = 0.3 * u(rng);
+    for (int k = 0; k < kMapPoints; ++k) {
+      const double x = -30 + 60.0 * k / (kMapPoints - 1);
+      el.points.emplace_back(x, y0 + slope * x);
+    }
+    scene.map.push_back(el);
+  }
+  for (int i = 0; i < 12; ++i) {
+    SampleAgent a;
+    a.id = std::to_string(i);
+    a.cls = AgentClass(i % 6);
+    a.box = {30 * u(rng), 15 * u(rng), 3 * u(rng), 4.5, 1.9};
+    a.velocity = {5 * u(rng), u(rng)};
+    scene.agents.push_back(a);
+  }
+  for (int i = 0; i < warmup; ++i) planner.planScene(scene, 0);
+  std::vector<double> ms;
+  for (int i = 0; i < iterations; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    planner.planScene(scene, 0);
+    ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  GroundTruthPlanningBenchResult r;
+  r.threads = threads;
+  r.iterations = iterations;
+  r.parameters = planner.parameterCount();
+  std::tie(r.ms_mean, r.ms_p95) = meanAndP95(ms);
+  return r;
+}
+
 }  // namespace invd

@@ -72,4 +72,16 @@ struct BlasCoreBenchResult {
 BlasCoreBenchResult benchBlasCores(const InvDriverConfig& config, int threads = 2,
                                    int iterations = 20, int warmup = 2);
 
+// A planning call of InVDriver on ground-truth perception (InvDriverPlanner::planScene, random
+// weights of `config`, which must have perception ground_truth) on a busy synthetic scene: 24 map
+// elements and 12 agents in range.
+struct GroundTruthPlanningBenchResult {
+  int threads = 0, iterations = 0;
+  int64_t parameters = 0;
+  double ms_mean = 0, ms_p95 = 0;
+};
+GroundTruthPlanningBenchResult benchGroundTruthPlanning(const InvDriverConfig& config,
+                                                        int threads = 2, int iterations = 50,
+                                                        int warmup = 3);
+
 }  // namespace invd

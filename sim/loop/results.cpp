@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <stdexcept>
 
@@ -100,6 +101,27 @@ std::vector<RunEntry> compareEntries(const nlohmann::json& results) {
   return out;
 }
 
+std::vector<std::string> scenarioClasses(const ScenarioSpec& spec, const RoadNetwork& net) {
+  std::vector<std::string> out;
+  const auto& route = spec.ego.route.edges;
+  bool turns = false;
+  for (size_t i = 0; i + 1 < route.size(); ++i)
+    for (const NetConnection& c : net.connectionsFrom(route[i]))
+      turns =
+          turns || (c.to == route[i + 1] && std::string("lrLR").find(c.dir) != std::string::npos);
+  if (turns) out.push_back("turn");
+  auto has = [&](const char* type) {
+    for (const auto& e : spec.events)
+      if (e.type == type) return true;
+    return false;
+  };
+  if (has("brake")) out.push_back("braking_lead");
+  if (has("cut_in")) out.push_back("cut_in");
+  if (has("pedestrian_crossing") || spec.traffic.pedestrians_per_hour > 0)
+    out.push_back("pedestrian");
+  return out;
+}
+
 int suiteExitCode(const std::vector<nlohmann::json>& scenarios) {
   for (const auto& s : scenarios)
     if (s.value("status", "error") != "ok") return 1;
@@ -119,6 +141,18 @@ std::string fmt(const nlohmann::json& v) {
   return v.dump();
 }
 
+// Per scenario class (the runs' "classes"): the suite figures over that class's runs.
+nlohmann::json byClass(const std::vector<nlohmann::json>& scenarios) {
+  const std::vector<SuiteEntry> entries = suiteEntries(scenarios);
+  std::map<std::string, std::vector<SuiteEntry>> runs;
+  for (size_t i = 0; i < scenarios.size(); ++i)
+    for (const auto& c : scenarios[i].value("classes", nlohmann::json::array()))
+      runs[c.get<std::string>()].push_back(entries[i]);
+  nlohmann::json out = nlohmann::json::object();
+  for (const auto& [cls, e] : runs) out[cls] = toJson(aggregate(e));
+  return out;
+}
+
 // Whether any run's planner read the ground-truth scene (run-one's "privileged").
 bool anyPrivileged(const std::vector<nlohmann::json>& scenarios) {
   for (const auto& s : scenarios)
@@ -135,6 +169,20 @@ std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
   md << "## Suite\n\n";
   md << "| figure | value |\n|---|---|\n";
   for (const auto& [k, v] : aggregate.items()) md << "| " << k << " | " << fmt(v) << " |\n";
+  const nlohmann::json classes = byClass(r.scenarios);
+  if (!classes.empty()) {
+    md << "\n## By scenario class\n\n| class | runs | driving_score | success_rate | "
+          "collisions_per_km | at_fault_collisions | off_road | route_completion |\n"
+          "|---|---|---|---|---|---|---|---|\n";
+    for (const auto& [cls, a] : classes.items())
+      md << "| " << cls << " | " << a.value("scenarios_ok", 0) + a.value("scenarios_error", 0)
+         << " | " << fmt(a.value("driving_score", nlohmann::json())) << " | "
+         << fmt(a.value("success_rate", nlohmann::json())) << " | "
+         << fmt(a.value("collisions_per_km", nlohmann::json())) << " | "
+         << fmt(a.value("at_fault_collisions", nlohmann::json())) << " | "
+         << fmt(a.value("off_road", nlohmann::json())) << " | "
+         << fmt(a.value("route_completion", nlohmann::json())) << " |\n";
+  }
   const std::vector<std::string> cols{"driving_score",
                                       "route_completion",
                                       "collisions",
@@ -209,6 +257,7 @@ void writeSuiteOutputs(const SuiteReport& r, const std::string& dir) {
       break;
     }
   j["aggregate"] = toJson(agg);
+  j["by_class"] = byClass(r.scenarios);
   j["timing"] = toTimingJson(agg);
   j["scenarios"] = r.scenarios;
   writeFileAtomically(dir + "/results.json", j.dump(2) + "\n");

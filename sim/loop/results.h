@@ -9,6 +9,7 @@
 #include "sim/loop/scenario_runner.h"
 #include "sim/metrics/compare.h"
 #include "sim/metrics/suite_metrics.h"
+#include "sim/traffic/network.h"
 #include "sim/world/atomic_file.h"
 
 namespace invd {
@@ -28,6 +29,12 @@ std::vector<RunEntry> compareEntries(const nlohmann::json& results);
 // A JSON file (results.json, a done marker, open_loop.json). Throws std::runtime_error naming
 // the file when it is missing or not JSON.
 nlohmann::json readJsonFile(const std::string& path);
+// The classes of scenario a run belongs to, for the per-class tables: "turn" (a connection of
+// the ego route turns left or right), "braking_lead", "cut_in" (its events) and "pedestrian" (a
+// pedestrian_crossing event or pedestrian traffic). From the scenario alone, so that every
+// planner's run of a scenario is in the same classes.
+std::vector<std::string> scenarioClasses(const ScenarioSpec& spec, const RoadNetwork& net);
+
 // invdrive run's exit code once the suite finished: 0 when every run is ok, else 1.
 int suiteExitCode(const std::vector<nlohmann::json>& scenarios);
 

@@ -92,6 +92,7 @@ int runOne(const ScenarioSpec& spec, const RoadNetwork& net, Planner& planner,
   }
   nlohmann::json result = scenarioResult(spec.name, seed, run);
   result["privileged"] = planner.privileged();
+  result["classes"] = scenarioClasses(spec, net);
   if (!a.out.empty() && !run.record.ticks.empty()) {  // before the result, which says "done"
     try {
       const Polyline route =

@@ -110,10 +110,9 @@ StepOutcome Simulator::step(const Plan& plan, const std::string& fault) {
 nlohmann::json Simulator::result() const {
   if (!ended_) throw std::logic_error("the drive has not ended: step() until done");
   nlohmann::json r = scenarioResult(scenario_.spec.name, seed_, run_);
-  if (options_.privileged) {
-    r["privileged"] = true;  // the planner could read the ground-truth scene
-    r["camera_only"] = false;
-  }
+  r["privileged"] = options_.privileged;  // whether the planner could read the ground truth
+  r["classes"] = scenarioClasses(scenario_.spec, *scenario_.net);  // as run-one writes them
+  if (options_.privileged) r["camera_only"] = false;
   return r;
 }
 

@@ -60,6 +60,14 @@ TEST(SuiteRunner, SmokeSuiteWithTwoWorkersWritesEveryOutput) {
     EXPECT_TRUE(fs::exists(out / "report_files" / (stem + ".bev.png"))) << stem;
   }
   EXPECT_EQ(j["aggregate"]["scenarios_ok"], 3);
+  // Per scenario class: the lead-brake run brakes, the right turn turns.
+  EXPECT_EQ(j["by_class"]["braking_lead"]["scenarios_ok"], 1) << j["by_class"].dump();
+  EXPECT_GE(j["by_class"]["turn"]["scenarios_ok"].get<int>(), 1) << j["by_class"].dump();
+  for (const auto& s : j["scenarios"]) {
+    if (s["name"] == "smoke-arterial-straight") {
+      EXPECT_TRUE(s["classes"].empty()) << s.dump();
+    }
+  }
   // idm reads the ground-truth scene: the results and both reports say so.
   EXPECT_EQ(j["privileged"], true);
   for (const auto& s : j["scenarios"]) EXPECT_EQ(s["privileged"], true);
@@ -423,7 +431,9 @@ TEST(DatasetCommand, NoImagesRecordsTheLabelsAndNoView) {
                "/scenarios/smoke/smoke-arterial-lead-brake.yaml --no-images --out " + out.string()),
             0);
   EXPECT_EQ(readJson(out / "index.json")["images"], false);
-  const Shard shard = readShard((out / "shards/smoke-arterial-lead-brake__s0.shard").string());
+  const auto shards = listShards(out.string());
+  ASSERT_EQ(shards.size(), 1u);
+  const Shard shard = readShard(shards[0]);
   ASSERT_GT(shard.samples.size(), 10u);
   size_t agents = 0, map = 0;
   for (const auto& s : shard.samples) {

@@ -48,6 +48,28 @@ TEST(InvDriverConfig, PartialJsonStartsFromTheProfileAndRejectsUnknownKeys) {
   EXPECT_THROW(fromJsonString(R"({"attention_mode": "sparse"})"), std::invalid_argument);
 }
 
+TEST(InvDriverConfig, PerceptionAndItsNoiseAreCheckedAndRoundTrip) {
+  auto c =
+      fromJsonString(R"({"perception": "ground_truth", "noise": {"position": 0.5, "seed": 3}})");
+  EXPECT_TRUE(groundTruthPerception(c));
+  EXPECT_DOUBLE_EQ(c.noise.position, 0.5);
+  EXPECT_EQ(c.noise.seed, 3);
+  EXPECT_EQ(toJsonString(fromJsonString(toJsonString(c))), toJsonString(c));
+  EXPECT_FALSE(groundTruthPerception(InvDriverConfig{}));  // camera by default
+  EXPECT_THROW(fromJsonString(R"({"perception": "lidar"})"), std::invalid_argument);
+  EXPECT_THROW(fromJsonString(R"({"noise": {"jitter": 1}})"), std::invalid_argument);
+  EXPECT_THROW(fromJsonString(R"({"noise": {"miss": 1.5}})"), std::invalid_argument);
+  EXPECT_THROW(fromJsonString(R"({"noise": {"position": -1}})"), std::invalid_argument);
+  // A camera checkpoint does not load into a ground-truth model: the perception is architecture.
+  InvDriverConfig camera;
+  EXPECT_EQ(architectureMismatches(camera, c).size(), 1u);
+  // A checkpoint written before the switch existed (no "perception" key) is a camera model.
+  auto old = toJson(camera);
+  old.erase("perception");
+  old.erase("noise");
+  EXPECT_FALSE(groundTruthPerception(fromJson(old)));
+}
+
 TEST(InvDriverConfig, ArchitectureMismatches) {
   InvDriverConfig a, b;
   b.attention_mode = AttentionMode::dense_masked;  // same function

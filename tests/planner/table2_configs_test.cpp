@@ -73,5 +73,33 @@ TEST(Table2Configs, RowsDifferOnlyInTheirSwitches) {
   EXPECT_FALSE(architectureMismatches(load("1-vad.yaml"), load("6-invdriver.yaml")).empty());
 }
 
+// planner/configs/ablations-gt/: the masked row is planner/configs/cpu-gt.yaml, and the other
+// rows change only the intra-instance switches.
+TEST(Table2Configs, GroundTruthRowsDifferOnlyInTheirSwitches) {
+  const std::string dir = std::string(INVD_SOURCE_DIR) + "/planner/configs/";
+  auto gt = [&](const std::string& file) { return toJson(fromJson(loadYamlAsJson(dir + file))); };
+  const nlohmann::json masked = gt("ablations-gt/4-invdriver.yaml");
+  EXPECT_EQ(masked, gt("cpu-gt.yaml"));
+  EXPECT_EQ(masked.at("perception"), "ground_truth");
+  std::vector<nlohmann::json> seen;
+  for (const char* f : {"1-vad.yaml", "2-prediction.yaml", "3-planning.yaml", "4-invdriver.yaml",
+                        "5-unmasked.yaml"}) {
+    SCOPED_TRACE(f);
+    nlohmann::json j = gt(std::string("ablations-gt/") + f), sw;
+    for (const char* k :
+         {"attention_mode", "perception_intra", "prediction_intra", "planning_intra"}) {
+      sw[k] = j.at(k);
+      j.erase(k);
+    }
+    nlohmann::json m = masked;
+    for (const char* k :
+         {"attention_mode", "perception_intra", "prediction_intra", "planning_intra"})
+      m.erase(k);
+    EXPECT_EQ(j, m);
+    for (const auto& other : seen) EXPECT_NE(sw, other) << "two rows with the same switches";
+    seen.push_back(sw);
+  }
+}
+
 }  // namespace
 }  // namespace invd

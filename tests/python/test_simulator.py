@@ -89,6 +89,7 @@ out = tmpdir("one")
 check(run("run-one", SCENARIO, "--planner", "constant-velocity", "--seed", "0", "--out",
           os.path.join(out, "scenarios", "r.json")) == 0, "run-one")
 want = comparable(load(os.path.join(out, "scenarios", "r.json")))
+check(want.pop("privileged") is False, "run-one marks constant-velocity as not privileged")
 got = comparable({k: v for k, v in result.items() if k not in ("privileged", "camera_only")})
 check(got == want, "Simulator result differs from run-one's")
 finish(f"ok ({steps} steps)")

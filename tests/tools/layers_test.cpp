@@ -33,9 +33,11 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
 };
 
 // Of planner/, the loop and the Python module see the interface, the factory, the DAgger
-// mixture (two planners the caller built) and the dataset format: never a concrete planner.
+// mixture (two planners the caller built) and the dataset format (with the labels a sample
+// holds of a scene): never a concrete planner.
 const std::set<std::string> kPlannerSeenByTheLoop = {
-    "planner/planner.h", "planner/planner_factory.h", "planner/mixture.h", "planner/dataset.h"};
+    "planner/planner.h", "planner/planner_factory.h", "planner/mixture.h", "planner/dataset.h",
+    "planner/scene_labels.h"};
 
 // Third-party headers (by their first path part) and the only layers that may include them.
 const std::map<std::string, std::set<std::string>> kThirdParty = {

@@ -27,6 +27,9 @@ TEST(Simulator, StepwiseConstantVelocityEqualsTheLoop) {
     ConstantVelocityPlanner cv;
     const RunContext ctx{s.spec, *s.net, map, 0, loop};
     expected = scenarioResult(s.spec.name, 0, runScenario(ctx, cv));
+    // What run-one adds to the result: the planner is not privileged; the scenario's classes.
+    expected["privileged"] = false;
+    expected["classes"] = scenarioClasses(s.spec, *s.net);
   }
   SimulatorOptions o;
   o.seed = 0;

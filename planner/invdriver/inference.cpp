@@ -45,6 +45,22 @@ struct InvDriverPlanner::Impl {
     model->setReferenceKernels(options.reference_kernels);
   }
 
+  // One planning call, each stage timed: the model input, the model, the decoding.
+  template <typename MakeInput>
+  Plan timedPlan(MakeInput&& make_input) {
+    torch::InferenceMode guard;
+    auto t0 = Clock::now();
+    const ModelInput in = profiledStage("invd::preprocess", make_input);
+    timing.preprocess_ms = msSince(t0);
+    auto t1 = Clock::now();
+    ModelOutput out = model(in);
+    timing.model_ms = msSince(t1);
+    auto t2 = Clock::now();
+    Plan plan = profiledStage("invd::postprocess", [&] { return postprocess(out, in.command); });
+    timing.postprocess_ms = msSince(t2);
+    return plan;
+  }
+
   // The one decoding of evaluation and inference (decode.h); command (1) int64.
   Plan postprocess(const ModelOutput& out, const torch::Tensor& command) const {
     return planFromPrediction(decodePredictions(out, command, config).at(0), config.plan_dt,
@@ -67,20 +83,9 @@ std::unique_ptr<InvDriverPlanner> InvDriverPlanner::fromCheckpoint(
 bool InvDriverPlanner::needsImages() const { return !groundTruthPerception(impl_->config); }
 
 Plan InvDriverPlanner::planScene(const DatasetSample& scene, uint64_t noise_key) {
-  Impl& m = *impl_;
-  if (!groundTruthPerception(m.config))
+  if (!groundTruthPerception(impl_->config))
     throw std::logic_error("InvDriverPlanner: planScene needs perception ground_truth");
-  torch::InferenceMode guard;
-  auto t0 = Clock::now();
-  const ModelInput in = groundTruthInput(scene, m.config, noise_key);
-  m.timing.preprocess_ms = msSince(t0);
-  auto t1 = Clock::now();
-  ModelOutput out = m.model(in);
-  m.timing.model_ms = msSince(t1);
-  auto t2 = Clock::now();
-  Plan plan = m.postprocess(out, in.command);
-  m.timing.postprocess_ms = msSince(t2);
-  return plan;
+  return impl_->timedPlan([&] { return groundTruthInput(scene, impl_->config, noise_key); });
 }
 
 Plan InvDriverPlanner::plan(const Observation& obs) {
@@ -89,19 +94,9 @@ Plan InvDriverPlanner::plan(const Observation& obs) {
     throw std::logic_error(
         "InvDriverPlanner: perception ground_truth is privileged: it plans "
         "from the scene (InvDriverGtPlanner)");
-  torch::InferenceMode guard;
-  auto t0 = Clock::now();
-  const ModelInput in = profiledStage("invd::preprocess", [&] {
+  return m.timedPlan([&] {
     return observationInput(obs, m.rig, m.config);  // the training preprocessing
   });
-  m.timing.preprocess_ms = msSince(t0);
-  auto t1 = Clock::now();
-  ModelOutput out = m.model(in);
-  m.timing.model_ms = msSince(t1);
-  auto t2 = Clock::now();
-  Plan plan = profiledStage("invd::postprocess", [&] { return m.postprocess(out, in.command); });
-  m.timing.postprocess_ms = msSince(t2);
-  return plan;
 }
 
 const InvDriverConfig& InvDriverPlanner::config() const { return impl_->config; }

@@ -14,6 +14,7 @@
 #include "sim/loop/results.h"
 #include "sim/world/atomic_file.h"
 #include "tools/ablate.h"
+#include "sim/loop/stop_signals.h"
 #include "tools/child_process.h"
 #include "tools/commands.h"
 
@@ -74,8 +75,12 @@ class Steps {
     }
     note(row, seed, name, "running (log " + log + ")");
     const auto t0 = std::chrono::steady_clock::now();
-    const int rc = runChild(program_, args, log);
+    const int rc = runChild(program_, args, log, &stopped_);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    if (stopped_) {
+      note(row, seed, name, "stopped by signal " + std::to_string(stopped_) + "; run again to go on");
+      return false;
+    }
     if ((rc != 0 && !(rc1_ok && rc == 1)) || !fs::exists(output)) {
       note(row, seed, name, "failed with exit code " + std::to_string(rc) + "; see " + log);
       return false;
@@ -84,6 +89,9 @@ class Steps {
     note(row, seed, name, "finished in " + std::to_string(int(s)) + " s");
     return true;
   }
+
+  // The stop signal a step was interrupted by (then nothing more runs), or 0.
+  int stopped() const { return stopped_; }
 
   bool rowSeed(const AblationRow& row, const std::string& model_yaml, int seed) {
     const AblationPaths p = ablationPaths(out_, row.name, seed);
@@ -132,6 +140,7 @@ class Steps {
   const AblationConfig& c_;
   std::string out_, program_;
   std::ofstream log_;
+  int stopped_ = 0;
 };
 
 }  // namespace
@@ -213,12 +222,14 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
   bool ok = true;
   for (int seed : c.seeds)
     for (size_t i : order) {
+      if (steps.stopped()) break;
       if (!steps.rowSeed(c.rows[i], model_files[i], seed)) ok = false;
       writeAblationOutputs(ablationTable(c, out), out);
     }
   writeAblationOutputs(ablationTable(c, out), out);
   spdlog::info("ablate: table {}/table2.md, chart {}/table2.png, page {}/report.html", out, out,
                out);
+  if (steps.stopped()) return stoppedExitCode(steps.stopped());
   return ok ? 0 : 1;
 }
 

@@ -253,7 +253,10 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
   for (auto& a : args) argv.push_back(a.data());
   int argc = int(argv.size());
   benchmark::Initialize(&argc, argv.data());
-  if (area == "sim") registerSim(program);
+  if (area == "sim") {
+    registerSim(program);
+    registerCollisionBenchmarks();
+  }
   if (area == "render") registerRender();
   InvDriverConfig cpu;
   if (area == "planner") {
@@ -332,6 +335,8 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       std::printf("%s\n", out.dump(2).c_str());
       return 0;
     }
+    out["drivable_area_us_per_box"] = get("sim/drivable_area_3600_lanes/us_per_box");
+    out["infraction_check_us_per_tick"] = get("sim/infraction_check_100_agents/us_per_tick");
     out["sim_realtime_factor"] = get("sim/idm_default_suite/sim_realtime_factor");
     out["sim_seconds"] = get("sim/idm_default_suite/sim_seconds");
     const double w1 = get("sim/suite_workers_1/wall_s");

@@ -1,16 +1,21 @@
 #include "tools/child_process.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
+#include <chrono>
 #include <cstdio>
 #include <filesystem>
+
+#include "sim/loop/stop_signals.h"
 
 namespace invd {
 
 int runChild(const std::string& program, const std::vector<std::string>& args,
-             const std::string& log) {
+             const std::string& log, int* stopped_by) {
   const std::filesystem::path parent = std::filesystem::path(log).parent_path();
   if (!parent.empty()) std::filesystem::create_directories(parent);
   std::vector<std::string> all{program};
@@ -20,6 +25,8 @@ int runChild(const std::string& program, const std::vector<std::string>& args,
   const pid_t pid = fork();
   if (pid < 0) return 127;
   if (pid == 0) {
+    setpgid(0, 0);
+    unblockStopSignals();
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
     if (fd >= 0) {
       dup2(fd, 1);
@@ -32,9 +39,24 @@ int runChild(const std::string& program, const std::vector<std::string>& args,
     execv(argv[0], argv.data());
     _exit(127);
   }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
+  setpgid(pid, pid);
+  int status = 0, stop = 0;
+  std::chrono::steady_clock::time_point asked;
+  for (;;) {
+    const pid_t got = waitpid(pid, &status, WNOHANG);
+    if (got == pid) break;
+    if (got < 0 && errno != EINTR) return 127;
+    if (!stop && (stop = takeStopSignal(50))) {
+      if (kill(-pid, stop) != 0) kill(pid, stop);
+      asked = std::chrono::steady_clock::now();
+    } else if (stop) {
+      const double waited =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - asked).count();
+      if (waited > kChildStopGraceSeconds && kill(-pid, SIGKILL) != 0) kill(pid, SIGKILL);
+      usleep(50000);
+    }
   }
+  if (stopped_by) *stopped_by = stop;
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   return WIFSIGNALED(status) ? 128 + WTERMSIG(status) : 127;
 }

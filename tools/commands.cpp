@@ -179,9 +179,14 @@ int cmdRun(const RunArgs& a, const std::string& program) {
                         {"--width", std::to_string(a.width), "--height", std::to_string(a.height)});
   SuiteReport report{suite, a.planner, a.weights, runSuiteJobs(jobs, o)};
   writeSuiteOutputs(report, a.out);
-  int errors = 0;
-  for (const auto& r : report.scenarios) errors += r["status"] != "ok";
-  spdlog::info("report: {}/report.md ({} ok, {} failed)", a.out, jobs.size() - errors, errors);
+  size_t errors = 0, interrupted = 0;
+  for (const auto& r : report.scenarios) {
+    interrupted += isInterrupted(r);
+    errors += !isInterrupted(r) && r["status"] != "ok";
+  }
+  spdlog::info("report: {}/report.md ({} ok, {} failed{})", a.out,
+               jobs.size() - errors - interrupted, errors,
+               interrupted ? ", " + std::to_string(interrupted) + " interrupted" : "");
   logRunPage(a.out);
   return suiteExitCode(report.scenarios);
 }

@@ -148,5 +148,7 @@ struct BenchArgs {
   std::vector<std::string> benchmark_args;  // passed to Google Benchmark
 };
 int cmdBench(const BenchArgs& args, const std::string& program);
+// The collision and road-check benchmarks of `bench sim` (bench_collision.cpp).
+void registerCollisionBenchmarks();
 
 }  // namespace invd

@@ -11,6 +11,7 @@
 #include "planner/dataset.h"
 #include "planner/invdriver/train.h"
 #include "sim/loop/results.h"
+#include "sim/loop/stop_signals.h"
 #include "tools/commands.h"
 
 namespace invd {
@@ -43,7 +44,8 @@ int score(const DaggerConfig& c, const std::string& weights, const fs::path& dir
   r.threads = c.threads;
   r.resume = true;
   const int rc = cmdRun(r, program);
-  return rc == 2 ? 2 : 0;  // failed runs are scored (0), not a reason to stop
+  if (rc > 128) return rc;  // a stop signal: the suite kept what finished
+  return rc == 2 ? 2 : 0;   // failed runs are scored (0), not a reason to stop
 }
 
 // beta < 0: the initial weights, before any round.
@@ -138,7 +140,8 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
   fs::create_directories(out);
   nlohmann::json rows = nlohmann::json::array();
   spdlog::info("dagger: scoring the initial weights {}", c.initial_weights);
-  if (score(c, c.initial_weights, out / "initial/closed-eval", program) == 2) return 2;
+  if (const int rc = score(c, c.initial_weights, out / "initial/closed-eval", program); rc != 0)
+    return rc;
   rows.push_back(roundRow("initial", -1.0, out / "initial"));
   writeTable(rows, out);
   std::string weights = c.initial_weights;
@@ -147,7 +150,8 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
     const double beta = c.beta * std::pow(c.beta_decay, r);
     spdlog::info("dagger round {}/{}: collect (beta {:.3f}), aggregate, fine-tune, score", r + 1,
                  rounds, beta);
-    if (!fs::exists(dir / "data/index.json")) {
+    const fs::path index = dir / "data/index.json";  // an interrupted collection goes on
+    if (!fs::exists(index) || readJsonFile(index.string()).contains("interrupted")) {
       DatasetArgs d;
       d.target = c.collect_suite;
       d.out = (dir / "data").string();
@@ -160,7 +164,7 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
       d.perturb = c.perturb;
       d.threads = c.threads;
       d.no_images = groundTruthPerception(model);  // the learner reads the scene, not images
-      if (cmdDataset(d, program) != 0) return 2;
+      if (const int rc = cmdDataset(d, program); rc != 0) return rc > 128 ? rc : 2;
     }
     const fs::path next = dir / "invdriver.pt";
     if (!fs::exists(dir / "trained.json")) {
@@ -180,8 +184,15 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
       o.warmup_steps = c.warmup;
       o.eval_every = 0;
       o.threads = std::max(1, c.workers * c.threads);
+      o.stop_signal = [] { return takeStopSignal(); };
       TrainSummary sum;
-      if (train(o, &sum) != 0 || !sum.finished) {
+      const int rc = train(o, &sum);
+      if (sum.signal) {
+        spdlog::warn("dagger round {}: stopped by signal {} at step {}; run again to go on", r,
+                     sum.signal, sum.step);
+        return stoppedExitCode(sum.signal);
+      }
+      if (rc != 0 || !sum.finished) {
         spdlog::error("dagger round {}: fine-tuning stopped at step {}", r, sum.step);
         return 1;
       }
@@ -193,7 +204,7 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
                                   .dump(2) +
                               "\n");
     }
-    if (score(c, next.string(), dir / "closed-eval", program) == 2) return 2;
+    if (const int rc = score(c, next.string(), dir / "closed-eval", program); rc != 0) return rc;
     rows.push_back(roundRow(std::to_string(r), beta, dir));
     writeTable(rows, out);
     weights = next.string();

@@ -14,6 +14,7 @@
 #include "sim/loop/loop_stepper.h"
 #include "sim/loop/provenance.h"
 #include "sim/world/frames.h"
+#include "sim/loop/stop_signals.h"
 #include "tools/commands.h"
 
 namespace invd {
@@ -81,7 +82,14 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
   o.provenance = jobStamp(provenance);
   spdlog::info("dataset {}: {} rollouts on {} worker(s) -> {}", suite, jobs.size(), a.workers,
                a.out);
-  const auto results = runSuiteJobs(jobs, o);
+  std::vector<nlohmann::json> results;
+  nlohmann::json interrupted = nlohmann::json::array();
+  for (const auto& r : runSuiteJobs(jobs, o)) {
+    if (isInterrupted(r))
+      interrupted.push_back(r);
+    else
+      results.push_back(r);
+  }
   long samples = 0;
   int errors = 0;
   for (const auto& r : results) {
@@ -98,10 +106,14 @@ int cmdDataset(const DatasetArgs& a, const std::string& program) {
                           {"teacher", a.teacher},
                           {"beta", a.beta},
                           {"perturb", a.perturb}};
+  if (!interrupted.empty()) index["interrupted"] = interrupted;
   writeFileAtomically(a.out + "/index.json", index.dump(2) + "\n");
   spdlog::info("dataset {}: {} samples in {} shards ({} failed)", suite, samples,
                results.size() - errors, errors);
-  return 0;
+  if (interrupted.empty()) return 0;
+  spdlog::warn("dataset {}: {} rollouts interrupted; --resume records them", suite,
+               interrupted.size());
+  return stoppedExitCode(interrupted[0].value("signal", 15));
 }
 
 std::unique_ptr<MixturePlanner> makeMixture(const DatasetArgs& a, const CameraRig& rig,

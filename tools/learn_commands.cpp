@@ -6,6 +6,7 @@
 #include "planner/invdriver/open_loop.h"
 #include "planner/invdriver/train.h"
 #include "sim/loop/config.h"
+#include "sim/loop/stop_signals.h"
 #include "tools/commands.h"
 #include "tools/python_planner.h"
 
@@ -90,11 +91,12 @@ int cmdTrain(const TrainArgs& a) {
   o.eval_every = a.eval_every;
   o.time_budget_minutes = a.time_budget;
   o.checkpoint_minutes = a.checkpoint_minutes;
+  o.stop_signal = [] { return takeStopSignal(); };
   TrainSummary summary;
   const int rc = train(o, &summary);
   spdlog::info("train: step {} of {} ({}), {:.2f} samples/s, checkpoint {}", summary.step, a.steps,
                summary.finished ? "finished" : "stopped", summary.samples_per_s, a.out);
-  return rc;
+  return summary.signal ? stoppedExitCode(summary.signal) : rc;
 }
 
 int cmdEval(const EvalArgs& a) {

@@ -9,6 +9,7 @@ map_layers: 2                   # intra-instance refinement layers of the map po
 plan_layers: 2
 navigation: both                # the route target point enters the ego query, the command picks the mode
 ego_status: true                # the ego's speed is a fair input here (PlanT reads it)
+ego_accel: false                # but not its acceleration: a copycat cue (config.h, ego_accel)
 noise:                          # seeded perception error, off (all 0)
   position: 0.0                 # m, per agent centre axis (Gaussian sigma)
   heading: 0.0                  # rad

@@ -37,6 +37,7 @@ plan_layers: 1
 plan_dt: 0.5
 navigation: command             # command | target | both: route guidance of the planning head
 ego_status: true                # speed, acceleration, yaw rate enter the ego query
+ego_accel: true                 # with ego_status: the acceleration too (off: read as 0)
 attention_mode: grouped         # grouped | dense_masked | full (the paper's unmasked ablation)
 perception_intra: true          # the added intra-instance layers, per module (Table 2)
 prediction_intra: true

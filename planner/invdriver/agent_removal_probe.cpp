@@ -36,6 +36,14 @@ int leadVehicle(const DatasetSample& s) {
   return best;
 }
 
+bool expertSlowsForLead(const DatasetSample& s) {
+  if (leadVehicle(s) < 0 || s.ego_future.empty()) return false;
+  for (const uint8_t v : s.ego_future_valid)
+    if (!v) return false;
+  const double horizon = 0.5 * double(s.ego_future.size());
+  return pathLength(s.ego_future) < s.speed * horizon - 3.0;
+}
+
 void AgentRemovalProbe::add(const DatasetSample& sample, const PlanOf& plan) {
   const int lead = leadVehicle(sample);
   if (lead < 0) return;

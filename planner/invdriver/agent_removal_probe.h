@@ -16,6 +16,10 @@ namespace invd {
 // axle and at most 1.75 m to either side; -1 if none.
 int leadVehicle(const DatasetSample& sample);
 
+// A lead vehicle (above) and an expert future that covers at least 3 m less in its 3 s than the
+// current speed would: the samples where reading the lead matters most.
+bool expertSlowsForLead(const DatasetSample& sample);
+
 class AgentRemovalProbe {
  public:
   // The chosen plan's points (ego frame) for a scene.

@@ -127,6 +127,10 @@ struct InvDriverConfig {
   // the plan), or "both" (the target point enters the query and the command picks the mode).
   std::string navigation = "command";
   bool ego_status = true;  // speed, acceleration and yaw rate enter the ego query
+  // With ego_status: the acceleration enters too. Off, it reads as 0: in the expert's data the
+  // ego already brakes when the expert slows for a lead, so the plan learns to copy its own
+  // acceleration instead of reading the lead, and in closed loop it never starts braking.
+  bool ego_accel = true;
   // A plan prior: an ego-MLP (EgoMlpConfig's defaults, reading the ego status when ego_status,
   // the command as each mode's one-hot and the target point when navigation uses it) gives
   // every mode a trajectory, and the decoder's output is added to it as a scene-dependent

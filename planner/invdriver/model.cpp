@@ -92,8 +92,11 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   // Agent features for planning: the detection feature plus its strongest mode feature.
   auto agent_feat = q.agent_features + std::get<0>(motion.mode_features.max(2));
   const auto target = usesTarget(c) ? in.target.to(dtype) : torch::Tensor();
+  auto status = in.ego_status.to(dtype);
+  if (!c.ego_accel)  // speed and yaw rate only (InvDriverConfig::ego_accel)
+    status = status * torch::tensor({1.0, 0.0, 1.0}, status.options());
   out.plan = profiledStage("invd::planning_head", [&] {
-    return planning_head(in.ego_status.to(dtype), target, agent_feat, q.agent_centres01,
+    return planning_head(status, target, agent_feat, q.agent_centres01,
                          q.map_features, q.map_centres01, q.agent_mask, q.map_mask);
   });
   auto mode = usesCommand(c) ? in.command.to(torch::kLong) : torch::zeros({b}, torch::kLong);

@@ -22,15 +22,22 @@ namespace {
 
 // One planner's evaluators: over every sample, and per navigation command (right, left,
 // straight): turns are where the learned planners fail in closed loop, and the split is mostly
-// straight.
+// straight; and with a lead vehicle, split by whether the expert slows for it (braking leads are
+// the other closed-loop failure).
 struct PlannerFigures {
-  explicit PlannerFigures(const OpenLoopOptions& o) : all(o), by_command(3, OpenLoopEvaluator(o)) {}
+  explicit PlannerFigures(const OpenLoopOptions& o)
+      : all(o), by_command(3, OpenLoopEvaluator(o)), lead_slows(o), lead_keeps(o) {}
   void add(const DatasetSample& s, const OpenLoopPrediction& p) {
     all.add(s, p);
     by_command[size_t(s.command)].add(s, p);
+    if (expertSlowsForLead(s))
+      lead_slows.add(s, p);
+    else if (leadVehicle(s) >= 0)
+      lead_keeps.add(s, p);
   }
   OpenLoopEvaluator all;
   std::vector<OpenLoopEvaluator> by_command;
+  OpenLoopEvaluator lead_slows, lead_keeps;
 };
 
 OpenLoopPrediction constantVelocity(ConstantVelocityPlanner& planner, const DatasetSample& s) {
@@ -183,6 +190,13 @@ int evaluate(const EvalOptions& o) {
       r.by_command.emplace_back("invdriver" + tag, ev_model.by_command[size_t(c)].result());
     r.by_command.emplace_back("constant-velocity" + tag, ev_cv.by_command[size_t(c)].result());
     if (mlp) r.by_command.emplace_back("ego-mlp" + tag, ev_mlp.by_command[size_t(c)].result());
+  }
+  for (const bool slows : {true, false}) {
+    const std::string tag = slows ? ", lead, expert slows" : ", lead, expert does not slow";
+    auto pick = [&](PlannerFigures& f) { return (slows ? f.lead_slows : f.lead_keeps).result(); };
+    if (model) r.by_situation.emplace_back("invdriver" + tag, pick(ev_model));
+    r.by_situation.emplace_back("constant-velocity" + tag, pick(ev_cv));
+    if (mlp) r.by_situation.emplace_back("ego-mlp" + tag, pick(ev_mlp));
   }
   r.invdriver = bool(model);
   r.model_seconds = model_secs;

@@ -57,6 +57,8 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
   for (const auto& [n, row] : r.planners) j["planners"][n] = row;
   j["by_command"] = json::object();
   for (const auto& [n, row] : r.by_command) j["by_command"][n] = row;
+  j["by_situation"] = json::object();
+  for (const auto& [n, row] : r.by_situation) j["by_situation"][n] = row;
   if (r.invdriver && r.samples > 0)
     j["invdriver_ms_per_sample"] = 1000 * r.model_seconds / double(r.samples);
   if (r.invdriver) j["invdriver_image_swap"] = r.image_swap;
@@ -73,7 +75,10 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
         "mean |heading change| per segment in rad (ground truth in brackets); – where a planner "
         "has no such output.\n\n"
      << "## By navigation command\n\n"
-     << openLoopMarkdown(r.by_command) << "\n";
+     << openLoopMarkdown(r.by_command) << "\n"
+     << "## With a lead vehicle (0-30 m ahead on the ego's lane)\n\n"
+     << "The expert slows: its 3 s path is at least 3 m shorter than the current speed's.\n\n"
+     << openLoopMarkdown(r.by_situation) << "\n";
   if (r.invdriver && !r.agent_removal.is_null()) {
     const json& ar = r.agent_removal;
     char line[320];

@@ -216,6 +216,10 @@ int train(const TrainOptions& o, TrainSummary* summary) {
       stop_reason = "time budget";
       break;
     }
+    if (o.stop_signal && (sum.signal = o.stop_signal()) != 0) {
+      stop_reason = "signal " + std::to_string(sum.signal);
+      break;
+    }
     const auto t0 = Clock::now();
     const double lr = learningRate(o, step);
     for (auto& g : optimizer.param_groups())

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <string>
 
@@ -53,6 +54,9 @@ struct TrainOptions {
   double time_budget_minutes = 0;  // > 0: stop cleanly (checkpoint) once reached
   int stop_after_steps = -1;       // >= 0: stop cleanly after this global step (a cut-off run)
   bool quiet = false;              // no progress lines
+  // Polled before every step: a nonzero value (a signal number) stops the run cleanly, with a
+  // checkpoint, and TrainSummary::signal holds it. Unset: never.
+  std::function<int()> stop_signal;
 };
 
 struct TrainSummary {
@@ -63,6 +67,7 @@ struct TrainSummary {
   double val_total = -1;               // last validation loss (-1: none)
   double samples_per_s = 0;            // training throughput of this invocation
   double seconds = 0;
+  int signal = 0;                      // the stop signal that ended it (TrainOptions::stop_signal)
 };
 
 // Returns 0 when the run finished or stopped cleanly (budget, stop_after_steps), 1 on bad

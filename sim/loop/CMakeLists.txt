@@ -4,7 +4,7 @@ invd_library(invd_loop
           results.cpp suite_runner.cpp shards.cpp dataset_recorder.cpp video_observer.cpp
           run_trace.cpp svg_plot.cpp html_common.cpp run_page.cpp compare_page.cpp
           ablate_page.cpp
-          loop_stepper.cpp run_one.cpp suite_jobs.cpp simulator.cpp
+          loop_stepper.cpp run_one.cpp suite_jobs.cpp simulator.cpp stop_signals.cpp
   DEPS invd_traffic invd_collision invd_metrics invd_planner invd_render yaml-cpp nlohmann_json::nlohmann_json
        spdlog::spdlog)
 

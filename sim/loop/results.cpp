@@ -75,6 +75,14 @@ nlohmann::json errorResult(const std::string& name, int seed, const std::string&
           {"metrics", failedRunMetrics()}};
 }
 
+nlohmann::json interruptedResult(const std::string& name, int seed, int signal) {
+  return {{"name", name}, {"seed", seed}, {"status", "interrupted"}, {"signal", signal}};
+}
+
+bool isInterrupted(const nlohmann::json& result) {
+  return result.value("status", "") == "interrupted";
+}
+
 std::vector<SuiteEntry> suiteEntries(const std::vector<nlohmann::json>& scenarios) {
   std::vector<SuiteEntry> out;
   for (const auto& s : scenarios) {
@@ -123,6 +131,8 @@ std::vector<std::string> scenarioClasses(const ScenarioSpec& spec, const RoadNet
 }
 
 int suiteExitCode(const std::vector<nlohmann::json>& scenarios) {
+  for (const auto& s : scenarios)
+    if (isInterrupted(s)) return 128 + s.value("signal", 15);
   for (const auto& s : scenarios)
     if (s.value("status", "error") != "ok") return 1;
   return 0;
@@ -233,7 +243,16 @@ std::string markdown(const SuiteReport& r, const nlohmann::json& aggregate) {
 
 }  // namespace
 
-void writeSuiteOutputs(const SuiteReport& r, const std::string& dir) {
+void writeSuiteOutputs(const SuiteReport& report, const std::string& dir) {
+  SuiteReport r = report;  // the runs that finished; the interrupted ones are listed apart
+  nlohmann::json interrupted = nlohmann::json::array();
+  r.scenarios.clear();
+  for (const auto& s : report.scenarios) {
+    if (isInterrupted(s))
+      interrupted.push_back({{"name", s["name"]}, {"seed", s["seed"]}});
+    else
+      r.scenarios.push_back(s);
+  }
   std::string csv = csvHeader() + "\n";
   const std::vector<SuiteEntry> entries = suiteEntries(r.scenarios);
   for (size_t i = 0; i < r.scenarios.size(); ++i) {
@@ -260,9 +279,17 @@ void writeSuiteOutputs(const SuiteReport& r, const std::string& dir) {
   j["by_class"] = byClass(r.scenarios);
   j["timing"] = toTimingJson(agg);
   j["scenarios"] = r.scenarios;
+  if (!interrupted.empty()) j["interrupted"] = interrupted;
   writeFileAtomically(dir + "/results.json", j.dump(2) + "\n");
   writeFileAtomically(dir + "/results.csv", csv);
-  writeFileAtomically(dir + "/report.md", markdown(r, j["aggregate"]));
+  std::string md = markdown(r, j["aggregate"]);
+  if (!interrupted.empty()) {
+    md += "\n## Interrupted (not run; `--resume` runs them)\n\n";
+    for (const auto& s : interrupted)
+      md += "- " + s["name"].get<std::string>() + " seed " + std::to_string(s["seed"].get<int>()) +
+            "\n";
+  }
+  writeFileAtomically(dir + "/report.md", md);
 }
 
 }  // namespace invd

@@ -20,6 +20,10 @@ nlohmann::json scenarioResult(const std::string& name, int seed, const ScenarioR
 // A run that left no result of its own (timeout, crash): every figure unknown but the scores.
 nlohmann::json errorResult(const std::string& name, int seed, const std::string& kind,
                            const std::string& error);
+// A run a stop signal kept from finishing: status "interrupted", no figures. Suite outputs count
+// it as not run and list it; --resume runs it.
+nlohmann::json interruptedResult(const std::string& name, int seed, int signal);
+bool isInterrupted(const nlohmann::json& result);
 
 // The scenarios of a suite as the aggregate reads them; a failed run without figures gets
 // failedRunMetrics().
@@ -35,13 +39,14 @@ nlohmann::json readJsonFile(const std::string& path);
 // planner's run of a scenario is in the same classes.
 std::vector<std::string> scenarioClasses(const ScenarioSpec& spec, const RoadNetwork& net);
 
-// invdrive run's exit code once the suite finished: 0 when every run is ok, else 1.
+// invdrive run's exit code once the suite finished: 0 when every run is ok, 128 + signal when a
+// stop signal interrupted runs, else 1.
 int suiteExitCode(const std::vector<nlohmann::json>& scenarios);
 
 struct SuiteReport {
   std::string suite, planner;
   std::string weights;                    // empty: none
-  std::vector<nlohmann::json> scenarios;  // scenarioResult / errorResult objects in suite order
+  std::vector<nlohmann::json> scenarios;  // scenarioResult / errorResult / interruptedResult, suite order
 };
 
 // Writes results.json, results.csv and report.md into dir.

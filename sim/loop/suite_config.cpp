@@ -22,13 +22,16 @@ SuiteSpec loadSuite(const std::string& path) {
   s.file = path;
   s.name = plainName(r);
   const auto patterns = r.value<std::vector<std::string>>("scenarios", {}, true);
+  const bool allow_duplicates = r.value<bool>("allow_duplicates", false);
   s.seeds = r.value<std::vector<int>>("seeds", {});
   for (size_t i = 0; i < s.seeds.size(); ++i)
     if (std::count(s.seeds.begin(), s.seeds.begin() + long(i), s.seeds[i]))
       r.fail(r.get("seeds"), "seeds", "seed " + std::to_string(s.seeds[i]) + " is given twice");
   r.finish();
   const fs::path dir = fs::path(path).parent_path();
-  for (const auto& pattern : patterns) {
+  std::vector<size_t> entry_of;  // the entry (index into patterns) that listed each file
+  for (size_t e = 0; e < patterns.size(); ++e) {
+    const std::string& pattern = patterns[e];
     const std::string full = (dir / pattern).lexically_normal().string();
     glob_t g{};
     std::vector<std::string> found;
@@ -37,9 +40,23 @@ SuiteSpec loadSuite(const std::string& path) {
     globfree(&g);
     if (found.empty()) r.fail(r.get("scenarios"), "scenarios", "'" + pattern + "' matches no file");
     std::sort(found.begin(), found.end());
-    for (auto& f : found)
-      if (std::find(s.scenario_files.begin(), s.scenario_files.end(), f) == s.scenario_files.end())
+    for (auto& f : found) {
+      const auto seen = std::find(s.scenario_files.begin(), s.scenario_files.end(), f);
+      if (seen == s.scenario_files.end()) {
         s.scenario_files.push_back(f);
+        entry_of.push_back(e);
+        continue;
+      }
+      // Listed twice: a mistake unless the suite allows it (then the scenario runs once).
+      if (allow_duplicates) continue;
+      const YAML::Node entries = root["scenarios"];
+      const size_t first = entry_of[size_t(seen - s.scenario_files.begin())];
+      r.fail(entries[e], "scenarios",
+             fs::path(f).filename().string() + " is listed twice: by '" + patterns[first] +
+                 "' (line " + std::to_string(entries[first].Mark().line + 1) + ") and by '" +
+                 pattern + "' (line " + std::to_string(entries[e].Mark().line + 1) +
+                 "); remove one, or say allow_duplicates: true");
+    }
   }
   return s;
 }

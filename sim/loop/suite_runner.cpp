@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "sim/loop/provenance.h"
+#include "sim/loop/stop_signals.h"
 
 namespace invd {
 namespace fs = std::filesystem;
@@ -58,6 +59,8 @@ pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
   const pid_t pid = o.fork_process ? pid_t(o.fork_process()) : fork();
   if (pid < 0) throw std::runtime_error("fork failed");
   if (pid == 0) {
+    setpgid(0, 0);  // its own process group: a stop or a timeout reaches what it starts too
+    unblockStopSignals();
     const int fd = open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
     if (fd >= 0) {
       dup2(fd, 1);
@@ -83,7 +86,12 @@ pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
     execv(argv[0], argv.data());
     _exit(127);
   }
+  setpgid(pid, pid);  // also here: whichever of the two runs first
   return pid;
+}
+
+void signalGroup(pid_t pid, int sig) {
+  if (kill(-pid, sig) != 0) kill(pid, sig);
 }
 
 nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int status,
@@ -106,6 +114,55 @@ nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int sta
   }
   return errorResult(job.name, job.seed, "crash",
                      "exit code " + std::to_string(WEXITSTATUS(status)) + "; log: " + tail(log));
+}
+
+// A stop signal: every running child is asked to stop (SIGTERM to its group) and given
+// kStopGraceSeconds; one that finished its result by then keeps it, the rest are killed and
+// marked interrupted.
+constexpr double kStopGraceSeconds = 5;
+
+void stopRunning(std::vector<Running>& running, const std::vector<SuiteJob>& jobs,
+                 const SuiteRunOptions& o, int sig, std::vector<nlohmann::json>& results) {
+  for (const Running& r : running) signalGroup(r.pid, SIGTERM);
+  const auto asked = Clock::now();
+  std::vector<bool> reaped(running.size(), false);
+  std::vector<int> status(running.size(), 0);
+  size_t left = running.size();
+  while (left > 0 && std::chrono::duration<double>(Clock::now() - asked).count() < kStopGraceSeconds) {
+    for (size_t k = 0; k < running.size(); ++k)
+      if (!reaped[k] && waitpid(running[k].pid, &status[k], WNOHANG) == running[k].pid) {
+        reaped[k] = true;
+        --left;
+      }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  for (size_t k = 0; k < running.size(); ++k) {
+    const SuiteJob& job = jobs[running[k].job];
+    if (!reaped[k]) {
+      signalGroup(running[k].pid, SIGKILL);
+      waitpid(running[k].pid, &status[k], 0);
+    }
+    // A result file is written atomically: if it is there, the run finished before the stop.
+    const std::string path = jobResultPath(o.out_dir, job);
+    nlohmann::json finished;
+    try {
+      std::ifstream in(path);
+      if (in) finished = nlohmann::json::parse(in);
+    } catch (const std::exception&) {
+      finished = nlohmann::json();
+    }
+    if (!finished.is_object()) {
+      fs::remove(path);
+      results[running[k].job] = interruptedResult(job.name, job.seed, sig);
+      continue;
+    }
+    results[running[k].job] = finished;
+    if (o.provenance) {
+      results[running[k].job]["provenance"] = o.provenance(job);
+      writeFileAtomically(path, results[running[k].job].dump(2) + "\n");
+    }
+  }
+  running.clear();
 }
 
 }  // namespace
@@ -134,6 +191,7 @@ std::string staleReason(const nlohmann::json& r, const SuiteJob& job, const Suit
 
 std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
                                          const SuiteRunOptions& o) {
+  const StopSignalScope stop_signals;  // taken in the loop below, not by a handler
   fs::create_directories(o.out_dir + "/scenarios");
   fs::create_directories(o.out_dir + "/logs");
   std::vector<nlohmann::json> results(jobs.size());
@@ -168,7 +226,16 @@ std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
       running.push_back({todo[next], spawn(job, o), Clock::now(), timeout});
       ++next;
     }
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+    if (const int sig = takeStopSignal(20)) {
+      stopRunning(running, jobs, o, sig, results);
+      for (size_t k = next; k < todo.size(); ++k)
+        results[todo[k]] = interruptedResult(jobs[todo[k]].name, jobs[todo[k]].seed, sig);
+      size_t kept = 0;
+      for (const size_t i : todo) kept += !isInterrupted(results[i]);
+      std::fprintf(stderr, "stopped by signal %d: %zu of %zu runs done, the rest interrupted\n",
+                   sig, kept, todo.size());
+      break;
+    }
     for (size_t k = 0; k < running.size();) {
       Running& r = running[k];
       int status = 0;
@@ -176,7 +243,7 @@ std::vector<nlohmann::json> runSuiteJobs(const std::vector<SuiteJob>& jobs,
       const double elapsed = std::chrono::duration<double>(Clock::now() - r.start).count();
       bool timed_out = false;
       if (got == 0 && elapsed > r.timeout) {
-        kill(r.pid, SIGKILL);
+        signalGroup(r.pid, SIGKILL);
         waitpid(r.pid, &status, 0);
         timed_out = true;
       } else if (got == 0) {

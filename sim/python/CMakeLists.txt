@@ -1,4 +1,4 @@
-# The Python module `invdrive` (build/python/invdrive*.so) and invd_python, the conversions it
+# The Python module `invdrive` (build/python/invdrive/: _invdrive*.so and __init__.py) and invd_python, the conversions it
 # shares with the interpreter that `--planner python:...` embeds in the invdrive binary.
 # Without pybind11 (pybind11-dev, python3-dev) neither is built and their tests are skipped.
 if(NOT pybind11_FOUND)
@@ -15,5 +15,9 @@ target_link_libraries(invd_python PUBLIC invd_loop pybind11::headers Python::Mod
 pybind11_add_module(invdrive_python module.cpp bind_scenarios.cpp bind_sim.cpp bind_suite.cpp
                     bind_dataset.cpp)
 target_link_libraries(invdrive_python PRIVATE invd_python)
-set_target_properties(invdrive_python PROPERTIES OUTPUT_NAME invdrive
-                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+# The package build/python/invdrive: the compiled _invdrive and an __init__.py that records the
+# interpreter it was built for and names it when another one cannot import it.
+set_target_properties(invdrive_python PROPERTIES OUTPUT_NAME _invdrive
+                      LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python/invdrive)
+configure_file(${CMAKE_CURRENT_SOURCE_DIR}/__init__.py.in
+               ${CMAKE_BINARY_DIR}/python/invdrive/__init__.py @ONLY)

@@ -3,6 +3,8 @@
 #include <pybind11/stl.h>
 #include <unistd.h>
 
+#include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <optional>
 
@@ -18,6 +20,7 @@
 
 namespace invd::py {
 namespace pb = pybind11;
+namespace fs = std::filesystem;
 
 namespace {
 
@@ -31,6 +34,23 @@ int forkPython() {
   else
     PyOS_AfterFork_Parent();
   return int(pid);
+}
+
+// Why forking this process would hang a worker, or "": llvmpipe's render threads (a camera
+// Simulator rendered here with LP_NUM_THREADS other than 0) are not copied by fork(2).
+std::string forkHazard() {
+  std::error_code ec;
+  for (const auto& task : fs::directory_iterator("/proc/self/task", ec)) {
+    std::ifstream comm(task.path() / "comm");
+    std::string name;
+    std::getline(comm, name);
+    if (name.rfind("llvmpipe", 0) == 0)
+      return "this process holds OSMesa render threads (a Simulator with cameras rendered here "
+             "while LP_NUM_THREADS is not 0), which a forked worker cannot use: call run_suite "
+             "in a fresh process (multiprocessing with the 'spawn' start method), before any "
+             "camera Simulator, or leave LP_NUM_THREADS unset";
+  }
+  return "";
 }
 
 std::string pathOf(pb::handle suite) {
@@ -49,6 +69,8 @@ void bindSuite(pb::module_& m) {
          int video_every, int width, int height) {
         if (!PyCallable_Check(planner.ptr()))
           throw pb::type_error("planner must be a callable planner(obs) -> plan");
+        if (const std::string why = forkHazard(); !why.empty())
+          throw std::runtime_error("run_suite: " + why);
         std::string suite_name;
         const std::vector<SuiteJob> jobs = planJobs(pathOf(suite), seed.value_or(-1), &suite_name);
         const LoopConfig loop = loop_config.empty() ? LoopConfig{} : loadLoopConfig(loop_config);
@@ -87,6 +109,12 @@ void bindSuite(pb::module_& m) {
           writeRunPage(out);
         } catch (const std::exception& e) {
           std::fprintf(stderr, "report.html: %s\n", e.what());
+        }
+        // A stop signal the runner took (it stopped the workers): raised again here, so that
+        // Ctrl-C is a KeyboardInterrupt and SIGTERM ends the interpreter as it would have.
+        if (const int rc = suiteExitCode(report.scenarios); rc > 128) {
+          raise(rc - 128);
+          if (PyErr_CheckSignals() != 0) throw pb::error_already_set();
         }
         std::ifstream in(out + "/results.json");
         return fromJson(nlohmann::json::parse(in));

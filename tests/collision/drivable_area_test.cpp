@@ -2,7 +2,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -68,8 +67,8 @@ TEST(DrivableArea, LaneContainingBox) {
 }
 
 // A grid network of thousands of rotated, non-convex lane shapes: the index answers as brute
-// force does, and fast.
-TEST(DrivableArea, ManyLanesMatchBruteForceAndAreFast) {
+// force does (its speed: `invdrive bench sim`).
+TEST(DrivableArea, ManyLanesMatchBruteForce) {
   DrivableArea area;
   for (int i = 0; i < 60; ++i)
     for (int j = 0; j < 60; ++j) {
@@ -102,19 +101,13 @@ TEST(DrivableArea, ManyLanesMatchBruteForceAndAreFast) {
 
   std::vector<Box2> boxes;
   for (int k = 0; k < 2000; ++k) boxes.push_back(Box2{u(rng), u(rng), u(rng), 4.084, 1.85});
-  const auto t0 = std::chrono::steady_clock::now();
   int off = 0, in_lane = 0;
   for (const Box2& b : boxes) {
     off += idx.cornersOffRoad(b);
     in_lane += idx.laneContainingBox(b) >= 0;
   }
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
-      boxes.size();
-  std::printf("cornersOffRoad + laneContainingBox: %.2f us per box (3600 lanes)\n", us);
   EXPECT_GT(off, 0);
   EXPECT_GT(in_lane, 0);
-  EXPECT_LT(us, 100.0);
 }
 
 }  // namespace

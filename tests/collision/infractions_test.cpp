@@ -2,9 +2,7 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cmath>
-#include <random>
 
 #include "test_scene.h"
 
@@ -98,36 +96,6 @@ TEST(InfractionChecker, LateralHitInsideLaneIsNotAtFault) {
   ASSERT_EQ(rec.new_collisions.size(), 1u);
   EXPECT_EQ(rec.new_collisions[0].kind, "active_lateral");
   EXPECT_FALSE(rec.new_collisions[0].at_fault);
-}
-
-// Cost of one check() with 100 agents around the ego on a network of 2000 lanes.
-TEST(InfractionChecker, CostPerTick) {
-  DrivableArea area;
-  for (int i = 0; i < 2000; ++i) {
-    const double y = 3.5 * (i % 20), x = 200.0 * (i / 20);
-    area.lanes.push_back({{x, y}, {x + 200, y}, {x + 200, y + 3.5}, {x, y + 3.5}});
-  }
-  InfractionChecker checker(area);
-  std::mt19937 rng(1);
-  std::uniform_real_distribution<double> dx(-60, 60), lane(0, 20), v(0, 15);
-  std::vector<Scene> scenes;
-  for (int k = 0; k < 200; ++k) {
-    Scene s = egoScene(1000 + 0.1 * k, 36.75, 0.01, 12.0);
-    for (int j = 0; j < 100; ++j) {  // other agents every tick: no swept motion to check
-      const double y = 3.5 * std::floor(lane(rng)) + 1.75;
-      s.agents.push_back(
-          car("a" + std::to_string(k) + "_" + std::to_string(j), 1000 + dx(rng), y, 0, v(rng)));
-    }
-    scenes.push_back(std::move(s));
-  }
-  TickRecord rec;
-  const auto t0 = std::chrono::steady_clock::now();
-  for (const Scene& s : scenes) checker.check(s, 0, 0, rec);
-  const double us =
-      std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count() /
-      scenes.size();
-  std::printf("InfractionChecker::check: %.1f us per tick (100 agents, 2000 lanes)\n", us);
-  EXPECT_LT(us, 1000.0);  // target 100 us; loose so a loaded machine does not fail it
 }
 
 }  // namespace

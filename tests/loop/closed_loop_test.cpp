@@ -301,12 +301,17 @@ TEST(ClosedLoop, EveryResultSaysWhatEndedIt) {
 }
 
 TEST(ClosedLoop, SumoExpertFinishesEveryDefaultRoute) {
-  for (const auto& f : loadSuite(path("scenarios/suites/default.yaml")).scenario_files) {
+  const auto files = loadSuite(path("scenarios/suites/default.yaml")).scenario_files;
+  size_t completed = 0;
+  for (const auto& f : files) {
     const ScenarioRun r = run(f, "sumo-expert");
     ASSERT_EQ(r.status, "ok") << f << ": " << r.error;
     // Or it hit something: SUMO's driver is not collision-free (see the README's results).
     EXPECT_TRUE(r.record.route_completed || r.record.ended_by == "collision") << f;
+    completed += r.record.route_completed;
   }
+  // And the collisions are the exception: most routes are driven to their end.
+  EXPECT_GE(4 * completed, 3 * files.size()) << completed << " of " << files.size();
 }
 
 TEST(ClosedLoop, SameScenarioAndSeedGiveIdenticalResults) {

@@ -145,6 +145,29 @@ TEST(Config, SuitesExpandGlobsInOrder) {
   EXPECT_FALSE(isSuiteFile(s.scenario_files[0]));
 }
 
+// A scenario that two entries list is refused with both lines, unless the suite allows it (and
+// then it runs once).
+TEST(Config, ASuiteListingAScenarioTwiceIsRefused) {
+  const fs::path dir = fs::path(testing::TempDir()) / "invd_suite_twice";
+  fs::create_directories(dir);
+  const std::string smoke = std::string(INVD_SOURCE_DIR) + "/scenarios/smoke";
+  const std::string entries = "scenarios:\n  - " + smoke + "/*.yaml\n  - " + smoke +
+                              "/smoke-arterial-straight.yaml\n";
+  std::ofstream(dir / "twice.yaml") << "name: twice\n" << entries;
+  try {
+    loadSuite((dir / "twice.yaml").string());
+    FAIL() << "a scenario listed twice was accepted";
+  } catch (const ConfigError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("twice.yaml:4"), std::string::npos) << what;
+    EXPECT_NE(what.find("smoke-arterial-straight.yaml is listed twice"), std::string::npos) << what;
+    EXPECT_NE(what.find("(line 3)"), std::string::npos) << what;
+    EXPECT_NE(what.find("(line 4)"), std::string::npos) << what;
+  }
+  std::ofstream(dir / "allowed.yaml") << "name: allowed\nallow_duplicates: true\n" << entries;
+  EXPECT_EQ(loadSuite((dir / "allowed.yaml").string()).scenario_files.size(), 3u);
+}
+
 TEST(Config, EveryCommittedScenarioLoads) {
   for (const auto& suite : {"default", "train", "eval"}) {
     const SuiteSpec s =

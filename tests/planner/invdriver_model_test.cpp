@@ -201,6 +201,16 @@ TEST(InvDriverModel, NavigationAndEgoStatusInputs) {
   ModelInput fast = in;
   fast.ego_status = torch::tensor({{12.0f, 1.0f, 0.2f}, {3.0f, -2.0f, 0.0f}});
   EXPECT_TRUE(torch::equal(nb(in).plan, nb(fast).plan));
+  // Without the acceleration: the speed still moves the plan, the acceleration does not.
+  InvDriverConfig no_accel = c;
+  no_accel.ego_accel = false;
+  InvDriverModel na(no_accel);
+  na->eval();
+  ModelInput braking = fast;
+  braking.ego_status = torch::tensor({{12.0f, -4.0f, 0.2f}, {3.0f, 3.0f, 0.0f}});
+  EXPECT_TRUE(torch::equal(na(fast).plan, na(braking).plan));
+  EXPECT_GT((na(in).plan - na(fast).plan).abs().max().item<float>(), 1e-4);
+  EXPECT_GT((base(fast).plan - base(braking).plan).abs().max().item<float>(), 1e-5);
   // Another architecture beyond the inputs is refused.
   InvDriverConfig wider = both;
   wider.embed_dim = c.embed_dim * 2;

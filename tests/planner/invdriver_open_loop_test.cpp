@@ -285,8 +285,11 @@ TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
   EXPECT_TRUE(j["planners"]["invdriver"]["map_map"].is_number());
   EXPECT_TRUE(j["planners"]["constant-velocity"]["map_map"].is_null());
   EXPECT_TRUE(j["planners"]["ego-mlp"]["l2_1s"].is_number());
-  // Constant velocity on a straight road at constant speed is the expert for k = 0 (straight).
-  EXPECT_TRUE(j["planners"]["constant-velocity"]["l2_3s"].is_number());
+  // Constant velocity is the expert on the one straight-command sample (k = 2: constant speed,
+  // straight ahead, no yaw rate) and not on the one that drifts sideways (k = 1, left).
+  EXPECT_NEAR(j["by_command"]["constant-velocity, straight"]["l2_3s"].get<double>(), 0.0, 1e-3);
+  EXPECT_GT(j["by_command"]["constant-velocity, left"]["l2_3s"].get<double>(), 0.05);
+  EXPECT_TRUE(j["by_situation"].is_object());
   // The image-swap probe: the synthetic samples' images differ, so even an untrained model's
   // map points move when it is given its neighbour's images (its figures: ImageSwap tests).
   const auto& swap = j["invdriver_image_swap"];

@@ -1,5 +1,6 @@
 # The Python module's tests: each script is one CTest test; exit 77 is a skip.
-set(py_tests test_simulator test_constant_velocity test_planner_fault test_cnn_example)
+set(py_tests test_simulator test_constant_velocity test_planner_fault test_cnn_example
+  test_suite_after_simulator)
 foreach(t ${py_tests})
   if(TARGET invdrive_python)
     add_test(NAME Python.${t} COMMAND ${Python_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/${t}.py)

@@ -15,7 +15,16 @@ SKIP = 77  # CTest SKIP_RETURN_CODE
 try:
     import invdrive  # noqa: F401  (on PYTHONPATH: build/python)
 except ImportError as e:
-    print(f"SKIP: the invdrive module cannot be imported ({e})")
+    # Not built (pybind11 missing at configure time) is a skip; built but not importable is a
+    # failure: the module is broken, or built for another interpreter than this one.
+    package = os.path.join(BINARY, "python", "invdrive")
+    built = [f for f in os.listdir(package)
+             if f.startswith("_invdrive.")] if os.path.isdir(package) else []
+    if built:
+        print(f"FAIL: {built[0]} was built but does not import in {sys.executable} "
+              f"(Python {sys.version.split()[0]}): {e}")
+        sys.exit(1)
+    print(f"SKIP: the invdrive module was not built ({e})")
     sys.exit(SKIP)
 
 

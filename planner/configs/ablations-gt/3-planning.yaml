@@ -7,6 +7,7 @@ map_layers: 2
 plan_layers: 2
 navigation: both
 ego_status: true
+ego_accel: false
 attention_mode: grouped
 perception_intra: true
 prediction_intra: false

@@ -46,6 +46,8 @@ struct TrainArgs {
   int oversample_turns = 1, oversample_braking = 1;  // copies per epoch of rare samples
   int eval_every = 500;
   double lr = 2e-4, time_budget = 0, checkpoint_minutes = 5;
+  bool dist = false;       // one rank of a data-parallel run (planner/invdriver/distributed.h)
+  std::string dist_store;  // with dist: rendezvous through this file instead of MASTER_ADDR
 };
 
 struct EvalArgs {

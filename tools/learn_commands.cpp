@@ -2,6 +2,7 @@
 // (kept in this one file so the other tools compile without its headers).
 #include <spdlog/spdlog.h>
 
+#include "planner/invdriver/distributed.h"
 #include "planner/invdriver/learned_planners.h"
 #include "planner/invdriver/open_loop.h"
 #include "planner/invdriver/train.h"
@@ -92,8 +93,32 @@ int cmdTrain(const TrainArgs& a) {
   o.time_budget_minutes = a.time_budget;
   o.checkpoint_minutes = a.checkpoint_minutes;
   o.stop_signal = [] { return takeStopSignal(); };
+  std::unique_ptr<TrainingGroup> group;
+  if (a.dist) {
+    try {
+      DistributedOptions d = distributedFromEnvironment();
+      d.file_store = a.dist_store;
+      spdlog::info("train: rank {} of {}, rendezvous {}", d.rank, d.world_size,
+                   d.file_store.empty() ? d.master_addr + ":" + std::to_string(d.master_port)
+                                        : d.file_store);
+      group = std::make_unique<TrainingGroup>(d);
+    } catch (const std::invalid_argument& e) {
+      spdlog::error("{}", e.what());
+      return 2;
+    } catch (const std::exception& e) {
+      spdlog::error("{}", e.what());
+      return 1;
+    }
+    o.group = group.get();
+  }
   TrainSummary summary;
-  const int rc = train(o, &summary);
+  int rc = 1;
+  try {
+    rc = train(o, &summary);
+  } catch (const std::exception& e) {  // a collective failed: another rank died or timed out
+    spdlog::error("train: {}; the last checkpoint ({}) is kept", e.what(), a.out);
+    return 1;
+  }
   spdlog::info("train: step {} of {} ({}), {:.2f} samples/s, checkpoint {}", summary.step, a.steps,
                summary.finished ? "finished" : "stopped", summary.samples_per_s, a.out);
   return summary.signal ? stoppedExitCode(summary.signal) : rc;

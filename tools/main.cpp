@@ -232,6 +232,12 @@ int main(int argc, char** argv) {
       ->check(CLI::NonNegativeNumber);
   train_cmd->add_option("--checkpoint-minutes", tr.checkpoint_minutes, "checkpoint period")
       ->check(CLI::PositiveNumber);
+  train_cmd->add_flag("--dist", tr.dist,
+                      "one rank of a data-parallel run: RANK, WORLD_SIZE, MASTER_ADDR, "
+                      "MASTER_PORT (torchrun) or SLURM_PROCID, SLURM_NTASKS (srun); --batch "
+                      "is per rank");
+  train_cmd->add_option("--dist-store", tr.dist_store,
+                        "with --dist: rendezvous through this file on a shared filesystem");
 
   invd::EvalArgs ev;
   auto* eval_cmd = app.add_subcommand("eval", "open-loop evaluation on a dataset split");

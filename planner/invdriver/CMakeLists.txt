@@ -8,7 +8,7 @@ invd_library(invd_invdriver
     train_state.cpp loss_log.cpp open_loop.cpp
     open_loop_geometry.cpp open_loop_ap.cpp open_loop_eval.cpp open_loop_report.cpp
     open_loop_draw.cpp image_swap_probe.cpp decode.cpp perception_noise.cpp gt_perception.cpp
-    gt_planner.cpp agent_removal_probe.cpp
+    gt_planner.cpp agent_removal_probe.cpp distributed.cpp
   DEPS invd_planner invd_world nlohmann_json::nlohmann_json Boost::headers Eigen3::Eigen
     ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 # at::parallel_for is a header template that uses OpenMP only where the including file is
@@ -24,3 +24,6 @@ invd_torch_pch(invd_invdriver kernel_switch.cpp intra_attention.cpp layers.cpp b
   bev_encoder.cpp map_decoder.cpp agent_decoder.cpp motion_decoder.cpp planning_head.cpp model.cpp
   losses.cpp inference.cpp bench.cpp profile.cpp batch.cpp ego_mlp.cpp ego_mlp_planner.cpp train.cpp
   trainee.cpp train_state.cpp open_loop.cpp image_swap_probe.cpp decode.cpp gt_perception.cpp)
+# distributed.cpp uses c10d's Gloo process group, whose header is empty without the define.
+set_source_files_properties(distributed.cpp TARGET_DIRECTORY invd_invdriver
+                            PROPERTIES COMPILE_DEFINITIONS "USE_C10D_GLOO;USE_DISTRIBUTED")

@@ -14,6 +14,7 @@
 
 #include "planner/invdriver/batch.h"
 #include "planner/invdriver/dataset_index.h"
+#include "planner/invdriver/distributed.h"
 #include "planner/invdriver/loss_log.h"
 #include "planner/invdriver/oversampling.h"
 #include "planner/invdriver/runtime.h"
@@ -87,6 +88,9 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     return 1;
   };
   if (o.out.empty()) return fail("no output checkpoint path");
+  const int rank = o.group ? o.group->rank() : 0, world = o.group ? o.group->size() : 1;
+  const bool lead = rank == 0;       // writes the checkpoint, its state, the log and progress
+  const bool quiet = o.quiet || !lead;
   if (o.batch_size <= 0 || o.steps <= 0) return fail("batch_size and steps must be positive");
   torch::set_num_threads(std::max(1, o.threads));
   retainFreedMemory();  // reuse freed activations instead of page-faulting fresh ones every step
@@ -116,7 +120,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   const SamplePool pool =
       o.oversampling.active() ? oversampledPool(data, o.oversampling) : SamplePool{};
   const size_t epoch_size = o.oversampling.active() ? pool.indices.size() : data.size();
-  if (o.oversampling.active() && !o.quiet)
+  if (o.oversampling.active() && !quiet)
     std::cerr << "train: oversampling " << pool.turn_samples << " turn samples x"
               << o.oversampling.turns << ", " << pool.braking_samples << " braking samples x"
               << o.oversampling.braking << ": " << epoch_size << " draws per epoch from "
@@ -142,23 +146,30 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     try {
       const std::string why = resumeTrainState(sidecar, run, optimizer, &step, &prior_seconds);
       if (!why.empty()) return fail(why);
-      if (!o.quiet) std::cerr << "train: resumed " << sidecar << " at step " << step << "\n";
+      if (!quiet) std::cerr << "train: resumed " << sidecar << " at step " << step << "\n";
     } catch (const std::exception& e) {
       return fail("cannot resume from " + sidecar + ": " + e.what());
     }
-  } else if (o.resume) {
+  } else if (o.resume && lead) {
     std::cerr << "train: no resume state at " << sidecar << "; starting from step 0\n";
   }
   if (step == 0) {
-    const std::string why = loadStartingWeights(*trainee, o.init_from, o.prior_from, o.quiet);
+    const std::string why = loadStartingWeights(*trainee, o.init_from, o.prior_from, quiet);
     if (!why.empty()) return fail(why);
+  }
+  if (o.group) {  // every rank starts from rank 0's weights (and buffers)
+    std::vector<torch::Tensor> state = params;
+    for (const auto& b : module.buffers()) state.push_back(b);
+    o.group->broadcastFromRankZero(state);
   }
   sum.start_step = step;
   sum.step = step;
-  LossLog log(csv, trainee->terms(), step);
+  std::unique_ptr<LossLog> log;
+  if (lead) log = std::make_unique<LossLog>(csv, trainee->terms(), step);
 
   // Checkpoints and their sidecars are replaced atomically (sim/world/atomic_file.h).
   auto checkpoint = [&](int at) {
+    if (!lead) return;
     const double secs = prior_seconds + seconds(t_start, Clock::now());
     replaceFileAtomically(o.out, [&](const std::string& p) { trainee->save(p); });
     saveTrainState(sidecar, run, optimizer, at, secs);
@@ -166,7 +177,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   };
 
   auto validation = [&]() -> std::pair<double, double> {
-    if (val.empty()) return {-1, -1};
+    if (val.empty() || !lead) return {-1, -1};
     torch::NoGradGuard no_grad;
     module.eval();
     double total = 0, plan = 0;
@@ -208,18 +219,15 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   std::string stop_reason;
   module.train();
   while (step < o.steps) {
-    if (o.stop_after_steps >= 0 && step >= o.stop_after_steps) {
-      stop_reason = "stop_after_steps";
-      break;
-    }
-    if (o.time_budget_minutes > 0 && seconds(t_start, Clock::now()) >= 60 * o.time_budget_minutes) {
+    if (o.stop_after_steps >= 0 && step >= o.stop_after_steps) stop_reason = "stop_after_steps";
+    if (o.time_budget_minutes > 0 && seconds(t_start, Clock::now()) >= 60 * o.time_budget_minutes)
       stop_reason = "time budget";
-      break;
-    }
-    if (o.stop_signal && (sum.signal = o.stop_signal()) != 0) {
+    if (o.stop_signal && (sum.signal = o.stop_signal()) != 0)
       stop_reason = "signal " + std::to_string(sum.signal);
-      break;
-    }
+    // The ranks stop together: a rank's reason (a signal, its clock) is everyone's.
+    if (o.group && o.group->sum(stop_reason.empty() ? 0 : 1) > 0 && stop_reason.empty())
+      stop_reason = "another rank stopped";
+    if (!stop_reason.empty()) break;
     const auto t0 = Clock::now();
     const double lr = learningRate(o, step);
     for (auto& g : optimizer.param_groups())
@@ -227,7 +235,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     std::vector<SampleHandle> handles;
     std::vector<SampleRef> refs;
     for (int j = 0; j < o.batch_size; ++j) {
-      handles.push_back(sampleAt(uint64_t(step) * uint64_t(o.batch_size) + uint64_t(j)));
+      handles.push_back(sampleAt(globalSampleIndex(step, j, o.batch_size, rank, world)));
       refs.push_back(handles.back().ref());
     }
     const bool plan_losses = step >= o.stage1_steps;
@@ -239,7 +247,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     }
     std::map<std::string, double> values;
     for (const auto& kv : terms) values[kv.first] = kv.second.item<double>();
-    if (!std::isfinite(values["total"])) {
+    if (!std::isfinite(values["total"]) && !o.group) {  // in a group: the gradient check below
       std::cerr << "train: stopping: the loss is not finite at step " << step + 1 << " (";
       for (const auto& kv : values) std::cerr << " " << kv.first << "=" << kv.second;
       std::cerr << " ); nothing saved, the last checkpoint (" << o.out << ") is kept\n";
@@ -247,6 +255,13 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     }
     optimizer.zero_grad();
     terms.at("total").backward();
+    if (o.group) {
+      try {
+        o.group->averageGradients(params);
+      } catch (const std::exception& e) {
+        return fail(std::string(e.what()) + "; the last checkpoint (" + o.out + ") is kept");
+      }
+    }
     const double gnorm =
         torch::nn::utils::clip_grad_norm_(params, o.grad_clip > 0 ? o.grad_clip : 1e30);
     if (!std::isfinite(gnorm)) {
@@ -272,18 +287,18 @@ int train(const TrainOptions& o, TrainSummary* summary) {
         return fail(std::string("validation: ") + e.what());
       }
       if (val_total >= 0) sum.val_total = val_total;
-      if (!o.quiet && val_total >= 0)
+      if (!quiet && val_total >= 0)
         std::fprintf(stderr, "[train] step %d val total %.4f plan_l1 %.4f (%zu samples)\n", step,
                      val_total, val_plan, val.size());
     }
-    const double epoch = double(step) * o.batch_size / double(data.size());
-    log.row(step, epoch, lr, values, gnorm, sps, val_total, val_plan);
+    const double epoch = double(step) * o.batch_size * world / double(data.size());
+    if (log) log->row(step, epoch, lr, values, gnorm, sps * world, val_total, val_plan);
     sum.last = values;
     sum.step = step;
     for (const auto& kv : values) window_sum[kv.first] += kv.second;
     ++window_steps;
 
-    if (!o.quiet && (step % std::max(1, o.log_every) == 0 || step == o.steps)) {
+    if (!quiet && (step % std::max(1, o.log_every) == 0 || step == o.steps)) {
       std::ostringstream s;
       s.setf(std::ios::fixed);
       s.precision(4);
@@ -298,7 +313,9 @@ int train(const TrainOptions& o, TrainSummary* summary) {
       }
       s.unsetf(std::ios::fixed);
       s.precision(3);
-      s << " | lr " << lr << " gnorm " << gnorm << " | " << sps << " samples/s | ETA "
+      s << " | lr " << lr << " gnorm " << gnorm << " | " << sps * world << " samples/s";
+      if (world > 1) s << " (" << world << " ranks)";
+      s << " | ETA "
         << hms(busy_secs / std::max(1, step - sum.start_step) * (o.steps - step));
       std::cerr << s.str() << "\n";
       window_samples = 0;
@@ -314,8 +331,8 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   checkpoint(step);
   sum.finished = step >= o.steps;
   sum.seconds = seconds(t_start, Clock::now());
-  sum.samples_per_s = busy_secs > 0 ? done_samples / busy_secs : 0;
-  if (!o.quiet) {
+  sum.samples_per_s = busy_secs > 0 ? double(done_samples) * world / busy_secs : 0;
+  if (!quiet) {
     std::cerr << "train: " << (sum.finished ? "finished" : "stopped (" + stop_reason + ")")
               << " at step " << step << "/" << o.steps << "; " << o.out << " and " << sidecar
               << " written";

@@ -14,6 +14,8 @@
 
 namespace invd {
 
+class TrainingGroup;  // distributed.h
+
 struct TrainOptions {
   std::string config_path;  // informational (recorded in the sidecar); the caller loads `model`
   InvDriverConfig model;
@@ -57,6 +59,10 @@ struct TrainOptions {
   // Polled before every step: a nonzero value (a signal number) stops the run cleanly, with a
   // checkpoint, and TrainSummary::signal holds it. Unset: never.
   std::function<int()> stop_signal;
+  // Data-parallel: this process is one rank of the group (distributed.h); every rank runs train()
+  // with the same options. batch_size is per rank; rank 0 alone writes the checkpoint, its resume
+  // state, the loss log and the progress lines. Null: one process.
+  TrainingGroup* group = nullptr;
 };
 
 struct TrainSummary {

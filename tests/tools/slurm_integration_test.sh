@@ -146,6 +146,19 @@ rewritten="$(find "$out"/shard-*/scenarios -type f -newer "$work/before-resubmit
 strip "$out/merged/results.json" >"$work/merged2.txt"
 diff -q "$work/local.txt" "$work/merged2.txt" >/dev/null || fail "the second merge differs"
 
+# Data-parallel training through tools/slurm/train: two tasks (ranks) on the one node, a few
+# steps on a small dataset without images; rank 0 writes the checkpoint, both ranks log joining.
+"$invdrive" dataset "$suite" --no-images --out "$work/data" >"$work/log/data.log" 2>&1 ||
+  fail "the training data: $(tail -3 "$work/log/data.log")"
+job="$(INVD_TASKS_PER_NODE=2 INVDRIVE="$invdrive" MASTER_PORT=16819 \
+  "$here/tools/slurm/train" "$here/planner/configs/cpu-gt.yaml" "$work/data" \
+  "$work/train/gt.pt" 1 --steps 4 --batch 2 --threads 1)" || fail "tools/slurm/train: $job"
+wait_for "$job"
+[ -f "$work/train/gt.pt" ] && [ -f "$work/train/gt.pt.train.pt" ] ||
+  fail "the 2-rank training wrote no checkpoint: $(tail -n 8 "$work"/train/*.out 2>/dev/null)"
+ranks="$(grep -c 'train: rank [01] of 2' "$work"/train/gt.pt.slurm-*.out)"
+[ "$ranks" = 2 ] || fail "expected 2 ranks in the job's log, got $ranks"
+
 runs=$(python3 -c "import json,sys; print(len(json.load(open(sys.argv[1]))['scenarios']))" \
   "$out/merged/results.json")
-echo "PASSED: 3 Slurm array tasks + merge job equal the local run ($runs runs); a resubmission ran none again"
+echo "PASSED: 3 Slurm array tasks + merge job equal the local run ($runs runs); a resubmission ran none again; a 2-rank training wrote its checkpoint"

@@ -42,26 +42,26 @@ TEST(RoutePath, StraightRouteIsContinuousAndEndsAtTheLastEdge) {
   EXPECT_FALSE(r.signals.empty());  // the arterial is signalised
   EXPECT_EQ(commandAt(r.path, 0, 1e9), Command::straight);
   EXPECT_EQ(r.path.points.size(), r.path.speed_limit.size());
-  // Every path point outside the junctions lies on the road: within half a lane of a lane
-  // centre of the route's edges.
+  // The path lies on the road: every 2 m of it outside the junctions is within half a lane of a
+  // lane centre of the route's edges.
   size_t checked = 0;
-  for (size_t i = 0; i < r.path.points.size(); ++i) {
+  for (double at = 0; at < r.path.length(); at += 2.0) {
     bool in_junction = false;
     for (const auto& [s0, s1] : r.junction_spans)
-      in_junction = in_junction || (r.path.s[i] >= s0 - 1 && r.path.s[i] <= s1 + 1);
+      in_junction = in_junction || (at >= s0 - 1 && at <= s1 + 1);
     if (in_junction) continue;
+    const Vec2 p = pointAt(r.path.points, r.path.s, at);
     double nearest = 1e9, half_width = 0;
     for (const char* id : {"eb0", "eb1", "eb2"})
       for (const NetLane& lane : net.edge(id)->lanes) {
         const auto s = arcLengths(lane.shape);
-        const Vec2& p = r.path.points[i];
         const double d = (pointAt(lane.shape, s, project(lane.shape, s, p).s) - p).norm();
         if (d < nearest) nearest = d, half_width = lane.width / 2;
       }
-    EXPECT_LT(nearest, half_width) << "point " << i << " at s " << r.path.s[i];
+    EXPECT_LT(nearest, half_width) << "at s " << at;
     ++checked;
   }
-  EXPECT_GT(checked, r.path.points.size() / 2);
+  EXPECT_GT(double(checked), 0.4 * edges);  // most of the route is on its edges
 }
 
 TEST(RoutePath, TurnsGiveTheirCommandNearTheJunctionOnly) {

@@ -14,21 +14,22 @@ rows:
   - {name: invdriver, label: "all three, masked (InVDriver)", config: 6-invdriver.yaml}
 full: invdriver
 seeds: [0, 1]
-# One recipe for every row, trained from scratch so that no row inherits another row's layers:
-# the plan-prior model of the InVDriver-that-drives issue (README "The plan prior"), without the
-# ego status (README "Ego status in closed loop": driving score 0.657 against 0.686 with it, the
-# same within the paired interval, and fewer at-fault collisions). Navigation by command and
-# target point; an ego-MLP plan prior proposes each mode's trajectory (the no-ego-status prior
-# trained on the round-2 aggregate, in planner/weights/ablations/ego-status/) and the decoder
-# adds the scene's correction. Without the ego status the plan reads the cameras (an image swap
-# moves it 18 %, against 0.7 % with it), so what the intra-instance layers do to perception can
-# reach the plan. Data: the round-2 aggregate with its rare cases oversampled (71,926 samples
-# counting the oversampling links). This machine's copy is out/prior-ft/agg2o, linked by hand in
-# session 6 as README "The plan prior" describes; on a fresh machine `tools/train-shipped`
-# builds the same aggregate as out/train-shipped/agg2, and `data` should point there. The shipped
-# model's schedule shortened from 9000 to 3000 steps, the stage-1 share kept (1800 / 9000 =
-# 600 / 3000). About 15-20 min per training with the cores to itself, and 16-40 min per
-# closed-eval run (the unmasked row plans 2.6-3.3x slower).
+# One recipe for every row, trained from scratch so that no row inherits another row's layers: the
+# plan-prior model of the InVDriver-that-drives issue (planner/README.md "The plan prior"),
+# without the ego status (planner/README.md "Ego status in closed loop": driving score 0.657
+# against 0.686 with it, the same within the paired interval, and fewer at-fault collisions).
+# Navigation by command and target point; an ego-MLP plan prior proposes each mode's trajectory
+# (the no-ego-status prior trained on the round-2 aggregate, in
+# planner/weights/ablations/ego-status/) and the decoder adds the scene's correction. Without the
+# ego status the plan reads the cameras (an image swap moves it 18 %, against 0.7 % with it), so
+# what the intra-instance layers do to perception can reach the plan. Data: the round-2 aggregate
+# with its rare cases oversampled (71,926 samples counting the oversampling links). This machine's
+# copy is out/prior-ft/agg2o, linked by hand on 2026-12-15 (commit 2422f8e) as planner/README.md
+# "The plan prior" describes; on a fresh machine `tools/train-shipped` builds the same aggregate
+# as out/train-shipped/agg2, and `data` should point there. The shipped model's schedule shortened
+# from 9000 to 3000 steps, the stage-1 share kept (1800 / 9000 = 600 / 3000). About 15-20 min per
+# training with the cores to itself, and 16-40 min per closed-eval run (the unmasked row plans
+# 2.6-3.3x slower).
 recipe:
   data: ../../../out/prior-ft/agg2o
   validation: ../../../data/eval

@@ -1,0 +1,124 @@
+// Data-parallel training (planner/invdriver/distributed.h) on two processes of this machine,
+// meeting through a FileStore in a temporary folder: after k steps two ranks of batch b hold the
+// parameters that one process of batch 2b reaches on the same samples, and the ranks' shares of
+// an epoch are disjoint and cover it.
+#include "planner/invdriver/distributed.h"
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <torch/torch.h>
+#include <unistd.h>
+
+#include <set>
+
+#include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/train.h"
+#include "tests/planner/invdriver_synthetic.h"
+
+namespace invd {
+namespace {
+using namespace synthetic;
+
+TEST(Distributed, RanksShareEveryEpochWithoutOverlap) {
+  const int batch = 3, world = 2, epoch = 24;  // four global batches of 6
+  std::set<uint64_t> seen;
+  for (int step = 0; step < epoch / (batch * world); ++step)
+    for (int rank = 0; rank < world; ++rank)
+      for (int j = 0; j < batch; ++j)
+        EXPECT_TRUE(seen.insert(globalSampleIndex(step, j, batch, rank, world)).second)
+            << "step " << step << " rank " << rank << " entry " << j << " drawn twice";
+  EXPECT_EQ(seen.size(), size_t(epoch));
+  EXPECT_EQ(*seen.rbegin(), uint64_t(epoch - 1));
+  // One rank of batch 2b draws what the two ranks of batch b draw, in the same order.
+  for (int step = 0; step < 4; ++step)
+    for (int j = 0; j < 2 * batch; ++j)
+      EXPECT_EQ(globalSampleIndex(step, j, 2 * batch, 0, 1),
+                globalSampleIndex(step, j % batch, batch, j / batch, world));
+}
+
+TrainOptions egoMlpOptions(const std::string& dir) {
+  TrainOptions o;
+  o.ego_mlp = true;
+  o.data_dir = dir + "/data";
+  o.steps = 6;
+  o.lr = 1e-3;
+  o.warmup_steps = 0;
+  o.threads = 1;
+  o.seed = 3;
+  o.quiet = true;
+  o.checkpoint_minutes = 0;
+  o.eval_every = 0;
+  return o;
+}
+
+TEST(Distributed, TwoRanksOfBatchBEqualOneProcessOfBatch2B) {
+  const std::string dir = tempDir("distributed");
+  {  // 16 samples whose futures are all valid: the loss is a plain mean over the batch
+    Shard sh;
+    sh.scenario = "d";
+    sh.map = "maps/synthetic.net.xml";
+    sh.rig = syntheticRig(32, 18);
+    for (int k = 0; k < 16; ++k) {
+      DatasetSample s = syntheticSample(k, 32, 18);
+      s.ego_future_valid.assign(s.ego_future.size(), 1);
+      sh.samples.push_back(s);
+    }
+    std::filesystem::create_directories(dir + "/data/shards");
+    writeShard(sh, dir + "/data/shards/d.shard");
+  }
+  // The ranks fork before this process runs any LibTorch op (OpenMP does not survive fork).
+  std::vector<pid_t> ranks;
+  for (int r = 0; r < 2; ++r) {
+    const pid_t pid = fork();
+    ASSERT_GE(pid, 0);
+    if (pid == 0) {
+      int rc = 1;
+      try {
+        DistributedOptions d;
+        d.rank = r;
+        d.world_size = 2;
+        d.file_store = dir + "/store";
+        d.timeout_s = 60;
+        TrainingGroup group(d);
+        TrainOptions o = egoMlpOptions(dir);
+        o.batch_size = 2;
+        o.group = &group;
+        o.out = dir + "/two-ranks.pt";
+        rc = train(o);
+      } catch (const std::exception& e) {
+        std::fprintf(stderr, "rank %d: %s\n", r, e.what());
+      }
+      _exit(rc);
+    }
+    ranks.push_back(pid);
+  }
+  TrainOptions one = egoMlpOptions(dir);
+  one.batch_size = 4;
+  one.out = dir + "/one-process.pt";
+  ASSERT_EQ(train(one), 0);
+  for (const pid_t pid : ranks) {
+    int status = 0;
+    waitpid(pid, &status, 0);
+    EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "a rank failed";
+  }
+  ASSERT_TRUE(std::filesystem::exists(dir + "/two-ranks.pt"));
+  EgoMlp a = loadEgoMlp(dir + "/one-process.pt"), b = loadEgoMlp(dir + "/two-ranks.pt");
+  const auto pa = a->parameters(), pb = b->parameters();
+  ASSERT_EQ(pa.size(), pb.size());
+  double diff = 0, scale = 0, moved = 0;
+  for (size_t i = 0; i < pa.size(); ++i) {
+    diff = std::max(diff, (pa[i] - pb[i]).abs().max().item<double>());
+    scale = std::max(scale, pa[i].abs().max().item<double>());
+  }
+  torch::manual_seed(3);
+  EgoMlp seeded;
+  const auto p0 = seeded->parameters();
+  for (size_t i = 0; i < pa.size(); ++i)
+    moved = std::max(moved, (pa[i] - p0[i]).abs().max().item<double>());
+  EXPECT_LT(diff, 1e-5 * scale) << "max |difference| " << diff << ", max |parameter| " << scale;
+  EXPECT_GT(moved, 1e-4) << "training did not move the parameters";
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace invd

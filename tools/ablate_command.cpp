@@ -12,9 +12,9 @@
 
 #include "sim/loop/config.h"
 #include "sim/loop/results.h"
+#include "sim/loop/stop_signals.h"
 #include "sim/world/atomic_file.h"
 #include "tools/ablate.h"
-#include "sim/loop/stop_signals.h"
 #include "tools/child_process.h"
 #include "tools/commands.h"
 
@@ -78,7 +78,8 @@ class Steps {
     const int rc = runChild(program_, args, log, &stopped_);
     const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stopped_) {
-      note(row, seed, name, "stopped by signal " + std::to_string(stopped_) + "; run again to go on");
+      note(row, seed, name,
+           "stopped by signal " + std::to_string(stopped_) + "; run again to go on");
       return false;
     }
     if ((rc != 0 && !(rc1_ok && rc == 1)) || !fs::exists(output)) {

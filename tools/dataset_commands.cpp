@@ -13,8 +13,8 @@
 #include "sim/loop/dataset_recorder.h"
 #include "sim/loop/loop_stepper.h"
 #include "sim/loop/provenance.h"
-#include "sim/world/frames.h"
 #include "sim/loop/stop_signals.h"
+#include "sim/world/frames.h"
 #include "tools/commands.h"
 
 namespace invd {

@@ -1,12 +1,12 @@
 #include "planner/invdriver/distributed.h"
 
-#include <torch/csrc/distributed/c10d/FileStore.hpp>
-#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
-#include <torch/csrc/distributed/c10d/TCPStore.hpp>
 #include <torch/torch.h>
 
 #include <cstdlib>
 #include <stdexcept>
+#include <torch/csrc/distributed/c10d/FileStore.hpp>
+#include <torch/csrc/distributed/c10d/ProcessGroupGloo.hpp>
+#include <torch/csrc/distributed/c10d/TCPStore.hpp>
 
 namespace invd {
 namespace {
@@ -62,8 +62,8 @@ void await(const c10::intrusive_ptr<c10d::Work>& work, const std::string& who, c
   try {
     work->wait();
   } catch (const std::exception& e) {
-    throw std::runtime_error(who + ": " + what + " failed (another rank died or stopped): " +
-                             e.what());
+    throw std::runtime_error(who + ": " + what +
+                             " failed (another rank died or stopped): " + e.what());
   }
 }
 
@@ -88,11 +88,11 @@ TrainingGroup::TrainingGroup(const DistributedOptions& o) : impl_(std::make_uniq
     impl_->store->setTimeout(timeout);
     auto options = c10d::ProcessGroupGloo::Options::create(timeout);
     const char* iface = std::getenv("GLOO_SOCKET_IFNAME");
-    options->devices.push_back(
-        iface && *iface ? c10d::ProcessGroupGloo::createDeviceForInterface(iface)
-        : o.master_addr == "127.0.0.1" || o.master_addr == "localhost"
-            ? c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1")
-            : c10d::ProcessGroupGloo::createDefaultDevice());
+    options->devices.push_back(iface && *iface
+                                   ? c10d::ProcessGroupGloo::createDeviceForInterface(iface)
+                               : o.master_addr == "127.0.0.1" || o.master_addr == "localhost"
+                                   ? c10d::ProcessGroupGloo::createDeviceForHostname("127.0.0.1")
+                                   : c10d::ProcessGroupGloo::createDefaultDevice());
     options->threads = 1;
     impl_->group =
         c10::make_intrusive<c10d::ProcessGroupGloo>(impl_->store, o.rank, o.world_size, options);

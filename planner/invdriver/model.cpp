@@ -96,8 +96,8 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   if (!c.ego_accel)  // speed and yaw rate only (InvDriverConfig::ego_accel)
     status = status * torch::tensor({1.0, 0.0, 1.0}, status.options());
   out.plan = profiledStage("invd::planning_head", [&] {
-    return planning_head(status, target, agent_feat, q.agent_centres01,
-                         q.map_features, q.map_centres01, q.agent_mask, q.map_mask);
+    return planning_head(status, target, agent_feat, q.agent_centres01, q.map_features,
+                         q.map_centres01, q.agent_mask, q.map_mask);
   });
   auto mode = usesCommand(c) ? in.command.to(torch::kLong) : torch::zeros({b}, torch::kLong);
   mode = mode.to(out.plan.device()).view({b, 1, 1, 1}).expand({b, 1, c.plan_points, 2});

@@ -22,7 +22,7 @@ struct OpenLoopReport {
   std::string split, weights, ego_mlp_weights;
   size_t samples = 0;
   OpenLoopRows planners, by_command;
-  OpenLoopRows by_situation;  // samples with a lead vehicle: the expert slows for it, or not
+  OpenLoopRows by_situation;     // samples with a lead vehicle: the expert slows for it, or not
   bool invdriver = false;        // InVDriver was evaluated: its timing and probe are written
   double model_seconds = 0;      // InVDriver forward passes in all
   nlohmann::json image_swap;     // ImageSwapProbe::result() (camera perception)

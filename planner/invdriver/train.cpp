@@ -89,7 +89,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   };
   if (o.out.empty()) return fail("no output checkpoint path");
   const int rank = o.group ? o.group->rank() : 0, world = o.group ? o.group->size() : 1;
-  const bool lead = rank == 0;       // writes the checkpoint, its state, the log and progress
+  const bool lead = rank == 0;  // writes the checkpoint, its state, the log and progress
   const bool quiet = o.quiet || !lead;
   if (o.batch_size <= 0 || o.steps <= 0) return fail("batch_size and steps must be positive");
   torch::set_num_threads(std::max(1, o.threads));
@@ -315,8 +315,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
       s.precision(3);
       s << " | lr " << lr << " gnorm " << gnorm << " | " << sps * world << " samples/s";
       if (world > 1) s << " (" << world << " ranks)";
-      s << " | ETA "
-        << hms(busy_secs / std::max(1, step - sum.start_step) * (o.steps - step));
+      s << " | ETA " << hms(busy_secs / std::max(1, step - sum.start_step) * (o.steps - step));
       std::cerr << s.str() << "\n";
       window_samples = 0;
       window_steps = 0;

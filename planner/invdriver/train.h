@@ -73,7 +73,7 @@ struct TrainSummary {
   double val_total = -1;               // last validation loss (-1: none)
   double samples_per_s = 0;            // training throughput of this invocation
   double seconds = 0;
-  int signal = 0;                      // the stop signal that ended it (TrainOptions::stop_signal)
+  int signal = 0;  // the stop signal that ended it (TrainOptions::stop_signal)
 };
 
 // Returns 0 when the run finished or stopped cleanly (budget, stop_after_steps), 1 on bad

@@ -45,8 +45,9 @@ int suiteExitCode(const std::vector<nlohmann::json>& scenarios);
 
 struct SuiteReport {
   std::string suite, planner;
-  std::string weights;                    // empty: none
-  std::vector<nlohmann::json> scenarios;  // scenarioResult / errorResult / interruptedResult, suite order
+  std::string weights;  // empty: none
+  std::vector<nlohmann::json>
+      scenarios;  // scenarioResult / errorResult / interruptedResult, suite order
 };
 
 // Writes results.json, results.csv and report.md into dir.

@@ -128,7 +128,8 @@ void stopRunning(std::vector<Running>& running, const std::vector<SuiteJob>& job
   std::vector<bool> reaped(running.size(), false);
   std::vector<int> status(running.size(), 0);
   size_t left = running.size();
-  while (left > 0 && std::chrono::duration<double>(Clock::now() - asked).count() < kStopGraceSeconds) {
+  while (left > 0 &&
+         std::chrono::duration<double>(Clock::now() - asked).count() < kStopGraceSeconds) {
     for (size_t k = 0; k < running.size(); ++k)
       if (!reaped[k] && waitpid(running[k].pid, &status[k], WNOHANG) == running[k].pid) {
         reaped[k] = true;

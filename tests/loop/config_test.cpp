@@ -151,8 +151,8 @@ TEST(Config, ASuiteListingAScenarioTwiceIsRefused) {
   const fs::path dir = fs::path(testing::TempDir()) / "invd_suite_twice";
   fs::create_directories(dir);
   const std::string smoke = std::string(INVD_SOURCE_DIR) + "/scenarios/smoke";
-  const std::string entries = "scenarios:\n  - " + smoke + "/*.yaml\n  - " + smoke +
-                              "/smoke-arterial-straight.yaml\n";
+  const std::string entries =
+      "scenarios:\n  - " + smoke + "/*.yaml\n  - " + smoke + "/smoke-arterial-straight.yaml\n";
   std::ofstream(dir / "twice.yaml") << "name: twice\n" << entries;
   try {
     loadSuite((dir / "twice.yaml").string());

@@ -2,8 +2,6 @@
 // meeting through a FileStore in a temporary folder: after k steps two ranks of batch b hold the
 // parameters that one process of batch 2b reaches on the same samples, and the ranks' shares of
 // an epoch are disjoint and cover it.
-#include "planner/invdriver/distributed.h"
-
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <torch/torch.h>
@@ -11,6 +9,7 @@
 
 #include <set>
 
+#include "planner/invdriver/distributed.h"
 #include "planner/invdriver/ego_mlp.h"
 #include "planner/invdriver/train.h"
 #include "tests/planner/invdriver_synthetic.h"

@@ -104,7 +104,7 @@ line="$(INVDRIVE="$invdrive" "$here/tools/slurm/submit" "$suite" "$out" 3 --plan
 echo "$line"
 # Waits for a job to end (at most 10 min); fails unless it completed.
 wait_for() {
-  local job="$1" state=""
+  local job="$1" logs="${2:-$work/invdrive-*.out}" state=""
   [ -n "$job" ] || fail "no merge job id in: $line"
   for _ in $(seq 600); do
     state="$(scontrol show job "$job" 2>/dev/null | sed -n 's/.*JobState=\([A-Z_]*\).*/\1/p')"
@@ -112,7 +112,7 @@ wait_for() {
     sleep 1
   done
   [ "$state" = COMPLETED ] ||
-    fail "job $job ended ${state:-unknown}: $(tail -n 5 "$work"/invdrive-*.out 2>/dev/null)"
+    fail "job $job ended ${state:-unknown}: $(tail -n 12 $logs 2>/dev/null)"
 }
 wait_for "$(echo "$line" | sed -n 's/.*merge: job \([0-9]*\).*/\1/p')"
 
@@ -153,7 +153,7 @@ diff -q "$work/local.txt" "$work/merged2.txt" >/dev/null || fail "the second mer
 job="$(INVD_TASKS_PER_NODE=2 INVDRIVE="$invdrive" MASTER_PORT=16819 \
   "$here/tools/slurm/train" "$here/planner/configs/cpu-gt.yaml" "$work/data" \
   "$work/train/gt.pt" 1 --steps 4 --batch 2 --threads 1)" || fail "tools/slurm/train: $job"
-wait_for "$job"
+wait_for "$job" "$work/train/*.out"
 [ -f "$work/train/gt.pt" ] && [ -f "$work/train/gt.pt.train.pt" ] ||
   fail "the 2-rank training wrote no checkpoint: $(tail -n 8 "$work"/train/*.out 2>/dev/null)"
 ranks="$(grep -c 'train: rank [01] of 2' "$work"/train/gt.pt.slurm-*.out)"

@@ -1,8 +1,10 @@
 // SIGTERM and SIGINT to `invdrive run` with two workers: the children stop with it (none is left
 // within 10 s), the finished runs are kept, the rest are listed as interrupted, the exit code is
 // 128 + signal, and --resume runs only what is missing. Also the signal primitives themselves.
-#include <gtest/gtest.h>
+#include "sim/loop/stop_signals.h"
+
 #include <fcntl.h>
+#include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -13,8 +15,6 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <thread>
-
-#include "sim/loop/stop_signals.h"
 
 namespace {
 namespace fs = std::filesystem;
@@ -104,7 +104,7 @@ std::string log(const fs::path& p) {
 void stopAndResume(int sig) {
   const fs::path dir = suiteDir(std::to_string(sig)), out = dir / "out";
   const std::vector<std::string> args{
-      "run", (dir / "suite.yaml").string(), "--planner", "idm", "--workers", "2", "--out",
+      "run",       (dir / "suite.yaml").string(), "--planner", "idm", "--workers", "2", "--out",
       out.string()};
   const pid_t pid = start(args, dir / "run.log");
   const auto t0 = Clock::now();

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "sim/world/camera_rig.h"
+
 namespace invd {
 
 struct AblationRow {
@@ -34,8 +36,8 @@ struct AblationOpenLoop {
 struct AblationClosedLoop {
   std::string suite, loop_config;
   int workers = 2, threads = 1;
-  int width = 176, height = 99;  // camera images
-  int min_seeds = 3;             // every scenario of the suite must have at least this many seeds
+  int width = CameraRig::kDefaultWidth, height = CameraRig::kDefaultHeight;  // camera images
+  int min_seeds = 3;  // every scenario of the suite must have at least this many seeds
 };
 
 struct AblationBootstrap {

@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/baselines.h"
+#include "planner/invdriver/per_isa.h"
 #include "planner/invdriver/profile.h"
 #include "planner/invdriver/runtime.h"
 #include "render/memory.h"
@@ -276,7 +277,9 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
   InferenceProfile profile;
   if (area == "planner" && a.profile) {
     profile = profileInference(cpu, a.threads, 5, 3);
-    if (!json) std::printf("\n%s", profileMarkdown(profile).c_str());
+    if (!json)
+      std::printf("\n%s\nKernels: %s (INVD_ISA), BLAS core %s.\n", profileMarkdown(profile).c_str(),
+                  kernelIsa(), blasCore().c_str());
   }
   if (area == "loop" && !json) std::printf("\n%s", loopBenchMarkdown(*loop_result).c_str());
   if (json) {
@@ -313,6 +316,7 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
         out[k] = get(std::string("planner/blas_kernels/") + k);
       out["blas_core"] = blasCore();
       out["blas_avx512_core"] = avx512BlasCore();
+      out["kernel_isa"] = kernelIsa();  // the planner's own kernels (INVD_ISA forces one)
       out["speedup_vs_reference"] = out["reference_ms_mean"].get<double>() /
                                     std::max(out["planner_ms_mean"].get<double>(), 1e-9);
       if (a.profile) {

@@ -33,7 +33,7 @@ void runCase(const LoopBenchOptions& o, const std::string& weights, LoopBenchCas
     loop.on_collision = "continue";
     loop.route_deviation_time = spec.duration;
     RunContext ctx{spec, net, map, 0, loop, false};
-    SceneRenderer renderer(renderConfigFor(spec, 176, 99));
+    SceneRenderer renderer(renderConfigFor(spec, CameraRig::nuscenes()));
     renderer.setStaticMap(map.elements, map.drivable);
     const CameraRig rig = renderer.config().rig();
     ctx.cameras = [&renderer, rig](const Scene& s) { return renderer.render(s, rig); };

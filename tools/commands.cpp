@@ -17,6 +17,7 @@
 #include "sim/loop/video_observer.h"
 #include "sim/traffic/map_extraction.h"
 #include "sim/traffic/route_path.h"
+#include "sim/world/atomic_file.h"
 #include "tools/python_planner.h"
 
 namespace invd {
@@ -130,6 +131,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   std::vector<SuiteJob> jobs;
   nlohmann::json provenance;  // of the run (provenance.h), computed once
   LoopConfig loop;
+  std::string loop_file;
   try {
     if ((a.planner == "invdriver" || a.planner == "ego-mlp") && a.weights.empty())
       throw ConfigError("--planner " + a.planner + " needs --weights CHECKPOINT");
@@ -147,6 +149,9 @@ int cmdRun(const RunArgs& a, const std::string& program) {
     loop = loopConfigFrom(a.loop_config);
     jobs = planJobs(a.target, a.seed, &suite);
     fs::create_directories(a.out);
+    // Parsed once, here: the children read these settings back from a file whose hash they check.
+    loop_file = (fs::path(a.out) / "loop_config.resolved.yaml").string();
+    writeFileAtomically(loop_file, toYaml(loop));
     provenance = runProvenance(a.planner, a.weights, a.loop_config);
     jobs = selectShard(jobs, a.shard, suite, provenance, a.out);
   } catch (const std::exception& e) {
@@ -165,8 +170,8 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   const int threads = a.threads > 0 ? a.threads : std::max(1, cores / std::max(1, a.workers));
   o.child_args = {"--planner", a.planner, "--threads", std::to_string(threads)};
   if (!a.weights.empty()) o.child_args.insert(o.child_args.end(), {"--weights", a.weights});
-  if (!a.loop_config.empty())
-    o.child_args.insert(o.child_args.end(), {"--loop-config", a.loop_config});
+  o.child_args.insert(o.child_args.end(),
+                      {"--loop-config", loop_file, "--loop-config-sha256", sha256(toYaml(loop))});
   if (a.log) o.child_args.push_back("--log");
   if (a.video)
     o.child_args.insert(o.child_args.end(),
@@ -197,8 +202,11 @@ int cmdRunOne(const RunArgs& a) {
   std::unique_ptr<Planner> planner;
   RunOneOptions o;
   try {
-    const CameraRig rig = CameraRig::nuscenes(a.width, a.height);
-    planner = makePlanner(a.planner, a.weights, rig, a.threads > 0 ? a.threads : 2);
+    o.rig = CameraRig::nuscenes(a.width, a.height);  // one rig: the planner's and the renderer's
+    planner = makePlanner(a.planner, a.weights, o.rig, a.threads > 0 ? a.threads : 2);
+    if (!a.loop_config_sha256.empty() && sha256File(a.loop_config) != a.loop_config_sha256)
+      throw ConfigError(a.loop_config + ": changed after `invdrive run` wrote it (its SHA-256 is " +
+                        sha256File(a.loop_config) + ", the run's " + a.loop_config_sha256 + ")");
     o.loop = loopConfigFrom(a.loop_config);
     spec = loadScenario(a.target);
     net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
@@ -212,8 +220,6 @@ int cmdRunOne(const RunArgs& a) {
   o.log = a.log;
   o.video = a.video;
   o.video_every = a.video_every;
-  o.width = a.width;
-  o.height = a.height;
   return runOne(spec, *net, *planner, o);
 }
 

@@ -13,6 +13,7 @@
 #include "sim/loop/run_one.h"
 #include "sim/loop/suite_jobs.h"
 #include "sim/loop/suite_runner.h"
+#include "sim/world/camera_rig.h"
 
 namespace CLI {
 class App;
@@ -25,16 +26,17 @@ struct RunArgs {
   std::string planner = "idm";
   std::string out;
   std::string loop_config;
+  std::string loop_config_sha256;  // run-one: the loop config file must have this hash
   int workers = 1;
   int seed = -1;  // overrides every seed when >= 0
   bool resume = false;
   bool log = false;
   bool video = false;
   int video_every = 1;
-  int width = 176, height = 99;  // camera images (video, image planners)
-  std::string weights;           // learned planners
-  int threads = 0;               // torch threads of a learned planner; 0: cores / workers
-  std::string shard;             // "I/N": run the I-th of N slices of the suite (shards.h)
+  int width = CameraRig::kDefaultWidth, height = CameraRig::kDefaultHeight;  // camera images
+  std::string weights;                                                       // learned planners
+  int threads = 0;    // torch threads of a learned planner; 0: cores / workers
+  std::string shard;  // "I/N": run the I-th of N slices of the suite (shards.h)
 };
 
 struct TrainArgs {
@@ -70,7 +72,7 @@ struct DatasetArgs {
   std::string target;  // suite (dataset) or scenario (dataset-one)
   std::string out;
   int workers = 1, seed = -1;
-  int width = 176, height = 99;
+  int width = CameraRig::kDefaultWidth, height = CameraRig::kDefaultHeight;
   bool resume = false;
   // On-policy data (DAgger): the learner drives in a mixture with the teacher, who labels.
   std::string drive;  // empty: sumo-expert rollouts, the expert's future as the label
@@ -107,7 +109,7 @@ struct CompareArgs {
   std::vector<std::string> inputs;  // A/results.json B/results.json, or one SUITE
   std::string a, b, out, loop_config;
   int workers = 1, threads = 0;
-  int width = 176, height = 99;
+  int width = CameraRig::kDefaultWidth, height = CameraRig::kDefaultHeight;
   bool video = false;
 };
 struct CompareSide {
@@ -139,8 +141,10 @@ int cmdDatasetInspect(const std::string& dir);
 int cmdDatasetPreview(const std::string& dir, const std::string& out, int count);
 // DAgger rounds (DaggerConfig in sim/loop/config.h) into out_dir: round-R/{data, train,
 // invdriver.pt, closed-eval}, dagger.md, dagger.json and dagger.png; resumes per round.
+// dist: one rank of a data-parallel run (train --dist's rendezvous): rank 0 collects, aggregates
+// and scores, every rank fine-tunes; out_dir must be on a filesystem every rank reads.
 int cmdDagger(const std::string& config, int rounds, const std::string& out_dir,
-              const std::string& program);
+              const std::string& program, bool dist = false, const std::string& dist_store = "");
 struct BenchArgs {
   std::string area;      // sim | render | planner | loop
   bool json = false;     // one JSON object of named figures instead of tables

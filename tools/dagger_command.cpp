@@ -9,6 +9,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "planner/dataset.h"
+#include "planner/invdriver/distributed.h"
 #include "planner/invdriver/train.h"
 #include "sim/loop/results.h"
 #include "sim/loop/stop_signals.h"
@@ -121,22 +122,67 @@ void writeTable(const nlohmann::json& rows, const fs::path& out) {
   plotRounds(rows, (out / "dagger.png").string());
 }
 
-}  // namespace
+fs::path roundDir(const fs::path& out, int round) {
+  return out / ("round-" + std::to_string(round));
+}
 
-int cmdDagger(const std::string& config_path, int rounds, const std::string& out_dir,
-              const std::string& program) {
-  DaggerConfig c;
-  InvDriverConfig model;
-  try {
-    c = loadDaggerConfig(config_path);
-    model = loadInvDriverConfig(c.model_config);
-    if (!c.expert_data.empty() && listShards(c.expert_data).empty())
-      throw ConfigError(config_path + ": expert_data: no shards in " + c.expert_data);
-  } catch (const std::exception& e) {
-    spdlog::error("{}", e.what());
-    return 2;
+// The fine-tuning of round `round`, the same on every rank: from the last round's weights, on
+// the round's aggregate.
+TrainOptions fineTuning(const DaggerConfig& c, const InvDriverConfig& model, const fs::path& out,
+                        int round) {
+  TrainOptions o;
+  o.config_path = c.model_config;
+  o.model = model;
+  o.data_dir = (roundDir(out, round) / "train").string();
+  o.eval_dir = c.validation_data;
+  o.out = (roundDir(out, round) / "invdriver.pt").string();
+  o.init_from =
+      round == 0 ? c.initial_weights : (roundDir(out, round - 1) / "invdriver.pt").string();
+  o.resume = true;
+  o.seed = uint64_t(round);
+  o.steps = c.steps;
+  o.batch_size = c.batch;
+  o.lr = c.lr;
+  o.warmup_steps = c.warmup;
+  o.eval_every = 0;
+  o.threads = std::max(1, c.workers * c.threads);
+  o.stop_signal = [] { return takeStopSignal(); };
+  return o;
+}
+
+// A data-parallel DAgger: rank 0 runs the rounds and, through `control` (a group whose
+// collectives may wait for a whole collection and scoring), tells the other ranks when to join
+// the fine-tuning of a round on `training`, that it is done, or that it failed.
+struct DaggerRanks {
+  std::unique_ptr<TrainingGroup> training, control;
+  static constexpr int64_t kDone = 0, kTrainRound = 100;  // < 0: rank 0's exit code, negated
+};
+
+// Ranks other than 0: fine-tune each round rank 0 announces, until it says done or failed.
+int followRankZero(const DaggerConfig& c, const InvDriverConfig& model, const fs::path& out,
+                   DaggerRanks& ranks) {
+  for (;;) {
+    const int64_t message = ranks.control->sum(0);
+    if (message == DaggerRanks::kDone) return 0;
+    if (message < 0) {
+      spdlog::error("dagger: rank 0 stopped with exit code {} (its log says why)", -message);
+      return int(-message);
+    }
+    const int round = int(message - DaggerRanks::kTrainRound);
+    spdlog::info("dagger round {}: fine-tuning as rank {} of {}", round, ranks.training->rank(),
+                 ranks.training->size());
+    TrainOptions o = fineTuning(c, model, out, round);
+    o.group = ranks.training.get();
+    TrainSummary sum;
+    const int rc = train(o, &sum);
+    if (sum.signal) return stoppedExitCode(sum.signal);
+    if (rc != 0 || !sum.finished) return 1;
   }
-  const fs::path out(out_dir);
+}
+
+int runRounds(const DaggerConfig& c, const InvDriverConfig& model, int rounds, const fs::path& out,
+              const std::string& program, DaggerRanks* ranks) {
+  const std::string out_dir = out.string();
   fs::create_directories(out);
   nlohmann::json rows = nlohmann::json::array();
   spdlog::info("dagger: scoring the initial weights {}", c.initial_weights);
@@ -169,22 +215,11 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
     const fs::path next = dir / "invdriver.pt";
     if (!fs::exists(dir / "trained.json")) {
       aggregate(c, out, r, dir / "train");
-      TrainOptions o;
-      o.config_path = c.model_config;
-      o.model = model;
-      o.data_dir = (dir / "train").string();
-      o.eval_dir = c.validation_data;
-      o.out = next.string();
-      o.init_from = weights;
-      o.resume = true;
-      o.seed = uint64_t(r);
-      o.steps = c.steps;
-      o.batch_size = c.batch;
-      o.lr = c.lr;
-      o.warmup_steps = c.warmup;
-      o.eval_every = 0;
-      o.threads = std::max(1, c.workers * c.threads);
-      o.stop_signal = [] { return takeStopSignal(); };
+      TrainOptions o = fineTuning(c, model, out, r);
+      if (ranks) {
+        ranks->control->sum(DaggerRanks::kTrainRound + r);
+        o.group = ranks->training.get();
+      }
       TrainSummary sum;
       const int rc = train(o, &sum);
       if (sum.signal) {
@@ -212,6 +247,47 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
   spdlog::info("dagger: {} round(s); table {}/dagger.md, plot {}/dagger.png, weights {}", rounds,
                out_dir, out_dir, weights);
   return 0;
+}
+
+}  // namespace
+
+int cmdDagger(const std::string& config_path, int rounds, const std::string& out_dir,
+              const std::string& program, bool dist, const std::string& dist_store) {
+  DaggerConfig c;
+  InvDriverConfig model;
+  DaggerRanks ranks;
+  try {
+    c = loadDaggerConfig(config_path);
+    model = loadInvDriverConfig(c.model_config);
+    if (!c.expert_data.empty() && listShards(c.expert_data).empty())
+      throw ConfigError(config_path + ": expert_data: no shards in " + c.expert_data);
+    if (dist) {  // two groups: the fine-tuning's, and rank 0's messages (port + 1, store.control)
+      DistributedOptions d = distributedFromEnvironment();
+      d.file_store = dist_store;
+      DistributedOptions k = d;
+      k.master_port = d.master_port + 1;
+      if (!k.file_store.empty()) k.file_store += ".control";
+      k.timeout_s = 7 * 86400;  // a message waits for rank 0's collection and scoring
+      spdlog::info("dagger: rank {} of {}", d.rank, d.world_size);
+      ranks.training = std::make_unique<TrainingGroup>(d);
+      ranks.control = std::make_unique<TrainingGroup>(k);
+    }
+  } catch (const std::invalid_argument& e) {
+    spdlog::error("{}", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    spdlog::error("{}", e.what());
+    return dist && !dynamic_cast<const ConfigError*>(&e) ? 1 : 2;
+  }
+  try {
+    if (dist && ranks.control->rank() != 0) return followRankZero(c, model, out_dir, ranks);
+    const int rc = runRounds(c, model, rounds, out_dir, program, dist ? &ranks : nullptr);
+    if (dist) ranks.control->sum(rc == 0 ? DaggerRanks::kDone : -std::max(rc, 1));
+    return rc;
+  } catch (const std::exception& e) {  // a collective failed: a rank died or timed out
+    spdlog::error("dagger: {}", e.what());
+    return 1;
+  }
 }
 
 }  // namespace invd

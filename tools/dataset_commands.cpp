@@ -143,6 +143,7 @@ int cmdDatasetOne(const DatasetArgs& a) {
   std::unique_ptr<RoadNetwork> net;
   std::unique_ptr<MixturePlanner> mixture;
   const bool on_policy = !a.drive.empty() || a.perturb > 0;
+  const CameraRig rig = CameraRig::nuscenes(a.width, a.height);  // the learner's and the renderer's
   try {
     spec = loadScenario(a.target);
     net = std::make_unique<RoadNetwork>(RoadNetwork::load(spec.map_path));
@@ -150,8 +151,7 @@ int cmdDatasetOne(const DatasetArgs& a) {
     if (on_policy) {  // seeded per rollout: its own mixture and perturbation draws
       const int s = a.seed >= 0 ? a.seed : spec.seed;
       const auto* name = reinterpret_cast<const uint8_t*>(spec.name.data());
-      mixture = makeMixture(a, CameraRig::nuscenes(a.width, a.height),
-                            (uint64_t(s) << 32) ^ crc32(name, spec.name.size()));
+      mixture = makeMixture(a, rig, (uint64_t(s) << 32) ^ crc32(name, spec.name.size()));
     }
   } catch (const std::exception& e) {
     spdlog::error("{}", e.what());
@@ -166,8 +166,7 @@ int cmdDatasetOne(const DatasetArgs& a) {
       fs::path(a.out).parent_path().parent_path() / "shards" / (stem + ".shard");
   nlohmann::json result{{"name", spec.name}, {"seed", seed}};
   try {
-    SceneRenderer renderer(renderConfigFor(varied, a.width, a.height));
-    const CameraRig rig = renderer.config().rig();
+    SceneRenderer renderer(renderConfigFor(varied, rig));
     RunContext ctx{varied, *net, map, seed, loop, false};
     DatasetOptions options;
     options.images = !a.no_images;
@@ -365,9 +364,9 @@ int cmdRender(const std::string& scenario, double at, int seed, int width, int h
     return 2;
   }
   const ExtractedMap map = extractMap(*net);
-  SceneRenderer renderer(renderConfigFor(spec, width, height));
+  const CameraRig rig = CameraRig::nuscenes(width, height);
+  SceneRenderer renderer(renderConfigFor(spec, rig));
   renderer.setStaticMap(map.elements, map.drivable);
-  const CameraRig rig = renderer.config().rig();
   ScenarioSpec until = spec;
   until.duration = std::max(0.1, at);
   const LoopConfig loop;

@@ -72,6 +72,8 @@ int main(int argc, char** argv) {
       ->required()
       ->check(CLI::ExistingFile);
   one_cmd->add_option("--out", one.out, "result JSON (default: print)");
+  one_cmd->add_option("--loop-config-sha256", one.loop_config_sha256,
+                      "refuse a --loop-config file whose SHA-256 differs (run's children)");
   addRunOptions(one_cmd, one);
 
   std::string check_target, check_loop, check_model;
@@ -177,10 +179,18 @@ int main(int argc, char** argv) {
   dagger_cmd->add_option("--rounds", dagger_rounds, "rounds to have done")
       ->check(CLI::Range(1, 100));
   dagger_cmd->add_option("--out", dagger_out, "output folder (resumed per round)")->required();
+  bool dagger_dist = false;
+  std::string dagger_store;
+  dagger_cmd->add_flag("--dist", dagger_dist,
+                       "data-parallel fine-tuning, one rank per process (as train --dist); rank 0 "
+                       "alone collects and scores");
+  dagger_cmd->add_option("--dist-store", dagger_store,
+                         "with --dist: rendezvous through this file on a shared filesystem");
 
   std::string render_scenario, render_out;
   double render_at = 0;
-  int render_seed = -1, render_w = 176, render_h = 99;
+  int render_seed = -1, render_w = invd::CameraRig::kDefaultWidth,
+      render_h = invd::CameraRig::kDefaultHeight;
   auto* render_cmd = app.add_subcommand("render", "render one moment: six PNGs, BEV, rig.json");
   render_cmd->add_option("scenario", render_scenario, "scenario YAML")
       ->required()
@@ -295,7 +305,9 @@ int main(int argc, char** argv) {
       return invd::cmdRender(render_scenario, render_at, render_seed, render_w, render_h,
                              render_out);
     if (*train_cmd) return invd::cmdTrain(tr);
-    if (*dagger_cmd) return invd::cmdDagger(dagger_config, dagger_rounds, dagger_out, selfPath());
+    if (*dagger_cmd)
+      return invd::cmdDagger(dagger_config, dagger_rounds, dagger_out, selfPath(), dagger_dist,
+                             dagger_store);
     if (*eval_cmd) return invd::cmdEval(ev);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp, selfPath());

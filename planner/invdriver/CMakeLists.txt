@@ -1,7 +1,7 @@
 # InVDriver: the model core (LibTorch). The public inference header is torch-free (pimpl).
 find_package(Torch REQUIRED GLOBAL)  # GLOBAL: tests link the imported targets too
 invd_library(invd_invdriver
-  SOURCES config.cpp intra_attention.cpp fast_kernels.cpp fast_norm.cpp fast_sampling.cpp fast_linear.cpp kernel_switch.cpp layers.cpp backbone.cpp bev_encoder.cpp map_decoder.cpp
+  SOURCES config.cpp intra_attention.cpp fast_kernels.cpp per_isa.cpp fast_norm.cpp fast_sampling.cpp fast_linear.cpp kernel_switch.cpp layers.cpp backbone.cpp bev_encoder.cpp map_decoder.cpp
     agent_decoder.cpp motion_decoder.cpp planning_head.cpp model.cpp
     hungarian.cpp losses.cpp inference.cpp learned_planners.cpp bench.cpp profile.cpp runtime.cpp
     batch.cpp dataset_index.cpp oversampling.cpp ego_mlp.cpp ego_mlp_planner.cpp train.cpp trainee.cpp

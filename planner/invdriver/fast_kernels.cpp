@@ -29,8 +29,8 @@ constexpr int64_t kMaxCols = 32;
 // multiply-adds. The last columns (n not a multiple of 16) go through a zero-padded copy of b,
 // and missing rows read zeros, so that every block runs the same vectorised loop. Each output
 // sums its k products in order of p.
-INVD_PER_ISA void gemmRowMajor(const float* __restrict a, const float* __restrict b,
-                               float* __restrict c, int64_t m, int64_t k, int64_t n) {
+INVD_ISA_BODY void gemmRowMajorBody(const float* __restrict a, const float* __restrict b,
+                                    float* __restrict c, int64_t m, int64_t k, int64_t n) {
   constexpr int64_t kRows = 4, kCols = 16;
   static const float zeros[kMaxInner] = {};
   float panel[kMaxInner * kCols];
@@ -67,6 +67,10 @@ INVD_PER_ISA void gemmRowMajor(const float* __restrict a, const float* __restric
     }
   }
 }
+INVD_PER_ISA_DISPATCH(gemmRowMajor,
+                      (const float* __restrict a, const float* __restrict b, float* __restrict c,
+                       int64_t m, int64_t k, int64_t n),
+                      (a, b, c, m, k, n))
 
 // e^x for x <= 0 (softmax after its maximum is taken off), in plain arithmetic that the
 // compiler vectorises: x = n ln2 + r with |r| <= ln2 / 2, e^r by its degree-6 Taylor polynomial
@@ -98,7 +102,7 @@ constexpr int64_t kQueryBlock = 32;  // query rows whose scores are in the scrat
 
 // Softmax of each of `rows` rows of n floats, in place. Maximum and sum in kLanes partial
 // results, so that their loops vectorise.
-INVD_PER_ISA void softmaxRows(float* __restrict s, int64_t rows, int64_t n) {
+INVD_ISA_BODY void softmaxRowsBody(float* __restrict s, int64_t rows, int64_t n) {
   for (int64_t r = 0; r < rows; ++r, s += n) {
     float part[kLanes];
     std::fill(part, part + kLanes, s[0]);
@@ -118,6 +122,7 @@ INVD_PER_ISA void softmaxRows(float* __restrict s, int64_t rows, int64_t n) {
     for (j = 0; j < n; ++j) s[j] *= inv;
   }
 }
+INVD_PER_ISA_DISPATCH(softmaxRows, (float* __restrict s, int64_t rows, int64_t n), (s, rows, n))
 
 // The scratch one head needs: its keys transposed, its values, and per block of queries the
 // queries, scores and outputs.
@@ -125,9 +130,9 @@ int64_t headScratch(int64_t lk, int64_t dh) { return 2 * lk * dh + kQueryBlock *
 
 // One head of one matrix: out rows (lq x dh, row stride so) = softmax(scale q k^T) v, with q, k,
 // v rows of dh floats at row strides sq, sk, sv; both products are gemmRowMajor's.
-INVD_PER_ISA void attendHead(const float* q, const float* k, const float* v, float* out, int64_t lq,
-                             int64_t lk, int64_t dh, int64_t sq, int64_t sk, int64_t sv, int64_t so,
-                             float scale, float* scratch) {
+INVD_ISA_BODY void attendHeadBody(const float* q, const float* k, const float* v, float* out,
+                                  int64_t lq, int64_t lk, int64_t dh, int64_t sq, int64_t sk,
+                                  int64_t sv, int64_t so, float scale, float* scratch) {
   float* kt = scratch;               // dh x lk
   float* vh = kt + dh * lk;          // lk x dh
   float* qh = vh + lk * dh;          // kQueryBlock x dh
@@ -149,6 +154,11 @@ INVD_PER_ISA void attendHead(const float* q, const float* k, const float* v, flo
       std::copy(oh + r * dh, oh + (r + 1) * dh, out + (i0 + r) * so);
   }
 }
+INVD_PER_ISA_DISPATCH(attendHead,
+                      (const float* q, const float* k, const float* v, float* out, int64_t lq,
+                       int64_t lk, int64_t dh, int64_t sq, int64_t sk, int64_t sv, int64_t so,
+                       float scale, float* scratch),
+                      (q, k, v, out, lq, lk, dh, sq, sk, sv, so, scale, scratch))
 
 }  // namespace
 

@@ -34,9 +34,10 @@ void packPanels(const float* w, const float* bias, int64_t n, int64_t k, float* 
 // Rows [i0, i0 + rows) of y (ld n) from x (row stride sx): per panel, kRows x kCols sums sit in
 // registers while p runs over K, so each panel row loaded feeds kRows multiply-adds. Missing rows
 // read a row of zeros and are not stored.
-INVD_PER_ISA void rowBlock(const float* __restrict x, int64_t sx, const float* __restrict panels,
-                           const float* __restrict bias, float* __restrict y, int64_t rows,
-                           int64_t k, int64_t n, bool relu, const float* __restrict zeros) {
+INVD_ISA_BODY void rowBlockBody(const float* __restrict x, int64_t sx,
+                                const float* __restrict panels, const float* __restrict bias,
+                                float* __restrict y, int64_t rows, int64_t k, int64_t n, bool relu,
+                                const float* __restrict zeros) {
   const float* a[kRows];
   for (int64_t r = 0; r < kRows; ++r) a[r] = r < rows ? x + r * sx : zeros;
   for (int64_t j0 = 0; j0 < n; j0 += kCols) {
@@ -58,6 +59,11 @@ INVD_PER_ISA void rowBlock(const float* __restrict x, int64_t sx, const float* _
     for (int64_t r = 0; r < rows; ++r) std::copy(acc[r], acc[r] + cols, y + r * n + j0);
   }
 }
+INVD_PER_ISA_DISPATCH(rowBlock,
+                      (const float* __restrict x, int64_t sx, const float* __restrict panels,
+                       const float* __restrict bias, float* __restrict y, int64_t rows, int64_t k,
+                       int64_t n, bool relu, const float* __restrict zeros),
+                      (x, sx, panels, bias, y, rows, k, n, relu, zeros))
 
 // The row stride of x viewed as (rows, K) without a copy, or 0 when it is not such a view.
 int64_t rowStride(const torch::Tensor& x) {

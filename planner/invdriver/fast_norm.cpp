@@ -13,8 +13,8 @@ namespace invd {
 namespace {
 
 // Per channel, the sum and the sum of squares of x (pixels x c, channels last), in double.
-INVD_PER_ISA void channelSums(const float* __restrict x, int64_t pixels, int64_t c,
-                              double* __restrict sum, double* __restrict squares) {
+INVD_ISA_BODY void channelSumsBody(const float* __restrict x, int64_t pixels, int64_t c,
+                                   double* __restrict sum, double* __restrict squares) {
   std::fill(sum, sum + c, 0.0);
   std::fill(squares, squares + c, 0.0);
   for (int64_t p = 0; p < pixels; ++p)
@@ -24,11 +24,16 @@ INVD_PER_ISA void channelSums(const float* __restrict x, int64_t pixels, int64_t
       squares[ch] += v * v;
     }
 }
+INVD_PER_ISA_DISPATCH(channelSums,
+                      (const float* __restrict x, int64_t pixels, int64_t c, double* __restrict sum,
+                       double* __restrict squares),
+                      (x, pixels, c, sum, squares))
 
 // out = max(x * scale + shift (+ residual), 0) per channel, pixels x c channels last.
-INVD_PER_ISA void scaleShiftRelu(const float* __restrict x, const float* __restrict residual,
-                                 float* __restrict out, int64_t pixels, int64_t c,
-                                 const float* __restrict scale, const float* __restrict shift) {
+INVD_ISA_BODY void scaleShiftReluBody(const float* __restrict x, const float* __restrict residual,
+                                      float* __restrict out, int64_t pixels, int64_t c,
+                                      const float* __restrict scale,
+                                      const float* __restrict shift) {
   if (residual) {
     for (int64_t p = 0; p < pixels; ++p)
       for (int64_t ch = 0; ch < c; ++ch)
@@ -40,6 +45,11 @@ INVD_PER_ISA void scaleShiftRelu(const float* __restrict x, const float* __restr
         out[p * c + ch] = std::max(x[p * c + ch] * scale[ch] + shift[ch], 0.0f);
   }
 }
+INVD_PER_ISA_DISPATCH(scaleShiftRelu,
+                      (const float* __restrict x, const float* __restrict residual,
+                       float* __restrict out, int64_t pixels, int64_t c,
+                       const float* __restrict scale, const float* __restrict shift),
+                      (x, residual, out, pixels, c, scale, shift))
 
 constexpr int64_t kMaxLayerNormWidth = 1024;
 
@@ -59,10 +69,10 @@ inline float laneSum(const float* __restrict v, int64_t n) {
 
 // rows x d: out = (x + y - mean) * rstd * weight + bias per row (weight, bias may be null);
 // scratch holds d floats.
-INVD_PER_ISA void addNormRows(const float* __restrict x, const float* __restrict y,
-                              float* __restrict out, int64_t rows, int64_t d,
-                              const float* __restrict weight, const float* __restrict bias,
-                              float eps, float* __restrict scratch) {
+INVD_ISA_BODY void addNormRowsBody(const float* __restrict x, const float* __restrict y,
+                                   float* __restrict out, int64_t rows, int64_t d,
+                                   const float* __restrict weight, const float* __restrict bias,
+                                   float eps, float* __restrict scratch) {
   for (int64_t r = 0; r < rows; ++r, x += d, y += d, out += d) {
     for (int64_t j = 0; j < d; ++j) out[j] = x[j] + y[j];
     const float mean = laneSum(out, d) / float(d);
@@ -74,6 +84,11 @@ INVD_PER_ISA void addNormRows(const float* __restrict x, const float* __restrict
     }
   }
 }
+INVD_PER_ISA_DISPATCH(addNormRows,
+                      (const float* __restrict x, const float* __restrict y, float* __restrict out,
+                       int64_t rows, int64_t d, const float* __restrict weight,
+                       const float* __restrict bias, float eps, float* __restrict scratch),
+                      (x, y, out, rows, d, weight, bias, eps, scratch))
 
 }  // namespace
 

@@ -36,9 +36,9 @@ inline void addBilinear(const float* value, int64_t h, int64_t w, int64_t c, flo
 }
 
 // Rows [begin, end) of liftToQueries (its loop, compiled per instruction set).
-INVD_PER_ISA void liftRows(const float* pv, const float* pg, const float* pw, float* po,
-                           int64_t begin, int64_t end, int64_t q, int64_t views, int64_t z,
-                           int64_t h, int64_t w, int64_t c) {
+INVD_ISA_BODY void liftRowsBody(const float* pv, const float* pg, const float* pw, float* po,
+                                int64_t begin, int64_t end, int64_t q, int64_t views, int64_t z,
+                                int64_t h, int64_t w, int64_t c) {
   for (int64_t i = begin; i < end; ++i) {
     const int64_t bi = i / q, j = i % q;
     float* acc = po + i * c;
@@ -54,12 +54,18 @@ INVD_PER_ISA void liftRows(const float* pv, const float* pg, const float* pw, fl
     }
   }
 }
+INVD_PER_ISA_DISPATCH(liftRows,
+                      (const float* pv, const float* pg, const float* pw, float* po, int64_t begin,
+                       int64_t end, int64_t q, int64_t views, int64_t z, int64_t h, int64_t w,
+                       int64_t c),
+                      (pv, pg, pw, po, begin, end, q, views, z, h, w, c))
 
 // Rows [begin, end) of sampleAroundReferences (its loop, compiled per instruction set); weight
 // holds k floats.
-INVD_PER_ISA void sampleRows(const float* pv, const float* po, const float* pl, const float* pr,
-                             float* pout, int64_t begin, int64_t end, int64_t n, int64_t heads,
-                             int64_t k, int64_t h, int64_t w, int64_t c, float* weight) {
+INVD_ISA_BODY void sampleRowsBody(const float* pv, const float* po, const float* pl,
+                                  const float* pr, float* pout, int64_t begin, int64_t end,
+                                  int64_t n, int64_t heads, int64_t k, int64_t h, int64_t w,
+                                  int64_t c, float* weight) {
   const int64_t dh = c / heads;
   const float sx = 1.0f / float(w), sy = 1.0f / float(h);
   for (int64_t i = begin; i < end; ++i) {
@@ -84,6 +90,11 @@ INVD_PER_ISA void sampleRows(const float* pv, const float* po, const float* pl, 
     }
   }
 }
+INVD_PER_ISA_DISPATCH(sampleRows,
+                      (const float* pv, const float* po, const float* pl, const float* pr,
+                       float* pout, int64_t begin, int64_t end, int64_t n, int64_t heads, int64_t k,
+                       int64_t h, int64_t w, int64_t c, float* weight),
+                      (pv, po, pl, pr, pout, begin, end, n, heads, k, h, w, c, weight))
 
 }  // namespace
 

@@ -73,6 +73,9 @@ SuiteSpec loadSuite(const std::string& path);
 // A scenario file or a suite file (a suite has a `scenarios:` key).
 bool isSuiteFile(const std::string& path);
 LoopConfig loadLoopConfig(const std::string& path);
+// Every key of a LoopConfig as loadLoopConfig reads it (numbers exact): what a suite's parent
+// hands its children, so that each runs with the settings the parent checked.
+std::string toYaml(const LoopConfig& config);
 // A YAML file as JSON (scalars typed: bool, integer, number, else string), for configs whose
 // struct lives in a torch-free library with its own JSON reader (planner/configs/*.yaml).
 nlohmann::json loadYamlAsJson(const std::string& path);

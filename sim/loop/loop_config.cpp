@@ -1,8 +1,19 @@
-// loadLoopConfig (config.h): the closed-loop settings YAML -> LoopConfig.
+// loadLoopConfig and toYaml (config.h): the closed-loop settings YAML <-> LoopConfig.
+#include <cstdio>
+
 #include "sim/loop/config.h"
 #include "sim/loop/yaml_reader.h"
 
 namespace invd {
+namespace {
+
+std::string exact(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.17g", v);
+  return buf;
+}
+
+}  // namespace
 
 LoopConfig loadLoopConfig(const std::string& path) {
   const YAML::Node root = parseYamlFile(path);
@@ -38,6 +49,34 @@ LoopConfig loadLoopConfig(const std::string& path) {
   }
   r.finish();
   return c;
+}
+
+std::string toYaml(const LoopConfig& c) {
+  std::string y;
+  auto key = [&y](const std::string& indent, const char* name, const std::string& value) {
+    y += indent + name + ": " + value + "\n";
+  };
+  key("", "replan_period", exact(c.replan_period));
+  key("", "timeout_factor", exact(c.timeout_factor));
+  key("", "min_timeout", exact(c.min_timeout));
+  key("", "on_collision", c.on_collision);
+  key("", "route_deviation_time", exact(c.route_deviation_time));
+  key("", "corridor_tolerance", exact(c.corridor_tolerance));
+  key("", "blocked_time", exact(c.blocked_time));
+  key("", "blocked_speed", exact(c.blocked_speed));
+  key("", "fault_decel", exact(c.fault_decel));
+  y += "controller:\n";
+  key("  ", "lookahead_min", exact(c.controller.lookahead_min));
+  key("  ", "lookahead_time", exact(c.controller.lookahead_time));
+  key("  ", "speed_gain", exact(c.controller.speed_gain));
+  key("  ", "position_gain", exact(c.controller.position_gain));
+  key("  ", "integral_gain", exact(c.controller.integral_gain));
+  y += "limits:\n";
+  key("  ", "max_steer", exact(c.limits.max_steer));
+  key("  ", "max_steer_rate", exact(c.limits.max_steer_rate));
+  key("  ", "max_accel", exact(c.limits.max_accel));
+  key("  ", "max_decel", exact(c.limits.max_decel));
+  return y;
 }
 
 }  // namespace invd

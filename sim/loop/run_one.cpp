@@ -2,6 +2,7 @@
 
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <memory>
@@ -16,10 +17,13 @@
 namespace invd {
 namespace fs = std::filesystem;
 
-RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height) {
+RenderConfig renderConfigFor(const ScenarioSpec& spec, const CameraRig& rig) {
   RenderConfig rc;
-  rc.width = width;
-  rc.height = height;
+  rc.width = rc.height = 0;
+  for (const Camera& c : rig.cameras) {  // the renderer checks the largest camera's size
+    rc.width = std::max(rc.width, c.width);
+    rc.height = std::max(rc.height, c.height);
+  }
   rc.sun_elevation = spec.render.sun_elevation;
   rc.sun_azimuth = spec.render.sun_azimuth;
   rc.fog = spec.render.fog;
@@ -69,17 +73,16 @@ int runOne(const ScenarioSpec& spec, const RoadNetwork& net, Planner& planner,
   std::unique_ptr<VideoObserver> video;
   if (a.video || planner.needsImages()) {
     try {
-      renderer = std::make_unique<SceneRenderer>(renderConfigFor(spec, a.width, a.height));
+      renderer = std::make_unique<SceneRenderer>(renderConfigFor(spec, a.rig));
     } catch (const std::exception& e) {
       spdlog::error("{}", e.what());
       return 2;
     }
     renderer->setStaticMap(map.elements, map.drivable);
-    const CameraRig rig = renderer->config().rig();
-    ctx.cameras = [&renderer, rig](const Scene& s) { return renderer->render(s, rig); };
+    ctx.cameras = [&renderer, &a](const Scene& s) { return renderer->render(s, a.rig); };
     if (a.video)
       video = std::make_unique<VideoObserver>((out_root / "videos" / (stem + ".mp4")).string(),
-                                              *renderer, rig, a.video_every);
+                                              *renderer, a.rig, a.video_every);
   }
   const TickObserver observer = [&](const TickView& v) {
     if (log.is_open()) writeLogLine(log, v.scene, v.plan, v.record);

@@ -12,8 +12,8 @@
 
 namespace invd {
 
-// The renderer settings of a scenario's render block at a resolution.
-RenderConfig renderConfigFor(const ScenarioSpec& spec, int width, int height);
+// The renderer settings of a scenario's render block for the rig's resolution.
+RenderConfig renderConfigFor(const ScenarioSpec& spec, const CameraRig& rig);
 
 struct RunOneOptions {
   std::string out;  // result JSON in DIR/scenarios/ (logs, videos, traces go to DIR); empty: print
@@ -21,7 +21,9 @@ struct RunOneOptions {
   int seed = -1;  // < 0: the scenario's own
   bool log = false, video = false;
   int video_every = 1;
-  int width = 176, height = 99;  // camera images (video, image planners)
+  // The run's cameras: the renderer draws these for the video and an image planner, which must
+  // have been built with this same rig (one object per run, DESIGN.md).
+  CameraRig rig = CameraRig::nuscenes();
 };
 
 // Runs the scenario (already checked by resolveAndCheck against net) and writes its files:

@@ -31,10 +31,8 @@ Simulator::Simulator(const LoadedScenario& scenario, const SimulatorOptions& opt
       rig_(CameraRig::nuscenes(options.width, options.height)) {
   ctx_.reset(new RunContext{scenario_.spec, *scenario_.net, map_, seed_, options_.loop});
   if (options_.cameras) {
-    renderer_ = std::make_unique<SceneRenderer>(
-        renderConfigFor(scenario_.spec, options.width, options.height));
+    renderer_ = std::make_unique<SceneRenderer>(renderConfigFor(scenario_.spec, rig_));
     renderer_->setStaticMap(map_.elements, map_.drivable);
-    rig_ = renderer_->config().rig();
     ctx_->cameras = [this](const Scene& s) { return renderer_->render(s, rig_); };
   }
 }

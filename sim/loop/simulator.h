@@ -31,7 +31,7 @@ struct SimulatorOptions {
   int seed = -1;  // < 0: the scenario's own
   bool cameras = true;
   bool privileged = false;  // scene() allowed; the result says so
-  int width = 176, height = 99;
+  int width = CameraRig::kDefaultWidth, height = CameraRig::kDefaultHeight;
   LoopConfig loop;
 };
 

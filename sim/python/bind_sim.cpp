@@ -60,8 +60,9 @@ void bindSimulator(pb::module_& m) {
   pb::class_<Simulator>(m, "Simulator",
                         "one scenario driven step by step; one started Simulator per process")
       .def(pb::init(&make), pb::arg("scenario"), pb::arg("seed") = pb::none(),
-           pb::arg("cameras") = true, pb::arg("privileged") = false, pb::arg("width") = 176,
-           pb::arg("height") = 99, pb::arg("loop_config") = "")
+           pb::arg("cameras") = true, pb::arg("privileged") = false,
+           pb::arg("width") = CameraRig::kDefaultWidth,
+           pb::arg("height") = CameraRig::kDefaultHeight, pb::arg("loop_config") = "")
       .def(
           "reset", [](Simulator& s) { return observation(s.reset(), s.rig()); },
           "starts the drive (the first call also runs the sumo-expert reference): the first "

@@ -87,16 +87,15 @@ void bindSuite(pb::module_& m) {
         o.fork_process = forkPython;
         o.child_main = [&](const SuiteJob& job, const std::string& result) {
           const LoadedScenario s = LoadedScenario::load(job.scenario_file);
-          PythonPlanner p(planner, pname, images, CameraRig::nuscenes(width, height));
           RunOneOptions r;
+          r.rig = CameraRig::nuscenes(width, height);  // one rig: the planner's and the renderer's
+          PythonPlanner p(planner, pname, images, r.rig);
           r.out = result;
           r.loop = loop;
           r.seed = job.seed;
           r.log = log;
           r.video = video;
           r.video_every = video_every;
-          r.width = width;
-          r.height = height;
           const int rc = runOne(s.spec, *s.net, p, r);
           flushStreams();
           return rc;
@@ -123,7 +122,7 @@ void bindSuite(pb::module_& m) {
       pb::arg("resume") = false, pb::arg("cameras") = pb::none(), pb::arg("name") = pb::none(),
       pb::arg("weights") = "", pb::arg("seed") = pb::none(), pb::arg("loop_config") = "",
       pb::arg("log") = false, pb::arg("video") = false, pb::arg("video_every") = 1,
-      pb::arg("width") = 176, pb::arg("height") = 99,
+      pb::arg("width") = CameraRig::kDefaultWidth, pb::arg("height") = CameraRig::kDefaultHeight,
       "runs planner(obs) -> plan on every (scenario, seed) of a suite or scenario file, each in "
       "a forked worker; writes results.json, report.md, report.html (and videos) into out and "
       "returns results.json");

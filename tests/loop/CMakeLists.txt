@@ -11,6 +11,7 @@ invd_test(test_suites suites_test.cpp invd_loop)
 invd_test(test_run_trace run_trace_test.cpp invd_loop)
 invd_test(test_html_report html_report_test.cpp invd_loop)
 invd_test(test_simulator simulator_test.cpp invd_loop)
+invd_test(test_run_one run_one_test.cpp invd_loop)
 # The in-process fuzz cases run in both builds; model configs and the `invdrive check` cases
 # need the full one.
 if(TARGET invdrive)

@@ -168,6 +168,24 @@ TEST(Config, ASuiteListingAScenarioTwiceIsRefused) {
   EXPECT_EQ(loadSuite((dir / "allowed.yaml").string()).scenario_files.size(), 3u);
 }
 
+TEST(Config, ALoopConfigReadsBackFromItsYamlExactly) {
+  LoopConfig c;
+  c.replan_period = 0.7;
+  c.on_collision = "continue";
+  c.corridor_tolerance = 1.0 / 3.0;  // not a short decimal: the digits must survive
+  c.controller.speed_gain = 2.25;
+  c.limits.max_decel = 6.5;
+  const std::string file = writeScenario("loop_round_trip", toYaml(c));
+  const LoopConfig back = loadLoopConfig(file);
+  EXPECT_EQ(back.replan_period, c.replan_period);
+  EXPECT_EQ(back.on_collision, "continue");
+  EXPECT_EQ(back.corridor_tolerance, c.corridor_tolerance);
+  EXPECT_EQ(back.controller.speed_gain, 2.25);
+  EXPECT_EQ(back.limits.max_decel, 6.5);
+  EXPECT_EQ(toYaml(back), toYaml(c));
+  EXPECT_NE(toYaml(LoopConfig{}), toYaml(c));
+}
+
 TEST(Config, EveryCommittedScenarioLoads) {
   for (const auto& suite : {"default", "train", "eval"}) {
     const SuiteSpec s =

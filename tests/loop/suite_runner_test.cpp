@@ -11,6 +11,7 @@
 #include <string>
 
 #include "planner/dataset.h"
+#include "sim/loop/config.h"
 #include "sim/loop/provenance.h"
 #include "sim/loop/results.h"
 #include "sim/metrics/compare.h"
@@ -150,6 +151,30 @@ std::vector<nlohmann::json> runWithChild(const std::string& tag, const std::stri
   auto results = runSuiteJobs(jobs, o);
   writeSuiteOutputs({tag, "constant-velocity", "", results}, o.out_dir);
   return results;
+}
+
+// The loop config is parsed once, by run: its children read the parent's resolved copy and
+// refuse one whose hash differs from what the parent handed them.
+TEST(SuiteRunner, ChildrenReadTheLoopConfigTheParentChecked) {
+  const fs::path dir = freshDir("invd_suite_loop_config");
+  std::ofstream(dir / "loop.yaml") << "# a comment the copy does not keep\nreplan_period: 1.0\n";
+  std::ofstream(dir / "fine.yaml")
+      << "name: fine\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 3\n"
+      << "ego: {route: [eb1], depart_pos: 20}\n";
+  const fs::path out = dir / "out";
+  ASSERT_EQ(sh(kInvdrive + " run " + (dir / "fine.yaml").string() + " --loop-config " +
+               (dir / "loop.yaml").string() + " --out " + out.string()),
+            0);
+  const fs::path resolved = out / "loop_config.resolved.yaml";
+  ASSERT_TRUE(fs::exists(resolved));
+  EXPECT_EQ(toYaml(loadLoopConfig(resolved.string())).find("replan_period: 1\n"), 0u);
+  const std::string one = kInvdrive + " run-one " + (dir / "fine.yaml").string() +
+                          " --loop-config " + resolved.string() + " --loop-config-sha256 ";
+  const std::string hash = sha256File(resolved.string());
+  EXPECT_EQ(sh(one + hash + " --out " + (dir / "a.json").string()), 0);
+  std::ofstream(resolved, std::ios::app) << "# edited\n";
+  EXPECT_EQ(sh(one + hash + " --out " + (dir / "b.json").string()), 2);
+  EXPECT_FALSE(fs::exists(dir / "b.json"));
 }
 
 TEST(SuiteRunner, APlannerThatThrowsIsAFaultAndTheRunGoesOn) {

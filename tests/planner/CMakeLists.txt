@@ -19,6 +19,12 @@ if(TARGET invd_invdriver)
   invd_test(test_invdriver_open_loop invdriver_open_loop_test.cpp invd_invdriver)
   invd_test(test_invdriver_motion_decoder invdriver_motion_decoder_test.cpp invd_invdriver)
   invd_test(test_invdriver_fast_inference invdriver_fast_inference_test.cpp invd_invdriver)
+  # The kernels' AVX2 and SSE2 copies, forced on any host that runs them (planner/invdriver/per_isa.h).
+  foreach(isa avx2 sse2)
+    add_test(NAME FastInferenceOn_${isa} COMMAND test_invdriver_fast_inference
+                                                 --gtest_filter=-PlannerProfile.*)
+    set_tests_properties(FastInferenceOn_${isa} PROPERTIES ENVIRONMENT INVD_ISA=${isa} TIMEOUT 600)
+  endforeach()
   invd_test(test_invdriver_runtime invdriver_runtime_test.cpp invd_invdriver)
   invd_test(test_invdriver_fast_norm invdriver_fast_norm_test.cpp invd_invdriver)
   invd_test(test_invdriver_fast_linear invdriver_fast_linear_test.cpp invd_invdriver)

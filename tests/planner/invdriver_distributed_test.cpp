@@ -50,51 +50,65 @@ TrainOptions egoMlpOptions(const std::string& dir) {
   return o;
 }
 
-TEST(Distributed, TwoRanksOfBatchBEqualOneProcessOfBatch2B) {
-  const std::string dir = tempDir("distributed");
-  {  // 16 samples whose futures are all valid: the loss is a plain mean over the batch
-    Shard sh;
-    sh.scenario = "d";
-    sh.map = "maps/synthetic.net.xml";
-    sh.rig = syntheticRig(32, 18);
-    for (int k = 0; k < 16; ++k) {
-      DatasetSample s = syntheticSample(k, 32, 18);
-      s.ego_future_valid.assign(s.ego_future.size(), 1);
-      sh.samples.push_back(s);
-    }
-    std::filesystem::create_directories(dir + "/data/shards");
-    writeShard(sh, dir + "/data/shards/d.shard");
+// 16 samples whose futures are all valid (the loss is a plain mean over the batch) in dir/data.
+void writeSixteenSamples(const std::string& dir) {
+  Shard sh;
+  sh.scenario = "d";
+  sh.map = "maps/synthetic.net.xml";
+  sh.rig = syntheticRig(32, 18);
+  for (int k = 0; k < 16; ++k) {
+    DatasetSample s = syntheticSample(k, 32, 18);
+    s.ego_future_valid.assign(s.ego_future.size(), 1);
+    sh.samples.push_back(s);
   }
-  // The ranks fork before this process runs any LibTorch op (OpenMP does not survive fork).
+  std::filesystem::create_directories(dir + "/data/shards");
+  writeShard(sh, dir + "/data/shards/d.shard");
+}
+
+// Forks two ranks of batch 2 that train into dir/two-ranks.pt, each once per entry of `runs`
+// (a stop_after_steps, -1 for none; every run after the first resumes), each run meeting
+// through its own FileStore. The ranks fork before this process runs any LibTorch op (OpenMP
+// does not survive fork).
+std::vector<pid_t> forkTwoRanks(const std::string& dir, const std::vector<int>& runs) {
   std::vector<pid_t> ranks;
   for (int r = 0; r < 2; ++r) {
     const pid_t pid = fork();
-    ASSERT_GE(pid, 0);
-    if (pid == 0) {
-      int rc = 1;
+    if (pid != 0) {
+      ranks.push_back(pid);
+      continue;
+    }
+    int rc = 0;
+    for (size_t k = 0; k < runs.size() && rc == 0; ++k) {
+      rc = 1;
       try {
         DistributedOptions d;
         d.rank = r;
         d.world_size = 2;
-        d.file_store = dir + "/store";
+        d.file_store = dir + "/store-" + std::to_string(k);
         d.timeout_s = 60;
         TrainingGroup group(d);
         TrainOptions o = egoMlpOptions(dir);
         o.batch_size = 2;
         o.group = &group;
         o.out = dir + "/two-ranks.pt";
-        rc = train(o);
+        o.resume = k > 0;
+        o.stop_after_steps = runs[k];
+        TrainSummary sum;
+        rc = train(o, &sum);
+        if (rc == 0 && runs[k] >= 0 && sum.step != runs[k]) rc = 3;  // it did stop there
       } catch (const std::exception& e) {
         std::fprintf(stderr, "rank %d: %s\n", r, e.what());
       }
-      _exit(rc);
     }
-    ranks.push_back(pid);
+    _exit(rc);
   }
-  TrainOptions one = egoMlpOptions(dir);
-  one.batch_size = 4;
-  one.out = dir + "/one-process.pt";
-  ASSERT_EQ(train(one), 0);
+  return ranks;
+}
+
+// Waits for the ranks; then the largest difference between the parameters of dir/one-process.pt
+// and dir/two-ranks.pt must be below 1e-5 of the largest parameter, and training must have
+// moved them.
+void expectRanksEqualOneProcess(const std::string& dir, const std::vector<pid_t>& ranks) {
   for (const pid_t pid : ranks) {
     int status = 0;
     waitpid(pid, &status, 0);
@@ -116,6 +130,32 @@ TEST(Distributed, TwoRanksOfBatchBEqualOneProcessOfBatch2B) {
     moved = std::max(moved, (pa[i] - p0[i]).abs().max().item<double>());
   EXPECT_LT(diff, 1e-5 * scale) << "max |difference| " << diff << ", max |parameter| " << scale;
   EXPECT_GT(moved, 1e-4) << "training did not move the parameters";
+}
+
+void trainOneProcessOfBatchFour(const std::string& dir) {
+  TrainOptions one = egoMlpOptions(dir);
+  one.batch_size = 4;
+  one.out = dir + "/one-process.pt";
+  ASSERT_EQ(train(one), 0);
+}
+
+TEST(Distributed, TwoRanksOfBatchBEqualOneProcessOfBatch2B) {
+  const std::string dir = tempDir("distributed");
+  writeSixteenSamples(dir);
+  const auto ranks = forkTwoRanks(dir, {-1});
+  trainOneProcessOfBatchFour(dir);
+  expectRanksEqualOneProcess(dir, ranks);
+  std::filesystem::remove_all(dir);
+}
+
+// Two ranks stopped after 3 of 6 steps and resumed (a new group, as after a requeue) end where
+// one uninterrupted process does: the resume restores every rank.
+TEST(Distributed, TwoRanksStoppedAndResumedContinueTheSameRun) {
+  const std::string dir = tempDir("distributed_resume");
+  writeSixteenSamples(dir);
+  const auto ranks = forkTwoRanks(dir, {3, -1});
+  trainOneProcessOfBatchFour(dir);
+  expectRanksEqualOneProcess(dir, ranks);
   std::filesystem::remove_all(dir);
 }
 

@@ -3,6 +3,8 @@
 // names every stage.
 #include <gtest/gtest.h>
 
+#include <cstdlib>
+#include <cstring>
 #include <limits>
 #include <tuple>
 
@@ -10,6 +12,7 @@
 #include "planner/invdriver/fast_kernels.h"
 #include "planner/invdriver/fast_sampling.h"
 #include "planner/invdriver/model.h"
+#include "planner/invdriver/per_isa.h"
 #include "planner/invdriver/profile.h"
 
 namespace invd {
@@ -211,6 +214,18 @@ TEST(FastInference, ReferenceKernelsGiveTheSameOutputs) {
   const ModelOutput a = fast(in), b = reference(in);
   expectSameOutputs(a, b, 1e-4);
   expectSameOutputs(fast(in), a, 1e-6);  // the cached queries, reused
+}
+
+// CTest runs this file three times: on the widest instruction set, with INVD_ISA=avx2 and with
+// INVD_ISA=sse2 (tests/planner/CMakeLists.txt); every path must give LibTorch's outputs above.
+TEST(FastInference, RunsOnTheInstructionSetAsked) {
+  const char* asked = std::getenv("INVD_ISA");
+  const std::string isa = kernelIsa();
+  if (isa == "baseline") GTEST_SKIP() << "the kernels are compiled once in this build";
+  if (asked && *asked)
+    EXPECT_EQ(isa, asked);
+  else
+    EXPECT_TRUE(isa == "avx512" || isa == "avx2" || isa == "sse2") << isa;
 }
 
 TEST(FastInference, TheCachedMapQueriesFollowAParameterChange) {

@@ -44,7 +44,7 @@ find_package(benchmark REQUIRED)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs videoio)
 find_library(SUMO_LIB sumocpp REQUIRED)
 find_path(SUMO_INCLUDE libsumo/libsumo.h REQUIRED)
-# Optional: the Python module and python: planners (sim/python/), here so every folder sees them.
+# Optional: the Python module and python: planners (tools/pybind/), here so every folder sees them.
 if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python of the invdrive module")
 endif()
@@ -91,11 +91,13 @@ add_subdirectory(sim/metrics)
 add_subdirectory(render)
 add_subdirectory(planner)
 add_subdirectory(sim/loop)
-# The Python module (sim/python/) links the simulator libraries into a shared object.
+add_subdirectory(tools/report)
+add_subdirectory(tools/suite)
+# The Python module (tools/pybind/) links the simulator libraries into a shared object.
 set_target_properties(invd_world invd_traffic invd_collision invd_metrics invd_render invd_planner
-                      invd_loop PROPERTIES POSITION_INDEPENDENT_CODE ON)
+                      invd_loop invd_report invd_suite PROPERTIES POSITION_INDEPENDENT_CODE ON)
+add_subdirectory(tools/pybind)
 if(NOT INVD_SIM_ONLY)
-  add_subdirectory(sim/python)
   add_subdirectory(tools)
 endif()
 

@@ -9,7 +9,7 @@
 #include <memory>
 #include <random>
 
-#include "planner/planner.h"
+#include "planner/labelled_planner.h"
 
 namespace invd {
 
@@ -24,17 +24,8 @@ struct MixtureOptions {
   double perturb_recovery = 3.0;   // s after one ends before another may start
 };
 
-// What one planning call did, handed to the observer (a dataset recorder).
-struct MixtureCall {
-  const Observation& obs;
-  const Scene& scene;
-  const Plan& teacher;  // the label
-  bool teacher_drove;
-  bool perturbed;
-};
-
 // Privileged, since the teacher is; the learner is handed the Scene only if it is privileged.
-class MixturePlanner : public PrivilegedPlanner {
+class MixturePlanner : public LabelledPlanner {
  public:
   MixturePlanner(std::unique_ptr<Planner> learner, std::unique_ptr<Planner> teacher,
                  const MixtureOptions& options);
@@ -44,7 +35,6 @@ class MixturePlanner : public PrivilegedPlanner {
     return learner_->needsSceneMap() || teacher_->needsSceneMap();
   }
 
-  std::function<void(const MixtureCall&)> on_plan;
   int calls() const { return calls_; }
   int teacherCalls() const { return teacher_calls_; }
   int perturbedCalls() const { return perturbed_calls_; }

@@ -11,12 +11,12 @@
 #include <numeric>
 
 #include "sim/loop/config.h"
-#include "sim/loop/results.h"
-#include "sim/loop/stop_signals.h"
 #include "sim/world/atomic_file.h"
 #include "tools/ablate.h"
 #include "tools/child_process.h"
 #include "tools/commands.h"
+#include "tools/report/results.h"
+#include "tools/suite/stop_signals.h"
 
 namespace invd {
 namespace fs = std::filesystem;

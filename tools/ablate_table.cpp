@@ -7,12 +7,12 @@
 #include <fstream>
 #include <limits>
 
-#include "sim/loop/html_report.h"
-#include "sim/loop/results.h"
 #include "sim/metrics/hierarchical_bootstrap.h"
 #include "sim/world/atomic_file.h"
 #include "tools/ablate.h"
 #include "tools/interval_chart.h"
+#include "tools/report/html_report.h"
+#include "tools/report/results.h"
 
 namespace invd {
 namespace fs = std::filesystem;

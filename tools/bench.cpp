@@ -15,7 +15,7 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/baselines.h"
-#include "planner/invdriver/per_isa.h"
+#include "planner/invdriver/fast/per_isa.h"
 #include "planner/invdriver/profile.h"
 #include "planner/invdriver/runtime.h"
 #include "render/memory.h"

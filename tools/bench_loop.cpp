@@ -7,10 +7,10 @@
 
 #include "planner/invdriver/inference.h"
 #include "render/scene_renderer.h"
-#include "sim/loop/run_one.h"
 #include "sim/loop/scenario_runner.h"
 #include "sim/metrics/scenario_metrics.h"
 #include "sim/traffic/map_extraction.h"
+#include "tools/suite/run_one.h"
 
 namespace invd {
 namespace {

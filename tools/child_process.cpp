@@ -10,7 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 
-#include "sim/loop/stop_signals.h"
+#include "tools/suite/stop_signals.h"
 
 namespace invd {
 

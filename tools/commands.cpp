@@ -8,17 +8,17 @@
 #include <thread>
 
 #include "planner/baselines.h"
-#include "sim/loop/html_report.h"
-#include "sim/loop/provenance.h"
-#include "sim/loop/results.h"
-#include "sim/loop/run_one.h"
-#include "sim/loop/run_trace.h"
-#include "sim/loop/shards.h"
 #include "sim/loop/video_observer.h"
 #include "sim/traffic/map_extraction.h"
 #include "sim/traffic/route_path.h"
 #include "sim/world/atomic_file.h"
 #include "tools/python_planner.h"
+#include "tools/report/html_report.h"
+#include "tools/report/results.h"
+#include "tools/report/run_trace.h"
+#include "tools/suite/provenance.h"
+#include "tools/suite/run_one.h"
+#include "tools/suite/shards.h"
 
 namespace invd {
 namespace fs = std::filesystem;

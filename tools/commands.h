@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 #include "planner/mixture.h"
 #include "planner/planner_factory.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/config.h"
-#include "sim/loop/run_one.h"
-#include "sim/loop/suite_jobs.h"
-#include "sim/loop/suite_runner.h"
 #include "sim/world/camera_rig.h"
+#include "tools/suite/run_one.h"
+#include "tools/suite/suite_jobs.h"
+#include "tools/suite/suite_runner.h"
 
 namespace CLI {
 class App;
@@ -48,7 +48,7 @@ struct TrainArgs {
   int oversample_turns = 1, oversample_braking = 1;  // copies per epoch of rare samples
   int eval_every = 500;
   double lr = 2e-4, time_budget = 0, checkpoint_minutes = 5;
-  bool dist = false;       // one rank of a data-parallel run (planner/invdriver/distributed.h)
+  bool dist = false;  // one rank of a data-parallel run (planner/invdriver/train/distributed.h)
   std::string dist_store;  // with dist: rendezvous through this file instead of MASTER_ADDR
 };
 
@@ -122,7 +122,7 @@ int cmdCompare(const CompareArgs& args, const std::string& program);
 // the file, rows and suite, and list each step as done or to do, running nothing.
 int cmdAblate(const std::string& file, const std::string& out, const std::string& program,
               bool dry_run = false);
-// Writes dir/report.html (sim/loop/html_report.h) and logs its path; a failure is logged only.
+// Writes dir/report.html (tools/report/html_report.h) and logs its path; a failure is logged only.
 void logRunPage(const std::string& dir);
 // Merges the outputs of `run --shard` (or `dataset --shard`) into one suite result (dataset) in
 // out: 0, or 2 naming what is missing, duplicated or of another run.

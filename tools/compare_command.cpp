@@ -10,14 +10,14 @@
 #include <fstream>
 #include <limits>
 
-#include "sim/loop/html_report.h"
-#include "sim/loop/provenance.h"
-#include "sim/loop/results.h"
 #include "sim/metrics/compare.h"
 #include "tools/commands.h"
 #include "tools/compare_video.h"
 #include "tools/interval_chart.h"
 #include "tools/python_planner.h"
+#include "tools/report/html_report.h"
+#include "tools/report/results.h"
+#include "tools/suite/provenance.h"
 
 namespace invd {
 namespace fs = std::filesystem;

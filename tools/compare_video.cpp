@@ -10,8 +10,8 @@
 #include <opencv2/videoio.hpp>
 
 #include "render/video_writer.h"
-#include "sim/loop/results.h"
 #include "tools/child_process.h"
+#include "tools/report/results.h"
 
 namespace invd {
 namespace fs = std::filesystem;

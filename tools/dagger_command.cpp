@@ -9,11 +9,11 @@
 #include <opencv2/imgproc.hpp>
 
 #include "planner/dataset.h"
-#include "planner/invdriver/distributed.h"
-#include "planner/invdriver/train.h"
-#include "sim/loop/results.h"
-#include "sim/loop/stop_signals.h"
+#include "planner/invdriver/train/distributed.h"
+#include "planner/invdriver/train/train.h"
 #include "tools/commands.h"
+#include "tools/report/results.h"
+#include "tools/suite/stop_signals.h"
 
 namespace invd {
 namespace fs = std::filesystem;

@@ -12,10 +12,10 @@
 #include "render/video_writer.h"
 #include "sim/loop/dataset_recorder.h"
 #include "sim/loop/loop_stepper.h"
-#include "sim/loop/provenance.h"
-#include "sim/loop/stop_signals.h"
 #include "sim/world/frames.h"
 #include "tools/commands.h"
+#include "tools/suite/provenance.h"
+#include "tools/suite/stop_signals.h"
 
 namespace invd {
 namespace fs = std::filesystem;

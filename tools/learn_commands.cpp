@@ -2,14 +2,16 @@
 // (kept in this one file so the other tools compile without its headers).
 #include <spdlog/spdlog.h>
 
-#include "planner/invdriver/distributed.h"
+#include <filesystem>
+
+#include "planner/invdriver/eval/open_loop.h"
 #include "planner/invdriver/learned_planners.h"
-#include "planner/invdriver/open_loop.h"
-#include "planner/invdriver/train.h"
+#include "planner/invdriver/train/distributed.h"
+#include "planner/invdriver/train/train.h"
 #include "sim/loop/config.h"
-#include "sim/loop/stop_signals.h"
 #include "tools/commands.h"
 #include "tools/python_planner.h"
+#include "tools/suite/stop_signals.h"
 
 namespace invd {
 
@@ -116,7 +118,10 @@ int cmdTrain(const TrainArgs& a) {
   try {
     rc = train(o, &summary);
   } catch (const std::exception& e) {  // a collective failed: another rank died or timed out
-    spdlog::error("train: {}; the last checkpoint ({}) is kept", e.what(), a.out);
+    if (std::filesystem::exists(a.out))
+      spdlog::error("train: {}; the last checkpoint ({}) is kept", e.what(), a.out);
+    else
+      spdlog::error("train: {}; no checkpoint was written yet ({})", e.what(), a.out);
     return 1;
   }
   spdlog::info("train: step {} of {} ({}), {:.2f} samples/s, checkpoint {}", summary.step, a.steps,

@@ -7,10 +7,10 @@
 #include <climits>
 
 #include "planner/baselines.h"
-#include "sim/loop/stop_signals.h"
 #include "tools/commands.h"
 #include "tools/network_generator.h"
 #include "tools/python_planner.h"
+#include "tools/suite/stop_signals.h"
 
 namespace {
 
@@ -282,7 +282,7 @@ int main(int argc, char** argv) {
     const int rc = app.exit(e);
     return rc == 0 ? 0 : 2;
   }
-  // The long commands take SIGINT and SIGTERM themselves (sim/loop/stop_signals.h): they stop
+  // The long commands take SIGINT and SIGTERM themselves (tools/suite/stop_signals.h): they stop
   // their children, keep what finished, and exit 130 / 143. Blocked before any thread starts.
   const bool dataset_run = *ds_cmd && inspect_dir.empty() && preview_dir.empty();
   if (*run_cmd || dataset_run || *train_cmd || *dagger_cmd || *ablate_cmd) invd::blockStopSignals();

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "sim/loop/config.h"
-#include "sim/python/py_planner.h"
+#include "tools/pybind/py_planner.h"
 
 namespace invd {
 namespace pb = pybind11;

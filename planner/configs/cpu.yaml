@@ -1,5 +1,5 @@
 # InVDriver, `cpu` profile (MODEL.md "Sizes"): the default recipe trained on two CPU cores.
-# Keys mirror InvDriverConfig (planner/invdriver/config.h); unset keys take the profile's value,
+# Keys mirror InvDriverConfig (planner/invdriver/model/config.h); unset keys take the profile's value,
 # unknown keys are an error. Every key is listed here with the profile's value.
 profile: cpu
 embed_dim: 64                   # transformer width d

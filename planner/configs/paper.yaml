@@ -1,5 +1,5 @@
 # InVDriver, `paper` profile (MODEL.md "Sizes"): VAD-Tiny-like sizes for a GPU machine.
-# Keys mirror InvDriverConfig (planner/invdriver/config.h); every key is listed with its value.
+# Keys mirror InvDriverConfig (planner/invdriver/model/config.h); every key is listed with its value.
 profile: paper
 embed_dim: 256                  # transformer width d
 num_heads: 8

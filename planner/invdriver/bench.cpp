@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "planner/invdriver/inference.h"
-#include "planner/invdriver/intra_attention.h"
+#include "planner/invdriver/model/intra_attention.h"
 #include "planner/invdriver/runtime.h"
 
 namespace invd {

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <string>
 
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 #include "planner/planner.h"
 #include "sim/world/camera_rig.h"
 

@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "planner/invdriver/perception_noise.h"
+#include "planner/invdriver/model/perception_noise.h"
 #include "planner/scene_labels.h"
 
 namespace invd {

@@ -6,11 +6,11 @@
 #include <chrono>
 #include <stdexcept>
 
-#include "planner/invdriver/batch.h"
-#include "planner/invdriver/decode.h"
-#include "planner/invdriver/model.h"
+#include "planner/invdriver/eval/decode.h"
+#include "planner/invdriver/model/model.h"
 #include "planner/invdriver/profiled_stage.h"
 #include "planner/invdriver/runtime.h"
+#include "planner/invdriver/train/batch.h"
 
 namespace invd {
 namespace {

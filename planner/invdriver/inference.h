@@ -8,7 +8,7 @@
 #include <string>
 
 #include "planner/dataset.h"
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 #include "planner/planner.h"
 #include "sim/world/camera_rig.h"
 

@@ -12,8 +12,8 @@
 #include <string>
 
 #include "planner/invdriver/bench.h"
-#include "planner/invdriver/fast_kernels.h"
-#include "planner/invdriver/fast_linear.h"
+#include "planner/invdriver/fast/fast_kernels.h"
+#include "planner/invdriver/fast/fast_linear.h"
 #include "planner/invdriver/inference.h"
 
 namespace invd {

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 
 namespace invd {
 

@@ -97,7 +97,7 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
   return shard;
 }
 
-Shard recordMixtureRollout(const RunContext& ctx, MixturePlanner& planner, SceneRenderer& renderer,
+Shard recordMixtureRollout(const RunContext& ctx, LabelledPlanner& planner, SceneRenderer& renderer,
                            const CameraRig& rig, const DatasetOptions& options) {
   Shard shard = emptyShard(ctx, rig);
   renderer.setStaticMap(ctx.map.elements, ctx.map.drivable);

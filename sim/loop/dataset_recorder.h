@@ -3,7 +3,7 @@
 #pragma once
 
 #include "planner/dataset.h"
-#include "planner/mixture.h"
+#include "planner/labelled_planner.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
 
@@ -23,7 +23,7 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
 // planning call (ctx.loop.replan_period apart; keep it at the 0.5 s keyframe rate) from the
 // state it planned in, labelled with the teacher's plan; agent futures come from the rollout.
 // ctx.cameras must be set when the learner needs images (they are reused for the sample).
-Shard recordMixtureRollout(const RunContext& ctx, MixturePlanner& planner, SceneRenderer& renderer,
+Shard recordMixtureRollout(const RunContext& ctx, LabelledPlanner& planner, SceneRenderer& renderer,
                            const CameraRig& rig, const DatasetOptions& options = {});
 
 // The labels of one keyframe (no images, no futures): what a sample holds about the scene now.

@@ -1,37 +1,17 @@
 invd_test(test_config config_test.cpp invd_loop)
 invd_test(test_vehicle_model vehicle_model_test.cpp invd_loop)
 invd_test(test_plan_check plan_check_test.cpp invd_loop)
-invd_test(test_provenance provenance_test.cpp invd_loop)
-invd_test(test_shards shards_test.cpp invd_loop)
 invd_test(test_yaml_reader yaml_reader_test.cpp invd_loop)
 invd_test(test_closed_loop closed_loop_test.cpp invd_loop)
 invd_test(test_generated_networks generated_networks_test.cpp invd_loop)
 invd_test(test_dataset_recorder dataset_recorder_test.cpp invd_loop)
 invd_test(test_suites suites_test.cpp invd_loop)
-invd_test(test_run_trace run_trace_test.cpp invd_loop)
-invd_test(test_html_report html_report_test.cpp invd_loop)
-invd_test(test_simulator simulator_test.cpp invd_loop)
-invd_test(test_run_one run_one_test.cpp invd_loop)
 # The in-process fuzz cases run in both builds; model configs and the `invdrive check` cases
 # need the full one.
 if(TARGET invdrive)
   invd_test(test_fuzz_inputs fuzz_inputs_test.cpp invd_loop invd_invdriver)
   target_compile_definitions(test_fuzz_inputs PRIVATE INVD_FULL_BUILD=1)
   add_dependencies(test_fuzz_inputs invdrive)
-  invd_test(test_suite_runner suite_runner_test.cpp invd_loop)
-  add_dependencies(test_suite_runner invdrive)
-  add_executable(throwing_planner_child throwing_planner_child.cpp)
-  target_link_libraries(throwing_planner_child PRIVATE invd_loop)
-  add_dependencies(test_suite_runner throwing_planner_child)
-  # report.html in headless Chromium; a test that cannot get the browser is reported as skipped.
-  add_executable(test_report_browser report_browser_test.cpp)
-  target_link_libraries(test_report_browser PRIVATE nlohmann_json::nlohmann_json GTest::gtest
-                                                    GTest::gtest_main)
-  target_compile_definitions(test_report_browser PRIVATE INVD_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
-                                                         INVD_BINARY_DIR="${PROJECT_BINARY_DIR}")
-  add_dependencies(test_report_browser invdrive)
-  gtest_discover_tests(test_report_browser DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900 RUN_SERIAL
-                       TRUE SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]")
 else()
   invd_test(test_fuzz_inputs fuzz_inputs_test.cpp invd_loop)
 endif()

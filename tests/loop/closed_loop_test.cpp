@@ -6,7 +6,7 @@
 
 #include "planner/baselines.h"
 #include "planner/planner_factory.h"
-#include "sim/loop/results.h"
+#include "sim/loop/run_result.h"
 #include "sim/loop/scenario_runner.h"
 #include "sim/metrics/scenario_metrics.h"
 #include "sim/traffic/route_path.h"

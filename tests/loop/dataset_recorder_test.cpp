@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "planner/baselines.h"
+#include "planner/mixture.h"
 #include "sim/metrics/scenario_metrics.h"
 #include "sim/metrics/suite_metrics.h"
 #include "sim/traffic/route_path.h"

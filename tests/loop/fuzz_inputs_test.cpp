@@ -17,7 +17,7 @@
 #include <tuple>
 
 #ifdef INVD_FULL_BUILD
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 #endif
 #include "sim/loop/config.h"
 #include "sim/traffic/route_path.h"

@@ -2,7 +2,7 @@ invd_test(test_baselines baselines_test.cpp invd_planner)
 invd_test(test_dataset dataset_test.cpp invd_planner)
 invd_test(test_mixture mixture_test.cpp invd_planner)
 invd_test(test_planner_factory planner_factory_test.cpp invd_planner)
-invd_test(test_weights_manifest weights_manifest_test.cpp invd_loop)
+invd_test(test_weights_manifest weights_manifest_test.cpp invd_suite)
 if(TARGET invd_invdriver)
   invd_test(test_invdriver_intra_attention invdriver_intra_attention_test.cpp invd_invdriver)
   invd_test(test_invdriver_config invdriver_config_test.cpp invd_invdriver)
@@ -19,7 +19,7 @@ if(TARGET invd_invdriver)
   invd_test(test_invdriver_open_loop invdriver_open_loop_test.cpp invd_invdriver)
   invd_test(test_invdriver_motion_decoder invdriver_motion_decoder_test.cpp invd_invdriver)
   invd_test(test_invdriver_fast_inference invdriver_fast_inference_test.cpp invd_invdriver)
-  # The kernels' AVX2 and SSE2 copies, forced on any host that runs them (planner/invdriver/per_isa.h).
+  # The kernels' AVX2 and SSE2 copies, forced on any host that runs them (planner/invdriver/fast/per_isa.h).
   foreach(isa avx2 sse2)
     add_test(NAME FastInferenceOn_${isa} COMMAND test_invdriver_fast_inference
                                                  --gtest_filter=-PlannerProfile.*)

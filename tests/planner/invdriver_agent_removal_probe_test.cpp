@@ -2,7 +2,7 @@
 // behind a lead vehicle and otherwise drives on at 10 m/s.
 #include <gtest/gtest.h>
 
-#include "planner/invdriver/agent_removal_probe.h"
+#include "planner/invdriver/eval/agent_removal_probe.h"
 
 namespace invd {
 namespace {

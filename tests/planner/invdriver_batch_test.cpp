@@ -8,8 +8,8 @@
 #include <set>
 
 #include "invdriver_synthetic.h"
-#include "planner/invdriver/batch.h"
-#include "planner/invdriver/dataset_index.h"
+#include "planner/invdriver/train/batch.h"
+#include "planner/invdriver/train/dataset_index.h"
 
 namespace invd {
 namespace {

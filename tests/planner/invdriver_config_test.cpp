@@ -3,7 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 
 namespace invd {
 namespace {

@@ -1,4 +1,4 @@
-// Data-parallel training (planner/invdriver/distributed.h) on two processes of this machine,
+// Data-parallel training (planner/invdriver/train/distributed.h) on two processes of this machine,
 // meeting through a FileStore in a temporary folder: after k steps two ranks of batch b hold the
 // parameters that one process of batch 2b reaches on the same samples, and the ranks' shares of
 // an epoch are disjoint and cover it.
@@ -9,9 +9,9 @@
 
 #include <set>
 
-#include "planner/invdriver/distributed.h"
 #include "planner/invdriver/ego_mlp.h"
-#include "planner/invdriver/train.h"
+#include "planner/invdriver/train/distributed.h"
+#include "planner/invdriver/train/train.h"
 #include "tests/planner/invdriver_synthetic.h"
 
 namespace invd {

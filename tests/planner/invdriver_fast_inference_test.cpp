@@ -8,11 +8,11 @@
 #include <limits>
 #include <tuple>
 
-#include "planner/invdriver/config.h"
-#include "planner/invdriver/fast_kernels.h"
-#include "planner/invdriver/fast_sampling.h"
-#include "planner/invdriver/model.h"
-#include "planner/invdriver/per_isa.h"
+#include "planner/invdriver/fast/fast_kernels.h"
+#include "planner/invdriver/fast/fast_sampling.h"
+#include "planner/invdriver/fast/per_isa.h"
+#include "planner/invdriver/model/config.h"
+#include "planner/invdriver/model/model.h"
 #include "planner/invdriver/profile.h"
 
 namespace invd {

@@ -4,7 +4,7 @@
 
 #include <tuple>
 
-#include "planner/invdriver/fast_linear.h"
+#include "planner/invdriver/fast/fast_linear.h"
 
 namespace invd {
 namespace {

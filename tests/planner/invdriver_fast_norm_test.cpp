@@ -4,7 +4,7 @@
 
 #include <tuple>
 
-#include "planner/invdriver/fast_norm.h"
+#include "planner/invdriver/fast/fast_norm.h"
 
 namespace invd {
 namespace {

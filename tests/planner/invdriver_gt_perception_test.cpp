@@ -4,11 +4,11 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "planner/invdriver/batch.h"
-#include "planner/invdriver/losses.h"
-#include "planner/invdriver/model.h"
-#include "planner/invdriver/perception_noise.h"
-#include "planner/invdriver/trainee.h"
+#include "planner/invdriver/model/model.h"
+#include "planner/invdriver/model/perception_noise.h"
+#include "planner/invdriver/train/batch.h"
+#include "planner/invdriver/train/losses.h"
+#include "planner/invdriver/train/trainee.h"
 #include "tests/planner/invdriver_synthetic.h"
 
 namespace invd {

@@ -7,7 +7,7 @@
 #include <random>
 #include <set>
 
-#include "planner/invdriver/hungarian.h"
+#include "planner/invdriver/train/hungarian.h"
 
 namespace invd {
 namespace {

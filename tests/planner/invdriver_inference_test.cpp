@@ -9,10 +9,10 @@
 #include <cstdio>
 
 #include "invdriver_synthetic.h"
-#include "planner/invdriver/batch.h"
 #include "planner/invdriver/bench.h"
-#include "planner/invdriver/decode.h"
-#include "planner/invdriver/model.h"  // checkpoints for the tests below
+#include "planner/invdriver/eval/decode.h"
+#include "planner/invdriver/model/model.h"  // checkpoints for the tests below
+#include "planner/invdriver/train/batch.h"
 
 namespace invd {
 namespace {

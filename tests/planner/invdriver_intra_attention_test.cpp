@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "planner/invdriver/intra_attention.h"
+#include "planner/invdriver/model/intra_attention.h"
 
 namespace invd {
 namespace {

@@ -6,8 +6,8 @@
 #include <cmath>
 
 #include "invdriver_synthetic.h"
-#include "planner/invdriver/layers.h"
-#include "planner/invdriver/losses.h"
+#include "planner/invdriver/model/layers.h"
+#include "planner/invdriver/train/losses.h"
 
 namespace invd {
 namespace {

@@ -8,7 +8,7 @@
 
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/ego_mlp.h"
-#include "planner/invdriver/model.h"
+#include "planner/invdriver/model/model.h"
 #include "sim/world/camera_rig.h"
 
 namespace invd {

@@ -5,7 +5,7 @@
 #include <torch/torch.h>
 
 #include "invdriver_synthetic.h"
-#include "planner/invdriver/motion_decoder.h"
+#include "planner/invdriver/model/motion_decoder.h"
 
 namespace invd {
 namespace {

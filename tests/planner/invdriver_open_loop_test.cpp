@@ -9,9 +9,9 @@
 
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/ego_mlp.h"
-#include "planner/invdriver/image_swap_probe.h"
-#include "planner/invdriver/model.h"
-#include "planner/invdriver/open_loop.h"
+#include "planner/invdriver/eval/image_swap_probe.h"
+#include "planner/invdriver/eval/open_loop.h"
+#include "planner/invdriver/model/model.h"
 
 namespace invd {
 namespace {

@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "invdriver_synthetic.h"
-#include "planner/invdriver/oversampling.h"
+#include "planner/invdriver/train/oversampling.h"
 
 namespace invd {
 namespace {

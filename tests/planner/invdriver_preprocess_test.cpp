@@ -5,7 +5,7 @@
 
 #include <random>
 
-#include "planner/invdriver/batch.h"
+#include "planner/invdriver/train/batch.h"
 
 namespace invd {
 namespace {

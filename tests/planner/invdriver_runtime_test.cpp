@@ -3,7 +3,7 @@
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
-#include "planner/invdriver/fast_kernels.h"
+#include "planner/invdriver/fast/fast_kernels.h"
 #include "planner/invdriver/runtime.h"
 
 namespace invd {

@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "planner/dataset.h"
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 #include "sim/world/camera_rig.h"
 
 namespace invd::synthetic {

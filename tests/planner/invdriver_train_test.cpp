@@ -12,8 +12,8 @@
 
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/ego_mlp.h"
-#include "planner/invdriver/model.h"
-#include "planner/invdriver/train.h"
+#include "planner/invdriver/model/model.h"
+#include "planner/invdriver/train/train.h"
 
 namespace invd {
 namespace {

@@ -10,7 +10,7 @@
 #include "planner/invdriver/ego_mlp_planner.h"
 #include "planner/invdriver/gt_planner.h"
 #include "planner/invdriver/inference.h"
-#include "planner/invdriver/model.h"
+#include "planner/invdriver/model/model.h"
 #include "sim/world/frames.h"
 #include "takes_scene.h"
 

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 #include "sim/loop/config.h"
 
 namespace invd {

@@ -11,7 +11,7 @@
 #include <sstream>
 #include <string>
 
-#include "sim/loop/provenance.h"
+#include "tools/suite/provenance.h"
 
 namespace fs = std::filesystem;
 

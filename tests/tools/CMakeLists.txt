@@ -23,9 +23,6 @@ if(TARGET invd_invdriver)
   invd_test(test_compare_command compare_command_test.cpp invd_render)
   add_dependencies(test_compare_command invdrive)
 endif()
-# SIGTERM / SIGINT to a suite of two workers (runs the invdrive binary).
-invd_test(test_stop_signals stop_signals_test.cpp invd_loop)
-add_dependencies(test_stop_signals invdrive)
 # invdrive dagger --dist with two ranks on this machine (runs the invdrive binary).
 if(TARGET invd_invdriver)
   invd_test(test_dagger_command dagger_command_test.cpp nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "planner/invdriver/config.h"
+#include "planner/invdriver/model/config.h"
 #include "tests/planner/invdriver_synthetic.h"
 #include "tools/ablate_config.h"
 

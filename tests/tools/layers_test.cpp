@@ -15,9 +15,9 @@
 namespace {
 namespace fs = std::filesystem;
 
-const std::vector<std::string> kLayers = {"sim/world",   "sim/traffic", "sim/collision",
-                                          "sim/metrics", "sim/loop",    "sim/python",
-                                          "render",      "planner",     "tools"};
+const std::vector<std::string> kLayers = {
+    "sim/world", "sim/traffic",  "sim/collision", "sim/metrics",  "sim/loop", "render",
+    "planner",   "tools/report", "tools/suite",   "tools/pybind", "tools"};
 
 // Which layers each layer may include (itself always). tools may include everything.
 const std::map<std::string, std::set<std::string>> kMayInclude = {
@@ -28,28 +28,36 @@ const std::map<std::string, std::set<std::string>> kMayInclude = {
     {"render", {"sim/world"}},
     {"planner", {"sim/world"}},
     {"sim/loop", {"sim/world", "sim/traffic", "sim/collision", "sim/metrics", "render", "planner"}},
-    {"sim/python",
-     {"sim/world", "sim/traffic", "sim/collision", "sim/metrics", "render", "planner", "sim/loop"}},
+    {"tools/report", {"sim/world", "sim/metrics", "render"}},
+    {"tools/suite",
+     {"sim/world", "sim/traffic", "sim/collision", "sim/metrics", "sim/loop", "render", "planner",
+      "tools/report"}},
+    {"tools/pybind",
+     {"sim/world", "sim/traffic", "sim/collision", "sim/metrics", "sim/loop", "render", "planner",
+      "tools/report", "tools/suite"}},
 };
 
-// Of planner/, the loop and the Python module see the interface, the factory, the DAgger
-// mixture (two planners the caller built) and the dataset format (with the labels a sample
-// holds of a scene): never a concrete planner.
+// Of planner/, the loop, the suites and the Python module see the interface, the factory, the
+// interface of a planner that hands out labels (what the recorder reads of the DAgger mixture)
+// and the dataset format (with the labels a sample holds of a scene): never a concrete planner.
 const std::set<std::string> kPlannerSeenByTheLoop = {
-    "planner/planner.h", "planner/planner_factory.h", "planner/mixture.h", "planner/dataset.h",
-    "planner/scene_labels.h"};
+    "planner/planner.h", "planner/planner_factory.h", "planner/labelled_planner.h",
+    "planner/dataset.h", "planner/scene_labels.h"};
 
 // Third-party headers (by their first path part) and the only layers that may include them.
 const std::map<std::string, std::set<std::string>> kThirdParty = {
-    {"libsumo", {"sim/traffic"}}, {"utils", {"sim/traffic"}},                        // SUMO
-    {"fcl", {"sim/collision"}},                                                      // FCL
-    {"GL", {"render"}},                                                              // OSMesa
-    {"torch", {"planner"}},       {"ATen", {"planner"}},      {"c10", {"planner"}},  // LibTorch
-    {"pybind11", {"sim/python"}},
+    {"libsumo", {"sim/traffic"}},
+    {"utils", {"sim/traffic"}},  // SUMO
+    {"fcl", {"sim/collision"}},  // FCL
+    {"GL", {"render"}},          // OSMesa
+    {"torch", {"planner"}},
+    {"ATen", {"planner"}},
+    {"c10", {"planner"}},  // LibTorch
+    {"pybind11", {"tools/pybind"}},
 };
 
 // Generated headers that a layer includes by bare name.
-const std::map<std::string, std::string> kGenerated = {{"invd_version.h", "sim/loop"}};
+const std::map<std::string, std::string> kGenerated = {{"invd_version.h", "tools/suite"}};
 
 std::string layerOf(const std::string& path) {
   std::string best;
@@ -129,7 +137,7 @@ TEST(Layers, TheCheckRefusesTheEdgesTheTableForbids) {
     return violation({file, 1, quoted, target});
   };
   EXPECT_NE(why("planner/baselines.h", "sim/traffic/network.h"), "");
-  EXPECT_NE(why("planner/invdriver/model.cpp", "sim/collision/ttc.h"), "");
+  EXPECT_NE(why("planner/invdriver/model/model.cpp", "sim/collision/ttc.h"), "");
   EXPECT_NE(why("planner/mixture.cpp", "render/bev_canvas.h"), "");
   EXPECT_NE(why("planner/dataset.cpp", "libsumo/libsumo.h", false), "");
   EXPECT_NE(why("planner/dataset.cpp", "GL/osmesa.h", false), "");
@@ -139,11 +147,16 @@ TEST(Layers, TheCheckRefusesTheEdgesTheTableForbids) {
   EXPECT_NE(why("sim/collision/infractions.h", "sim/metrics/records.h"), "");
   EXPECT_NE(why("sim/metrics/scenario_metrics.h", "sim/collision/ttc.h"), "");
   EXPECT_NE(why("sim/loop/scenario_runner.cpp", "planner/baselines.h"), "");
-  EXPECT_NE(why("sim/loop/run_one.cpp", "planner/invdriver/inference.h"), "");
+  EXPECT_NE(why("tools/suite/run_one.cpp", "planner/invdriver/inference.h"), "");
+  EXPECT_NE(why("sim/loop/dataset_recorder.h", "planner/mixture.h"), "");
+  EXPECT_NE(why("sim/loop/scenario_runner.cpp", "tools/report/results.h"), "");
+  EXPECT_NE(why("tools/report/results.cpp", "sim/loop/scenario_runner.h"), "");
+  EXPECT_NE(why("tools/report/run_trace.cpp", "sim/traffic/map_extraction.h"), "");
+  EXPECT_EQ(why("tools/suite/run_one.cpp", "tools/report/results.h"), "");
   EXPECT_NE(why("sim/world/types.h", "sim/loop/config.h"), "");
   EXPECT_NE(why("sim/loop/config.h", "config.h"), "");  // relative: not a repository path
   EXPECT_EQ(why("sim/loop/scenario_runner.cpp", "planner/planner_factory.h"), "");
-  EXPECT_EQ(why("planner/invdriver/model.cpp", "torch/torch.h", false), "");
+  EXPECT_EQ(why("planner/invdriver/model/model.cpp", "torch/torch.h", false), "");
   EXPECT_EQ(why("tools/bench.cpp", "planner/baselines.h"), "");
 }
 
@@ -158,7 +171,7 @@ std::map<std::string, Library> libraries(const fs::path& root) {
   static const std::regex call(R"((invd_library|target_link_libraries)\(\s*(invd_\w+)([^)]*)\))");
   static const std::regex dep(R"(\binvd_\w+\b)");
   std::map<std::string, Library> libs;
-  for (const std::string top : {"sim", "render", "planner"})
+  for (const std::string top : {"sim", "render", "planner", "tools"})
     for (const auto& e : fs::recursive_directory_iterator(root / top)) {
       if (e.path().filename() != "CMakeLists.txt") continue;
       std::ifstream in(e.path());
@@ -178,8 +191,9 @@ std::map<std::string, Library> libraries(const fs::path& root) {
 TEST(Layers, LibraryDependenciesAgreeWithTheIncludes) {
   const fs::path root = INVD_SOURCE_DIR;
   const auto libs = libraries(root);
-  for (const std::string name : {"invd_world", "invd_traffic", "invd_collision", "invd_metrics",
-                                 "invd_loop", "invd_render", "invd_planner", "invd_invdriver"})
+  for (const std::string name :
+       {"invd_world", "invd_traffic", "invd_collision", "invd_metrics", "invd_loop", "invd_render",
+        "invd_planner", "invd_invdriver", "invd_report", "invd_suite", "invd_step_api"})
     ASSERT_TRUE(libs.count(name)) << name << " not found in the CMakeLists";
   // Every layer a library depends on, directly or through others.
   std::map<std::string, std::set<std::string>> reach;
@@ -213,6 +227,8 @@ TEST(Layers, LibraryDependenciesAgreeWithTheIncludes) {
         bad << name << " (" << lib.layer << ") includes " << to << " but does not link it\n";
   EXPECT_FALSE(reach["invd_collision"].count("sim/metrics"));
   EXPECT_FALSE(reach["invd_render"].count("planner"));
+  EXPECT_FALSE(reach["invd_loop"].count("tools/suite"));
+  EXPECT_FALSE(reach["invd_report"].count("sim/loop"));
   EXPECT_EQ(bad.str(), "");
 }
 

@@ -1,0 +1,212 @@
+#include "planner/invdriver/eval/open_loop.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+#include "planner/baselines.h"
+#include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/eval/agent_removal_probe.h"
+#include "planner/invdriver/eval/image_swap_probe.h"
+#include "planner/invdriver/model/perception_noise.h"
+#include "planner/invdriver/runtime.h"
+#include "planner/invdriver/train/batch.h"
+#include "planner/invdriver/train/dataset_index.h"
+
+namespace invd {
+namespace fs = std::filesystem;
+
+namespace {
+
+// One planner's evaluators: over every sample, and per navigation command (right, left,
+// straight): turns are where the learned planners fail in closed loop, and the split is mostly
+// straight; and with a lead vehicle, split by whether the expert slows for it (braking leads are
+// the other closed-loop failure).
+struct PlannerFigures {
+  explicit PlannerFigures(const OpenLoopOptions& o)
+      : all(o), by_command(3, OpenLoopEvaluator(o)), lead_slows(o), lead_keeps(o) {}
+  void add(const DatasetSample& s, const OpenLoopPrediction& p) {
+    all.add(s, p);
+    by_command[size_t(s.command)].add(s, p);
+    if (expertSlowsForLead(s))
+      lead_slows.add(s, p);
+    else if (leadVehicle(s) >= 0)
+      lead_keeps.add(s, p);
+  }
+  OpenLoopEvaluator all;
+  std::vector<OpenLoopEvaluator> by_command;
+  OpenLoopEvaluator lead_slows, lead_keeps;
+};
+
+OpenLoopPrediction constantVelocity(ConstantVelocityPlanner& planner, const DatasetSample& s) {
+  Observation obs;
+  obs.time = s.time;
+  obs.speed = s.speed;
+  obs.accel = s.accel;
+  obs.yaw_rate = s.yaw_rate;
+  obs.command = s.command;
+  OpenLoopPrediction p;
+  p.plan = planner.plan(obs).best().points;
+  p.plan_modes = {p.plan};
+  return p;
+}
+
+std::vector<OpenLoopPrediction> egoMlpPredictions(EgoMlp& mlp, const std::vector<SampleRef>& refs,
+                                                  const InvDriverConfig& cfg) {
+  const Batch batch = makeBatch(refs, cfg, /*with_images=*/false);
+  const auto plan =
+      mlp->forward(batch.input.ego_status, batch.input.command, batch.input.target).contiguous();
+  auto a = plan.accessor<float, 3>();
+  std::vector<OpenLoopPrediction> out(refs.size());
+  for (size_t j = 0; j < refs.size(); ++j) {
+    for (int64_t t = 0; t < plan.size(1); ++t)
+      out[j].plan.emplace_back(a[int64_t(j)][t][0], a[int64_t(j)][t][1]);
+    out[j].plan_modes = {out[j].plan};
+  }
+  return out;
+}
+
+// The samples drawn: `count` spread evenly, each in the middle of its slice.
+std::vector<size_t> drawnSamples(size_t samples, int count) {
+  std::vector<size_t> at;
+  for (int k = 0; k < count && samples > 0; ++k)
+    at.push_back(size_t(k) * samples / size_t(std::max(1, count)) +
+                 samples / size_t(2 * std::max(1, count)));
+  return at;
+}
+
+}  // namespace
+
+int evaluate(const EvalOptions& o) {
+  auto fail = [](const std::string& m) {
+    std::cerr << "evaluate: " << m << "\n";
+    return 1;
+  };
+  if (o.out_dir.empty()) return fail("no output folder");
+  torch::set_num_threads(std::max(1, o.threads));
+  retainFreedMemory();
+  ShardDataset data(o.data_dir, /*preload=*/false);
+  if (data.size() == 0) return fail("no samples under " + o.data_dir + "/shards");
+  const std::vector<size_t> idx =
+      data.evenSubset(o.max_samples > 0 ? size_t(o.max_samples) : data.size());
+  fs::create_directories(o.out_dir);
+
+  InvDriverConfig cfg;
+  InvDriverModel model{nullptr};
+  EgoMlp mlp{nullptr};
+  try {
+    if (!o.weights.empty()) {
+      cfg = readCheckpointConfig(o.weights);
+      model = InvDriverModel(cfg);
+      loadCheckpoint(o.weights, model);
+      model->eval();
+    }
+    if (!o.ego_mlp_weights.empty()) {
+      mlp = loadEgoMlp(o.ego_mlp_weights);
+      mlp->eval();
+    }
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  PlannerFigures ev_model(o.metrics), ev_cv(o.metrics), ev_mlp(o.metrics);
+  ConstantVelocityPlanner cv_planner;
+  const std::vector<size_t> draw_at = drawnSamples(idx.size(), o.bev_images);
+  double model_secs = 0;
+  ImageSwapProbe probe;       // camera perception: does the plan read the images?
+  AgentRemovalProbe removal;  // ground-truth perception: does it read the lead vehicle?
+  const bool gt = model && groundTruthPerception(cfg);
+  const size_t bs = size_t(std::max(1, o.batch_size));
+  const auto t_start = std::chrono::steady_clock::now();
+  try {
+    for (size_t i = 0; i < idx.size(); i += bs) {
+      std::vector<SampleHandle> handles;
+      std::vector<SampleRef> refs;
+      for (size_t j = i; j < std::min(idx.size(), i + bs); ++j) {
+        handles.push_back(data.get(idx[j]));
+        refs.push_back(handles.back().ref());
+      }
+      std::vector<OpenLoopPrediction> inv(refs.size()), mlp_p(refs.size());
+      torch::NoGradGuard no_grad;
+      if (model) {
+        const Batch batch = makeBatch(refs, cfg, !gt);
+        const auto t0 = std::chrono::steady_clock::now();
+        const ModelOutput out = model->forward(batch.input);
+        model_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        inv = decodePredictions(out, batch.input.command, cfg);
+        if (refs.size() > 1 && !gt) probe.add(out, model, batch.input, cfg);
+        for (const SampleRef& ref : refs) {
+          if (!gt) break;
+          const uint64_t key = noiseKey(ref.first->scenario, ref.first->seed, ref.second->time);
+          removal.add(*ref.second, [&](const DatasetSample& scene) {
+            const auto plan = model->forward(groundTruthInput(scene, cfg, key)).plan_chosen[0];
+            std::vector<Vec2> pts;
+            for (int64_t t = 0; t < plan.size(0); ++t)
+              pts.emplace_back(plan[t][0].item<double>(), plan[t][1].item<double>());
+            return pts;
+          });
+        }
+      }
+      if (mlp) mlp_p = egoMlpPredictions(mlp, refs, cfg);
+      for (size_t j = 0; j < refs.size(); ++j) {
+        const DatasetSample& s = *refs[j].second;
+        const OpenLoopPrediction cvp = constantVelocity(cv_planner, s);
+        ev_cv.add(s, cvp);
+        if (model) ev_model.add(s, inv[j]);
+        if (mlp) ev_mlp.add(s, mlp_p[j]);
+        const auto drawn = std::find(draw_at.begin(), draw_at.end(), i + j);
+        if (drawn == draw_at.end()) continue;
+        const OpenLoopPrediction& shown = model ? inv[j] : mlp ? mlp_p[j] : cvp;
+        char name[64];
+        std::snprintf(name, sizeof name, "bev_%02zu.png", size_t(drawn - draw_at.begin()));
+        char title[160];
+        std::snprintf(title, sizeof title, "%s  %s s%d  t=%.1f s, command %s",
+                      model ? "invdriver"
+                      : mlp ? "ego-mlp"
+                            : "constant-velocity",
+                      refs[j].first->scenario.c_str(), refs[j].first->seed, s.time,
+                      toString(s.command));
+        drawOpenLoopBev(s, shown, title, (fs::path(o.out_dir) / name).string());
+      }
+      const size_t done = std::min(idx.size(), i + bs);
+      if (done % 200 < bs || done == idx.size())
+        std::cerr << "[eval] " << done << "/" << idx.size() << " samples\n";
+    }
+  } catch (const std::exception& e) {
+    return fail(e.what());
+  }
+  OpenLoopReport r;
+  r.split = o.data_dir;
+  r.samples = idx.size();
+  r.weights = o.weights;
+  r.ego_mlp_weights = o.ego_mlp_weights;
+  if (model) r.planners.emplace_back("invdriver", ev_model.all.result());
+  r.planners.emplace_back("constant-velocity", ev_cv.all.result());
+  if (mlp) r.planners.emplace_back("ego-mlp", ev_mlp.all.result());
+  for (const Command c : {Command::left, Command::right, Command::straight}) {
+    const std::string tag = std::string(", ") + toString(c);
+    if (model)
+      r.by_command.emplace_back("invdriver" + tag, ev_model.by_command[size_t(c)].result());
+    r.by_command.emplace_back("constant-velocity" + tag, ev_cv.by_command[size_t(c)].result());
+    if (mlp) r.by_command.emplace_back("ego-mlp" + tag, ev_mlp.by_command[size_t(c)].result());
+  }
+  for (const bool slows : {true, false}) {
+    const std::string tag = slows ? ", lead, expert slows" : ", lead, expert does not slow";
+    auto pick = [&](PlannerFigures& f) { return (slows ? f.lead_slows : f.lead_keeps).result(); };
+    if (model) r.by_situation.emplace_back("invdriver" + tag, pick(ev_model));
+    r.by_situation.emplace_back("constant-velocity" + tag, pick(ev_cv));
+    if (mlp) r.by_situation.emplace_back("ego-mlp" + tag, pick(ev_mlp));
+  }
+  r.invdriver = bool(model);
+  r.model_seconds = model_secs;
+  r.image_swap = probe.result();
+  r.agent_removal = removal.result();
+  r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  writeOpenLoopReport(r, o.out_dir);
+  std::cerr << "evaluate: wrote " << (fs::path(o.out_dir) / "open_loop.json").string() << " and "
+            << "open_loop.md\n";
+  return 0;
+}
+
+}  // namespace invd

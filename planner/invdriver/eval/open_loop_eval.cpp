@@ -1,0 +1,320 @@
+#include "planner/invdriver/eval/open_loop_eval.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "planner/invdriver/eval/open_loop_ap.h"
+#include "planner/invdriver/eval/open_loop_geometry.h"
+
+namespace invd {
+using nlohmann::json;
+
+namespace {
+
+constexpr int kMapClassCount = 3, kAgentClassCount = 6;
+const char* const kMapClassNames[kMapClassCount] = {"divider", "ped_crossing", "boundary"};
+
+json meanOrNull(double sum, double n) { return n > 0 ? json(sum / n) : json(nullptr); }
+
+// Mean over the first `steps` per-step rates (steps without samples are left out).
+json stepMean(const std::vector<double>& sum, const std::vector<double>& n, size_t steps) {
+  double acc = 0;
+  int k = 0;
+  for (size_t t = 0; t < steps && t < sum.size(); ++t)
+    if (n[t] > 0) {
+      acc += sum[t] / n[t];
+      ++k;
+    }
+  return k > 0 ? json(acc / k) : json(nullptr);
+}
+
+json meanOfNonNull(const std::vector<json>& v) {
+  double acc = 0;
+  int k = 0;
+  for (const auto& x : v)
+    if (x.is_number()) {
+      acc += x.get<double>();
+      ++k;
+    }
+  return k > 0 ? json(acc / k) : json(nullptr);
+}
+
+// The GT agent boxes at future step t (heading from the motion, else the last heading).
+std::vector<std::vector<Box2>> agentFutureBoxes(const DatasetSample& gt, size_t steps) {
+  std::vector<std::vector<Box2>> out(steps);
+  for (const auto& a : gt.agents) {
+    Vec2 prev = a.box.centre();
+    double yaw = a.box.yaw;
+    for (size_t t = 0; t < steps && t < a.future.size(); ++t) {
+      if (t >= a.future_valid.size() || !a.future_valid[t]) continue;
+      const Vec2 d = a.future[t] - prev;
+      if (d.norm() > 0.2) yaw = std::atan2(d.y(), d.x());
+      prev = a.future[t];
+      out[t].push_back({a.future[t].x(), a.future[t].y(), yaw, a.box.length, a.box.width});
+    }
+  }
+  return out;
+}
+
+bool anyOverlap(const Box2& b, const std::vector<Box2>& others) {
+  for (const auto& o : others)
+    if (boxesIntersect(b, o)) return true;
+  return false;
+}
+
+std::vector<Vec2> withOrigin(const std::vector<Vec2>& pts) {
+  std::vector<Vec2> v{Vec2(0, 0)};
+  v.insert(v.end(), pts.begin(), pts.end());
+  return v;
+}
+
+}  // namespace
+
+OpenLoopEvaluator::OpenLoopEvaluator(const OpenLoopOptions& options)
+    : opt_(options),
+      l2_sum_(kFutureSteps, 0),
+      l2_n_(kFutureSteps, 0),
+      col_hit_(kFutureSteps, 0),
+      col_n_(kFutureSteps, 0),
+      map_dets_(kMapClassCount),
+      agent_dets_(kAgentClassCount),
+      map_gts_(kMapClassCount, 0),
+      agent_gts_(kAgentClassCount, 0) {}
+
+void OpenLoopEvaluator::add(const DatasetSample& gt, const OpenLoopPrediction& p) {
+  ++samples_;
+  addPlan(gt, p);
+  if (!p.perception) return;
+  ++perception_samples_;
+  addMap(gt, p);
+  addDetection(gt, p);
+  addMotion(gt, p);
+}
+
+void OpenLoopEvaluator::addPlan(const DatasetSample& gt, const OpenLoopPrediction& p) {
+  const size_t steps = size_t(kFutureSteps);
+
+  // Planning: samples whose expert future is valid over the whole horizon (VAD's fut_valid_flag).
+  bool valid = gt.ego_future.size() >= steps && gt.ego_future_valid.size() >= steps;
+  for (size_t t = 0; valid && t < steps; ++t) valid = gt.ego_future_valid[t] != 0;
+  if (valid && !p.plan.empty()) {
+    ++plan_samples_;
+    const size_t n = std::min(steps, p.plan.size());
+    const std::vector<Vec2> expert(gt.ego_future.begin(), gt.ego_future.begin() + long(steps));
+    const auto plan_boxes = egoBoxesAlong(p.plan, opt_.ego);
+    const auto expert_boxes = egoBoxesAlong(expert, opt_.ego);
+    const auto agents = agentFutureBoxes(gt, steps);
+    for (size_t t = 0; t < n; ++t) {
+      l2_sum_[t] += (p.plan[t] - expert[t]).norm();
+      l2_n_[t] += 1;
+      if (anyOverlap(expert_boxes[t], agents[t])) continue;  // the expert itself collides
+      col_n_[t] += 1;
+      col_hit_[t] += anyOverlap(plan_boxes[t], agents[t]) ? 1 : 0;
+    }
+    const auto hp =
+        headingChanges(withOrigin(std::vector<Vec2>(p.plan.begin(), p.plan.begin() + long(n))));
+    smooth_plan_[0] += hp.first;
+    smooth_plan_[1] += hp.second;
+    const auto hg = headingChanges(withOrigin(expert));
+    smooth_plan_gt_[0] += hg.first;
+    smooth_plan_gt_[1] += hg.second;
+  }
+}
+
+void OpenLoopEvaluator::addMap(const DatasetSample& gt, const OpenLoopPrediction& p) {
+  // Map: per class, MapTR's matching in score order at each Chamfer threshold.
+  const size_t nth = opt_.map_thresholds.size();
+  for (int c = 0; c < kMapClassCount; ++c) {
+    std::vector<const SampleMapElement*> g;
+    for (const auto& m : gt.map)
+      if (int(m.cls) == c && m.points.size() >= 2) g.push_back(&m);
+    std::vector<size_t> pi;
+    for (size_t i = 0; i < p.map.size(); ++i)
+      if (int(p.map[i].cls) == c && !p.map[i].points.empty()) pi.push_back(i);
+    std::stable_sort(pi.begin(), pi.end(),
+                     [&](size_t a, size_t b) { return p.map_scores[a] > p.map_scores[b]; });
+    map_gts_[size_t(c)] += g.size();
+    std::vector<std::vector<double>> d(pi.size(), std::vector<double>(g.size()));
+    for (size_t i = 0; i < pi.size(); ++i)
+      for (size_t j = 0; j < g.size(); ++j)
+        d[i][j] = chamferDistance(p.map[pi[i]].points, p.map[pi[i]].closed, g[j]->points,
+                                  g[j]->closed, opt_.chamfer_points);
+    std::vector<Det> dets(pi.size());
+    for (size_t i = 0; i < pi.size(); ++i) {
+      dets[i].score = p.map_scores[pi[i]];
+      dets[i].tp.assign(nth, 0);
+    }
+    for (size_t k = 0; k < nth; ++k) {
+      std::vector<uint8_t> covered(g.size(), 0);
+      for (size_t i = 0; i < pi.size(); ++i) {
+        if (g.empty()) break;
+        const size_t j = size_t(std::min_element(d[i].begin(), d[i].end()) - d[i].begin());
+        if (d[i][j] <= opt_.map_thresholds[k] && !covered[j]) {
+          covered[j] = 1;
+          dets[i].tp[k] = 1;
+        }
+      }
+    }
+    map_dets_[size_t(c)].insert(map_dets_[size_t(c)].end(), dets.begin(), dets.end());
+  }
+  // Smoothness of the map polylines (confident predictions; every GT element).
+  for (size_t i = 0; i < p.map.size(); ++i) {
+    if (p.map_scores[i] < opt_.score_threshold) continue;
+    const auto h = headingChanges(p.map[i].points);
+    smooth_map_[0] += h.first;
+    smooth_map_[1] += h.second;
+  }
+  for (const auto& m : gt.map) {
+    const auto h = headingChanges(m.points);
+    smooth_map_gt_[0] += h.first;
+    smooth_map_gt_[1] += h.second;
+  }
+}
+
+void OpenLoopEvaluator::addDetection(const DatasetSample& gt, const OpenLoopPrediction& p) {
+  // Detection: per class, greedy in score order to the nearest unmatched centre (nuScenes).
+  const size_t ndt = opt_.det_thresholds.size();
+  for (int c = 0; c < kAgentClassCount; ++c) {
+    std::vector<Vec2> g;
+    for (const auto& a : gt.agents)
+      if (int(a.cls) == c) g.push_back(a.box.centre());
+    std::vector<size_t> pi;
+    for (size_t i = 0; i < p.agents.size(); ++i)
+      if (int(p.agents[i].cls) == c) pi.push_back(i);
+    std::stable_sort(pi.begin(), pi.end(),
+                     [&](size_t a, size_t b) { return p.agent_scores[a] > p.agent_scores[b]; });
+    agent_gts_[size_t(c)] += g.size();
+    std::vector<Det> dets(pi.size());
+    for (size_t i = 0; i < pi.size(); ++i) {
+      dets[i].score = p.agent_scores[pi[i]];
+      dets[i].tp.assign(ndt, 0);
+    }
+    for (size_t k = 0; k < ndt; ++k) {
+      std::vector<uint8_t> taken(g.size(), 0);
+      for (size_t i = 0; i < pi.size(); ++i) {
+        double best = 1e300;
+        size_t bj = 0;
+        for (size_t j = 0; j < g.size(); ++j) {
+          const double dist = (p.agents[pi[i]].box.centre() - g[j]).norm();
+          if (!taken[j] && dist < best) {
+            best = dist;
+            bj = j;
+          }
+        }
+        if (best < opt_.det_thresholds[k]) {
+          taken[bj] = 1;
+          dets[i].tp[k] = 1;
+        }
+      }
+    }
+    agent_dets_[size_t(c)].insert(agent_dets_[size_t(c)].end(), dets.begin(), dets.end());
+  }
+}
+
+void OpenLoopEvaluator::addMotion(const DatasetSample& gt, const OpenLoopPrediction& p) {
+  // Motion: GT agents with a future, matched greedily by centre distance to confident
+  // predictions; best of the modes.
+  struct Pair {
+    double d;
+    size_t g, p;
+  };
+  std::vector<Pair> pairs;
+  for (size_t j = 0; j < gt.agents.size(); ++j) {
+    const auto& a = gt.agents[j];
+    bool any = false;
+    for (size_t t = 0; t < a.future_valid.size() && t < a.future.size(); ++t)
+      any |= a.future_valid[t] != 0;
+    if (!any) continue;
+    for (size_t i = 0; i < p.agents.size(); ++i) {
+      if (p.agent_scores[i] < opt_.score_threshold || i >= p.futures.size() || p.futures[i].empty())
+        continue;
+      const double d = (p.agents[i].box.centre() - a.box.centre()).norm();
+      if (d < opt_.match_distance) pairs.push_back({d, j, i});
+    }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(),
+                   [](const Pair& a, const Pair& b) { return a.d < b.d; });
+  std::vector<uint8_t> g_used(gt.agents.size(), 0), p_used(p.agents.size(), 0);
+  for (const auto& pr : pairs) {
+    if (g_used[pr.g] || p_used[pr.p]) continue;
+    g_used[pr.g] = p_used[pr.p] = 1;
+    const auto& a = gt.agents[pr.g];
+    double min_ade = 1e300, min_fde = 1e300;
+    for (const auto& mode : p.futures[pr.p]) {
+      double acc = 0, fde = 0;
+      int n = 0;
+      for (size_t t = 0; t < a.future.size() && t < a.future_valid.size() && t < mode.size(); ++t) {
+        if (!a.future_valid[t]) continue;
+        const double e = (mode[t] - a.future[t]).norm();
+        acc += e;
+        ++n;
+        fde = e;
+      }
+      if (n == 0) continue;
+      min_ade = std::min(min_ade, acc / n);
+      min_fde = std::min(min_fde, fde);
+    }
+    if (min_ade > 1e299) continue;
+    ade_sum_ += min_ade;
+    fde_sum_ += min_fde;
+    ++motion_n_;
+    if (min_fde > opt_.miss_distance) ++misses_;
+  }
+}
+
+json OpenLoopEvaluator::result() const {
+  json r;
+  r["samples"] = samples_;
+  r["plan_samples"] = plan_samples_;
+  std::vector<json> l2, col;
+  for (int s = 1; s <= 3; ++s) {
+    l2.push_back(stepMean(l2_sum_, l2_n_, size_t(2 * s)));
+    col.push_back(stepMean(col_hit_, col_n_, size_t(2 * s)));
+    r["l2_" + std::to_string(s) + "s"] = l2.back();
+    r["col_" + std::to_string(s) + "s"] = col.back();
+  }
+  r["l2_avg"] = meanOfNonNull(l2);
+  r["col_avg"] = meanOfNonNull(col);
+  r["smooth_plan"] = meanOrNull(smooth_plan_[0], smooth_plan_[1]);
+  r["smooth_plan_gt"] = meanOrNull(smooth_plan_gt_[0], smooth_plan_gt_[1]);
+
+  const bool perc = perception_samples_ > 0;
+  std::vector<json> map_aps;
+  for (int c = 0; c < kMapClassCount; ++c) {
+    json ap = nullptr;
+    if (perc && map_gts_[size_t(c)] > 0) {
+      double acc = 0;
+      for (size_t k = 0; k < opt_.map_thresholds.size(); ++k) {
+        std::vector<std::pair<double, bool>> d;
+        for (const auto& det : map_dets_[size_t(c)]) d.emplace_back(det.score, det.tp[k] != 0);
+        acc += apArea(d, map_gts_[size_t(c)]);
+      }
+      ap = acc / double(opt_.map_thresholds.size());
+    }
+    r[std::string("map_ap_") + kMapClassNames[c]] = ap;
+    map_aps.push_back(ap);
+  }
+  r["map_map"] = meanOfNonNull(map_aps);
+  std::vector<json> det_aps;
+  for (int c = 0; c < kAgentClassCount; ++c) {
+    if (!perc || agent_gts_[size_t(c)] == 0) continue;
+    double acc = 0;
+    for (size_t k = 0; k < opt_.det_thresholds.size(); ++k) {
+      std::vector<std::pair<double, bool>> d;
+      for (const auto& det : agent_dets_[size_t(c)]) d.emplace_back(det.score, det.tp[k] != 0);
+      acc += apNuScenes(d, agent_gts_[size_t(c)]);
+    }
+    det_aps.push_back(acc / double(opt_.det_thresholds.size()));
+  }
+  r["det_ap"] = meanOfNonNull(det_aps);
+  const double mn = perc ? double(motion_n_) : 0;
+  r["min_ade"] = meanOrNull(ade_sum_, mn);
+  r["min_fde"] = meanOrNull(fde_sum_, mn);
+  r["miss_rate"] = meanOrNull(double(misses_), mn);
+  r["motion_matched"] = perc ? json(motion_n_) : json(nullptr);
+  r["smooth_map"] = perc ? meanOrNull(smooth_map_[0], smooth_map_[1]) : json(nullptr);
+  r["smooth_map_gt"] = perc ? meanOrNull(smooth_map_gt_[0], smooth_map_gt_[1]) : json(nullptr);
+  return r;
+}
+
+}  // namespace invd

@@ -1,0 +1,57 @@
+// The open-loop evaluator (METRICS.md "Open loop"): accumulates one planner's predictions against
+// the ground truth, sample by sample, into L2 and collision rate at 1/2/3 s, map Chamfer AP,
+// detection AP, minADE/minFDE/miss rate and smoothness.
+#pragma once
+
+#include <cstdint>
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "planner/dataset.h"
+#include "planner/invdriver/eval/prediction.h"
+
+namespace invd {
+
+struct OpenLoopOptions {
+  std::vector<double> map_thresholds = {0.5, 1.0, 1.5};       // m, Chamfer (MapTR)
+  std::vector<double> det_thresholds = {0.5, 1.0, 2.0, 4.0};  // m, centre distance (nuScenes)
+  int chamfer_points = 100;      // points per polyline resampled for the Chamfer distance
+  double score_threshold = 0.5;  // predicted agents matched for motion, map for smoothness
+  double match_distance = 2.0;   // m, GT agent <-> prediction centre distance for motion
+  double miss_distance = 2.0;    // m, minFDE above this is a miss
+  EgoGeometry ego;               // the ego box placed on plans (VAD's 4.084 x 1.85 m)
+};
+
+class OpenLoopEvaluator {
+ public:
+  explicit OpenLoopEvaluator(const OpenLoopOptions& options = {});
+  void add(const DatasetSample& gt, const OpenLoopPrediction& p);
+  size_t samples() const { return samples_; }
+  // Every figure by its METRICS.md name (null where it cannot be computed), plus "samples",
+  // "plan_samples" (samples with a fully valid expert future), "smooth_map_gt",
+  // "smooth_plan_gt". L2 in metres, collision rates as fractions, APs in [0, 1], smoothness in
+  // radians per segment.
+  nlohmann::json result() const;
+
+ private:
+  struct Det {
+    double score;
+    std::vector<uint8_t> tp;  // per threshold
+  };
+  void addPlan(const DatasetSample& gt, const OpenLoopPrediction& p);
+  void addMap(const DatasetSample& gt, const OpenLoopPrediction& p);
+  void addDetection(const DatasetSample& gt, const OpenLoopPrediction& p);
+  void addMotion(const DatasetSample& gt, const OpenLoopPrediction& p);
+
+  OpenLoopOptions opt_;
+  size_t samples_ = 0, plan_samples_ = 0, perception_samples_ = 0;
+  std::vector<double> l2_sum_, l2_n_, col_hit_, col_n_;
+  std::vector<std::vector<Det>> map_dets_, agent_dets_;  // per class
+  std::vector<size_t> map_gts_, agent_gts_;
+  double ade_sum_ = 0, fde_sum_ = 0;
+  size_t motion_n_ = 0, misses_ = 0;
+  double smooth_map_[2] = {0, 0}, smooth_map_gt_[2] = {0, 0};
+  double smooth_plan_[2] = {0, 0}, smooth_plan_gt_[2] = {0, 0};
+};
+
+}  // namespace invd

@@ -1,0 +1,116 @@
+#include "planner/invdriver/eval/open_loop_report.h"
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+namespace invd {
+namespace fs = std::filesystem;
+using nlohmann::json;
+
+const std::vector<std::string>& openLoopFigureNames() {
+  static const std::vector<std::string> names = {
+      "l2_1s",           "l2_2s",      "l2_3s",      "l2_avg",         "col_1s",
+      "col_2s",          "col_3s",     "col_avg",    "map_ap_divider", "map_ap_ped_crossing",
+      "map_ap_boundary", "map_map",    "det_ap",     "min_ade",        "min_fde",
+      "miss_rate",       "smooth_map", "smooth_plan"};
+  return names;
+}
+
+std::string openLoopMarkdown(const OpenLoopRows& rows) {
+  std::ostringstream s;
+  s << "| planner |";
+  for (const auto& n : openLoopFigureNames()) s << " " << n << " |";
+  s << "\n|---|";
+  for (size_t i = 0; i < openLoopFigureNames().size(); ++i) s << "---:|";
+  s << "\n";
+  auto cell = [](const json& v, const char* fmt) {
+    if (!v.is_number()) return std::string("–");
+    char buf[32];
+    std::snprintf(buf, sizeof buf, fmt, v.get<double>());
+    return std::string(buf);
+  };
+  for (const auto& [name, r] : rows) {
+    s << "| " << name << " |";
+    for (const auto& n : openLoopFigureNames()) {
+      const json v = r.value(n, json(nullptr));
+      std::string c = cell(v, n.rfind("col_", 0) == 0 ? "%.4f" : "%.3f");
+      if (n == "smooth_map" || n == "smooth_plan") {
+        const json g = r.value(n + "_gt", json(nullptr));
+        if (v.is_number() && g.is_number()) c += " (GT " + cell(g, "%.3f") + ")";
+      }
+      s << " " << c << " |";
+    }
+    s << "\n";
+  }
+  return s.str();
+}
+
+void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
+  json j;
+  j["split"] = r.split;
+  j["samples"] = r.samples;
+  j["weights"] = r.weights;
+  j["ego_mlp_weights"] = r.ego_mlp_weights;
+  j["planners"] = json::object();
+  for (const auto& [n, row] : r.planners) j["planners"][n] = row;
+  j["by_command"] = json::object();
+  for (const auto& [n, row] : r.by_command) j["by_command"][n] = row;
+  j["by_situation"] = json::object();
+  for (const auto& [n, row] : r.by_situation) j["by_situation"][n] = row;
+  if (r.invdriver && r.samples > 0)
+    j["invdriver_ms_per_sample"] = 1000 * r.model_seconds / double(r.samples);
+  if (r.invdriver) j["invdriver_image_swap"] = r.image_swap;
+  if (r.invdriver) j["invdriver_agent_removal"] = r.agent_removal;
+  j["seconds"] = r.seconds;
+  std::ofstream(fs::path(dir) / "open_loop.json") << j.dump(2) << "\n";
+  std::ofstream md(fs::path(dir) / "open_loop.md");
+  md << "# Open-loop evaluation\n\n"
+     << "Split `" << r.split << "`, " << r.samples << " samples"
+     << (r.weights.empty() ? "" : ", InVDriver `" + r.weights + "`") << ".\n\n"
+     << openLoopMarkdown(r.planners) << "\n"
+     << "L2 in m and collision rate as a fraction (mean over the steps up to t, VAD/ST-P3 style; "
+        "samples with a full expert future); APs in [0, 1]; minADE/minFDE in m; smoothness: "
+        "mean |heading change| per segment in rad (ground truth in brackets); – where a planner "
+        "has no such output.\n\n"
+     << "## By navigation command\n\n"
+     << openLoopMarkdown(r.by_command) << "\n"
+     << "## With a lead vehicle (0-30 m ahead on the ego's lane)\n\n"
+     << "The expert slows: its 3 s path is at least 3 m shorter than the current speed's.\n\n"
+     << openLoopMarkdown(r.by_situation) << "\n";
+  if (r.invdriver && !r.agent_removal.is_null()) {
+    const json& ar = r.agent_removal;
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "\nScene dependence: on %d samples with a lead vehicle in the ego's lane "
+                  "(median %.1f m ahead), removing it from the input moves InVDriver's planned "
+                  "points %.2f m (median; mean %.2f m) and makes the plan %.2f m longer "
+                  "(median).\n",
+                  ar["samples"].get<int>(), ar["lead_distance_m_median"].get<double>(),
+                  ar["moved_m_median"].get<double>(), ar["moved_m_mean"].get<double>(),
+                  ar["longer_m_median"].get<double>());
+    md << line;
+  }
+  if (r.invdriver && !r.image_swap.is_null()) {
+    const json& sw = r.image_swap;
+    char line[320];
+    std::snprintf(line, sizeof line,
+                  "\nImage dependence: given the next sample's images (own ego status and "
+                  "command), InVDriver's planned points move %.3f m (%.2f of their move when "
+                  "the whole input is the next sample's), map points %.3f m, agent centres "
+                  "%.3f m.\n",
+                  sw["plan_m"].get<double>(), sw["plan_share"].get<double>(),
+                  sw["map_m"].get<double>(), sw["agent_m"].get<double>());
+    md << line;
+    if (sw.value("correction_m", json()).is_number()) {
+      std::snprintf(line, sizeof line,
+                    "The decoder's correction moves the planned points %.4f m from the plan "
+                    "prior's on average.\n",
+                    sw["correction_m"].get<double>());
+      md << line;
+    }
+  }
+}
+
+}  // namespace invd

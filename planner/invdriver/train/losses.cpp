@@ -1,0 +1,485 @@
+#include "planner/invdriver/train/losses.h"
+
+#include <algorithm>
+#include <stdexcept>
+
+#include "planner/invdriver/model/layers.h"
+#include "planner/invdriver/train/hungarian.h"
+#include "sim/world/types.h"
+
+namespace invd {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kFar = 1e6;  // where filtered-out agents and map points are moved (VAD)
+
+// mmdet's FocalLossCost: (M, C) logits, (n) labels -> (M, n).
+torch::Tensor focalCost(const torch::Tensor& logits, const torch::Tensor& labels, double alpha,
+                        double gamma) {
+  const double eps = 1e-12;
+  auto p = torch::sigmoid(logits);
+  auto neg = -(1 - p + eps).log() * (1 - alpha) * p.pow(gamma);
+  auto pos = -(p + eps).log() * alpha * (1 - p).pow(gamma);
+  return (pos - neg).index_select(1, labels);
+}
+
+struct Match {
+  torch::Tensor pred, gt;  // (k) int64 each
+};
+
+Match hungarian(const torch::Tensor& cost) {
+  auto c = cost.detach().to(torch::kCPU, torch::kDouble).contiguous();
+  const int rows = int(c.size(0)), cols = int(c.size(1));
+  std::vector<double> v(c.data_ptr<double>(), c.data_ptr<double>() + c.numel());
+  const auto a = solveAssignment(v, rows, cols);
+  std::vector<int64_t> pi, gi;
+  for (int i = 0; i < rows; ++i)
+    if (a[size_t(i)] >= 0) {
+      pi.push_back(i);
+      gi.push_back(a[size_t(i)]);
+    }
+  auto opts = torch::TensorOptions().dtype(torch::kLong).device(cost.device());
+  return {torch::tensor(pi, opts), torch::tensor(gi, opts)};
+}
+
+// Pairs (p1, p2) and (q1, q2) broadcastable (..., 2) -> (...) bool.
+torch::Tensor segmentsIntersect(const torch::Tensor& p1, const torch::Tensor& p2,
+                                const torch::Tensor& q1, const torch::Tensor& q2) {
+  auto d1 = p2 - p1, d2 = q2 - q1, w = q1 - p1;
+  auto d1x = d1.select(-1, 0), d1y = d1.select(-1, 1), d2x = d2.select(-1, 0),
+       d2y = d2.select(-1, 1), wx = w.select(-1, 0), wy = w.select(-1, 1);
+  auto det = d1x * d2y - d2x * d1y;
+  auto ok = det != 0;
+  auto safe = torch::where(ok, det, torch::ones_like(det));
+  auto t1 = (wx * d2y - wy * d2x) / safe, t2 = (wx * d1y - wy * d1x) / safe;
+  return ok.logical_and(t1 >= 0).logical_and(t1 <= 1).logical_and(t2 >= 0).logical_and(t2 <= 1);
+}
+
+// For each (b, t), the points of element index[b, t]: elements (B, V, P, 2) -> (B, T, P, 2).
+torch::Tensor gatherElements(const torch::Tensor& elements, const torch::Tensor& index) {
+  const int64_t b = elements.size(0), v = elements.size(1), p = elements.size(2);
+  const int64_t t = index.size(1);
+  return elements.unsqueeze(1)
+      .expand({b, t, v, p, 2})
+      .gather(2, index.view({b, t, 1, 1, 1}).expand({b, t, 1, p, 2}))
+      .squeeze(2);
+}
+
+// Positions before each step: the origin, then the plan's points.
+torch::Tensor stepStarts(const torch::Tensor& ego) {
+  return torch::cat({torch::zeros_like(ego.narrow(1, 0, 1)), ego.narrow(1, 0, ego.size(1) - 1)}, 1);
+}
+
+torch::Tensor scalar0(const torch::Tensor& like) { return torch::zeros({}, like.options()); }
+
+}  // namespace
+
+torch::Tensor sigmoidFocalLoss(const torch::Tensor& logits, const torch::Tensor& targets,
+                               double alpha, double gamma) {
+  if (logits.numel() == 0) return scalar0(logits);
+  auto p = torch::sigmoid(logits);
+  auto pt = (1 - p) * targets + p * (1 - targets);
+  auto w = (alpha * targets + (1 - alpha) * (1 - targets)) * pt.pow(gamma);
+  auto bce = torch::binary_cross_entropy_with_logits(logits, targets, {}, {}, at::Reduction::None);
+  return (bce * w).sum();
+}
+
+torch::Tensor equivalentOrderings(const torch::Tensor& points, const torch::Tensor& closed) {
+  const int64_t n = points.size(0), p = points.size(1);
+  std::vector<int64_t> line, poly;
+  for (int64_t s = 0; s < 2 * p; ++s)
+    for (int64_t j = 0; j < p; ++j) {
+      line.push_back(s % 2 == 0 ? j : p - 1 - j);
+      poly.push_back(s < p ? (j + s) % p : (((s - p) - j) % p + p) % p);
+    }
+  auto opts = torch::TensorOptions().dtype(torch::kLong).device(points.device());
+  auto l = points.index_select(1, torch::tensor(line, opts)).view({n, 2 * p, p, 2});
+  auto g = points.index_select(1, torch::tensor(poly, opts)).view({n, 2 * p, p, 2});
+  return torch::where(closed.to(torch::kBool).view({n, 1, 1, 1}), g, l);
+}
+
+torch::Tensor encodeBoxes(const torch::Tensor& boxes, const torch::Tensor& velocity) {
+  auto yaw = boxes.select(1, 4);
+  return torch::stack(
+      {boxes.select(1, 0), boxes.select(1, 1), boxes.select(1, 2).clamp_min(0.1).log(),
+       boxes.select(1, 3).clamp_min(0.1).log(), yaw.sin(), yaw.cos(), velocity.select(1, 0),
+       velocity.select(1, 1)},
+      1);
+}
+
+LossTerms mapLosses(const torch::Tensor& points01, const torch::Tensor& logits,
+                    const std::vector<SampleTargets>& targets, const InvDriverConfig& c) {
+  const LossConfig& l = c.loss;
+  const BevRange range = BevRange::of(c);
+  const int64_t b = points01.size(0), m = points01.size(1), p = points01.size(2);
+  TORCH_CHECK(int64_t(targets.size()) == b, "mapLosses: ", targets.size(), " targets for batch ",
+              b);
+  auto cls_targets = torch::zeros_like(logits);
+  auto l1 = scalar0(points01), dir = scalar0(points01);
+  int64_t npos = 0;
+  for (int64_t i = 0; i < b; ++i) {
+    const SampleTargets& t = targets[size_t(i)];
+    const int64_t n = t.map_labels.defined() ? t.map_labels.numel() : 0;
+    if (n == 0) continue;
+    TORCH_CHECK(t.map_points.size(1) == p, "mapLosses: targets have ", t.map_points.size(1),
+                " points per element, the model ", p);
+    auto labels = t.map_labels.to(torch::kLong);
+    auto orders =
+        equivalentOrderings(range.normalize(t.map_points.to(points01.options())), t.map_closed);
+    const int64_t s = orders.size(1);
+    auto pred = points01[i];
+    Match match;
+    torch::Tensor shift;
+    {
+      torch::NoGradGuard no_grad;
+      auto dist =
+          torch::cdist(pred.reshape({m, p * 2}), orders.reshape({n * s, p * 2}), 1).view({m, n, s});
+      auto [min_l1, best] = dist.min(2);
+      match =
+          hungarian(l.match_map_cls * focalCost(logits[i], labels, l.focal_alpha, l.focal_gamma) +
+                    l.match_map_pts * min_l1);
+      shift = best.index({match.pred, match.gt});
+    }
+    const int64_t k = match.pred.numel();
+    cls_targets[i].index_put_({match.pred, labels.index_select(0, match.gt)},
+                              torch::ones({k}, logits.options()));
+    auto tgt = orders.index({match.gt, shift});  // (k, P, 2)
+    auto mp = pred.index_select(0, match.pred);
+    l1 = l1 + (mp - tgt).abs().sum();
+    // Direction of consecutive edges, in metres.
+    auto pm = range.denormalize(mp), tm = range.denormalize(tgt);
+    auto pe = pm.narrow(1, 1, p - 1) - pm.narrow(1, 0, p - 1);
+    auto te = tm.narrow(1, 1, p - 1) - tm.narrow(1, 0, p - 1);
+    auto valid = (te.norm(2, -1) > 1e-6).to(pe.scalar_type());
+    auto cos = torch::cosine_similarity(pe, te, -1, 1e-8);
+    dir = dir + ((1 - cos) * valid).sum();
+    npos += k;
+  }
+  const double norm = double(std::max<int64_t>(npos, 1));
+  LossTerms out;
+  out["map_cls"] =
+      l.map_cls * sigmoidFocalLoss(logits, cls_targets, l.focal_alpha, l.focal_gamma) / norm;
+  out["map_pts"] = l.map_pts * l1 / norm;
+  out["map_dir"] = l.map_dir * dir / norm;
+  return out;
+}
+
+// Best of N_I modes (lowest ADE over the valid steps) of predictions pred_idx against the
+// futures of targets gt_idx of one sample: L1 into reg, mode focal loss into mcls, count into nmot.
+void addMotionLoss(const torch::Tensor& motion, const torch::Tensor& motion_logits,
+                   const SampleTargets& t, const torch::Tensor& pred_idx_all,
+                   const torch::Tensor& gt_idx, const LossConfig& l, torch::Tensor& reg,
+                   torch::Tensor& mcls, int64_t& nmot) {
+  if (!t.agent_future.defined() || gt_idx.numel() == 0) return;
+  const int64_t modes = motion.size(1), steps = motion.size(2);
+  TORCH_CHECK(t.agent_future.size(1) == steps, "agentLosses: targets have ", t.agent_future.size(1),
+              " future steps, the model ", steps);
+  auto fut = t.agent_future.to(motion.options()).index_select(0, gt_idx);          // (k, T, 2)
+  auto valid = t.agent_future_valid.to(motion.options()).index_select(0, gt_idx);  // (k, T)
+  auto has = valid.sum(1) > 0;
+  if (!has.any().item<bool>()) return;
+  auto sel = has.nonzero().squeeze(1);
+  fut = fut.index_select(0, sel);
+  valid = valid.index_select(0, sel);
+  auto pred_idx = pred_idx_all.index_select(0, sel);
+  auto pm = motion.index_select(0, pred_idx);  // (k', N_I, T, 2)
+  torch::Tensor best;
+  {
+    torch::NoGradGuard no_grad;
+    auto err = (pm - fut.unsqueeze(1)).norm(2, -1) * valid.unsqueeze(1);  // (k', N_I, T)
+    best = (err.sum(-1) / valid.sum(-1, true).clamp_min(1)).argmin(1);
+  }
+  const int64_t kk = sel.numel();
+  auto bt = pm.gather(1, best.view({kk, 1, 1, 1}).expand({kk, 1, steps, 2})).squeeze(1);
+  reg = reg + ((bt - fut).abs() * valid.unsqueeze(-1)).sum();
+  auto onehot = torch::one_hot(best, modes).to(motion.scalar_type());
+  mcls = mcls + sigmoidFocalLoss(motion_logits.index_select(0, pred_idx), onehot, l.focal_alpha,
+                                 l.focal_gamma);
+  nmot += kk;
+}
+
+LossTerms agentLosses(const torch::Tensor& logits, const torch::Tensor& boxes,
+                      const torch::Tensor& motion, const torch::Tensor& motion_logits,
+                      const std::vector<SampleTargets>& targets, const InvDriverConfig& c) {
+  const LossConfig& l = c.loss;
+  const int64_t b = logits.size(0);
+  TORCH_CHECK(int64_t(targets.size()) == b, "agentLosses: ", targets.size(), " targets for batch ",
+              b);
+  auto code_w = torch::ones({kBoxCode}, boxes.options());
+  code_w.narrow(0, 6, 2).fill_(l.velocity_code_weight);
+  auto cls_targets = torch::zeros_like(logits);
+  auto box = scalar0(boxes), reg = scalar0(boxes), mcls = scalar0(boxes);
+  int64_t npos = 0, nmot = 0;
+  for (int64_t i = 0; i < b; ++i) {
+    const SampleTargets& t = targets[size_t(i)];
+    const int64_t n = t.agent_labels.defined() ? t.agent_labels.numel() : 0;
+    if (n == 0) continue;
+    auto labels = t.agent_labels.to(torch::kLong);
+    auto gt = encodeBoxes(t.agent_boxes.to(boxes.options()), t.agent_velocity.to(boxes.options()));
+    Match match;
+    {
+      torch::NoGradGuard no_grad;
+      auto box_cost = torch::cdist(boxes[i].narrow(1, 0, 6), gt.narrow(1, 0, 6), 1);
+      match =
+          hungarian(l.match_det_cls * focalCost(logits[i], labels, l.focal_alpha, l.focal_gamma) +
+                    l.match_det_box * box_cost);
+    }
+    const int64_t k = match.pred.numel();
+    cls_targets[i].index_put_({match.pred, labels.index_select(0, match.gt)},
+                              torch::ones({k}, logits.options()));
+    box =
+        box + ((boxes[i].index_select(0, match.pred) - gt.index_select(0, match.gt)).abs() * code_w)
+                  .sum();
+    npos += k;
+
+    addMotionLoss(motion[i], motion_logits[i], t, match.pred, match.gt, l, reg, mcls, nmot);
+  }
+  const double np = double(std::max<int64_t>(npos, 1)), nm = double(std::max<int64_t>(nmot, 1));
+  LossTerms out;
+  out["det_cls"] =
+      l.det_cls * sigmoidFocalLoss(logits, cls_targets, l.focal_alpha, l.focal_gamma) / np;
+  out["det_box"] = l.det_box * box / np;
+  out["motion_reg"] = l.motion_reg * reg / nm;
+  out["motion_cls"] = l.motion_cls * mcls / nm;
+  return out;
+}
+
+torch::Tensor planCollisionCost(const torch::Tensor& ego, const torch::Tensor& agents,
+                                const torch::Tensor& valid, const LossConfig& l) {
+  const int64_t b = ego.size(0), t = ego.size(1);
+  if (agents.size(1) == 0) return torch::zeros({b, t, 2}, ego.options());
+  auto e = ego.unsqueeze(1);  // (B, 1, T, 2)
+  torch::Tensor keep;
+  {
+    torch::NoGradGuard no_grad;
+    auto ok = valid.to(torch::kBool);
+    if (ok.dim() == 2) ok = ok.unsqueeze(-1);  // per agent, else per agent and step
+    keep = ok.logical_and((e - agents).norm(2, -1) <= l.collision_radius);
+  }
+  auto dx = (e.select(-1, 0) - agents.select(-1, 0)).abs().masked_fill(keep.logical_not(), kFar);
+  auto dy = (e.select(-1, 1) - agents.select(-1, 1)).abs().masked_fill(keep.logical_not(), kFar);
+  auto lat = (l.collision_lateral - std::get<0>(dy.min(1))).clamp_min(0);
+  auto lon = (l.collision_longitudinal - std::get<0>(dx.min(1))).clamp_min(0);
+  return torch::stack({lat, lon}, -1);
+}
+
+torch::Tensor planBoundaryCost(const torch::Tensor& ego, const torch::Tensor& boundaries,
+                               const torch::Tensor& valid, const LossConfig& l) {
+  const int64_t b = ego.size(0), t = ego.size(1);
+  if (boundaries.size(1) == 0) return torch::zeros({b, t}, ego.options());
+  auto pts = boundaries.masked_fill(valid.to(torch::kBool).logical_not().view({b, -1, 1, 1}), kFar);
+  auto diff = ego.view({b, t, 1, 1, 2}) - pts.unsqueeze(1);  // (B, T, V, P, 2)
+  auto dist = (diff.pow(2).sum(-1) + 1e-12).sqrt();          // (B, T, V, P)
+  auto d_inst = std::get<0>(dist.min(-1));                   // (B, T, V)
+  auto cost = (l.boundary_distance - std::get<0>(d_inst.min(-1))).clamp_min(0);
+  torch::Tensor crossed;
+  {
+    torch::NoGradGuard no_grad;
+    auto inst = gatherElements(pts, d_inst.argmin(-1));  // (B, T, P, 2)
+    const int64_t p = inst.size(2);
+    auto hit = segmentsIntersect(stepStarts(ego).unsqueeze(2), ego.unsqueeze(2),
+                                 inst.narrow(2, 0, p - 1), inst.narrow(2, 1, p - 1))
+                   .any(-1);
+    crossed = std::get<0>(hit.to(torch::kLong).cummax(1)) > 0;
+  }
+  return cost.masked_fill(crossed, 0);
+}
+
+torch::Tensor planDirectionCost(const torch::Tensor& ego, const torch::Tensor& dividers,
+                                const torch::Tensor& valid, const LossConfig& l) {
+  const int64_t b = ego.size(0), t = ego.size(1);
+  if (dividers.size(1) == 0) return torch::zeros({b, t}, ego.options());
+  torch::Tensor lane_yaw, far;
+  {
+    torch::NoGradGuard no_grad;
+    auto pts = dividers.masked_fill(valid.to(torch::kBool).logical_not().view({b, -1, 1, 1}), kFar);
+    auto dist = (ego.view({b, t, 1, 1, 2}) - pts.unsqueeze(1)).norm(2, -1);  // (B, T, V, P)
+    auto inst = gatherElements(pts, std::get<0>(dist.min(-1)).argmin(-1));   // (B, T, P, 2)
+    const int64_t p = inst.size(2);
+    auto [dmin, idx] = (ego.unsqueeze(2) - inst).norm(2, -1).min(-1);  // (B, T)
+    auto s = idx.clamp_max(p - 2);
+    auto a = inst.gather(2, s.view({b, t, 1, 1}).expand({b, t, 1, 2})).squeeze(2);
+    auto e = inst.gather(2, (s + 1).view({b, t, 1, 1}).expand({b, t, 1, 2})).squeeze(2);
+    auto dir = e - a;
+    lane_yaw = torch::atan2(dir.select(-1, 1), dir.select(-1, 0));
+    far = dmin > l.direction_distance;
+  }
+  auto seg = ego - stepStarts(ego);
+  auto short_seg = seg.detach().norm(2, -1) < 1e-4;  // heading undefined
+  auto safe = torch::where(short_seg.unsqueeze(-1), torch::tensor({1.0, 0.0}, seg.options()), seg);
+  auto diff = torch::atan2(safe.select(-1, 1), safe.select(-1, 0)) - lane_yaw;
+  diff = torch::atan2(diff.sin(), diff.cos());  // (-pi, pi]
+  diff = torch::where(diff > kPi / 2, diff - kPi, torch::where(diff < -kPi / 2, diff + kPi, diff));
+  auto moved = (ego.select(1, t - 1) - ego.select(1, 0)).detach().norm(2, -1);  // (B)
+  auto still = (moved < l.direction_min_motion).unsqueeze(1).expand({b, t});
+  return diff.abs().masked_fill(far.logical_or(short_seg).logical_or(still), 0);
+}
+
+namespace {
+
+constexpr double kRearAxleToCentre = 1.3;  // m, EgoGeometry::rear_axle_to_centre
+
+// What the planning constraints read: agent positions per future step (B, A, T, 2) with their
+// validity (B, A) or (B, A, T), and map elements (B, V, P, 2) with per-class validity (B, V).
+struct ConstraintInputs {
+  torch::Tensor agents, agent_valid, map, boundary_valid, divider_valid;
+};
+
+ConstraintInputs predictedConstraints(const ModelOutput& out, const InvDriverConfig& c,
+                                      int64_t steps) {
+  const LossConfig& l = c.loss;
+  const int64_t b = out.plan.size(0), a = out.motion.size(1);
+  ConstraintInputs in;
+  auto agent_score = std::get<0>(torch::sigmoid(out.agent_logits.detach()).max(-1));
+  in.agent_valid = agent_score >= l.score_threshold;
+  auto best = out.motion_logits.detach().argmax(-1);  // (B, A)
+  auto traj = out.motion.detach()
+                  .gather(2, best.view({b, a, 1, 1, 1}).expand({b, a, 1, out.motion.size(3), 2}))
+                  .squeeze(2)
+                  .narrow(2, 0, steps);
+  in.agents = out.agent_boxes.detach().narrow(2, 0, 2).unsqueeze(2) + traj;
+  const BevRange range = BevRange::of(c);
+  auto map_score = torch::sigmoid(out.map_logits.detach());
+  in.map = range.denormalize(out.map_points.detach());
+  in.boundary_valid = map_score.select(-1, 2) >= l.score_threshold;
+  in.divider_valid = map_score.select(-1, 0) >= l.score_threshold;
+  return in;
+}
+
+// The samples' own agents (centre + future offsets, valid where the future is) and map, padded
+// to the largest sample.
+ConstraintInputs groundTruthConstraints(const std::vector<SampleTargets>& targets, int64_t steps,
+                                        const torch::TensorOptions& opts) {
+  const int64_t b = int64_t(targets.size());
+  int64_t na = 0, nm = 0, p = 2;
+  for (const auto& t : targets) {
+    na = std::max(na, t.agent_boxes.size(0));
+    nm = std::max(nm, t.map_points.size(0));
+    if (t.map_points.size(0) > 0) p = t.map_points.size(1);
+  }
+  const auto flags = torch::TensorOptions().dtype(torch::kBool);
+  ConstraintInputs in{torch::zeros({b, na, steps, 2}, opts), torch::zeros({b, na, steps}, flags),
+                      torch::full({b, nm, p, 2}, kFar, opts), torch::zeros({b, nm}, flags),
+                      torch::zeros({b, nm}, flags)};
+  for (int64_t i = 0; i < b; ++i) {
+    const SampleTargets& t = targets[size_t(i)];
+    if (const int64_t k = t.agent_boxes.size(0); k > 0) {
+      const int64_t n = std::min<int64_t>(steps, t.agent_future.size(1));
+      auto centre = t.agent_boxes.narrow(1, 0, 2).to(opts).unsqueeze(1);  // (k, 1, 2)
+      in.agents[i].narrow(0, 0, k).narrow(1, 0, n).copy_(centre +
+                                                         t.agent_future.to(opts).narrow(1, 0, n));
+      in.agent_valid[i].narrow(0, 0, k).narrow(1, 0, n).copy_(
+          t.agent_future_valid.to(torch::kBool).narrow(1, 0, n));
+    }
+    if (const int64_t k = t.map_points.size(0); k > 0) {
+      in.map[i].narrow(0, 0, k).copy_(t.map_points.to(opts));
+      auto labels = t.map_labels.to(torch::kLong);
+      in.boundary_valid[i].narrow(0, 0, k).copy_(labels == int64_t(MapClass::boundary));
+      in.divider_valid[i].narrow(0, 0, k).copy_(labels == int64_t(MapClass::divider));
+    }
+  }
+  return in;
+}
+
+}  // namespace
+
+LossTerms groundTruthMotionLosses(const torch::Tensor& motion, const torch::Tensor& motion_logits,
+                                  const std::vector<SampleTargets>& targets,
+                                  const InvDriverConfig& c) {
+  TORCH_CHECK(int64_t(targets.size()) == motion.size(0),
+              "groundTruthMotionLosses: ", targets.size(), " targets for batch ", motion.size(0));
+  auto reg = scalar0(motion), mcls = scalar0(motion);
+  int64_t nmot = 0;
+  for (size_t i = 0; i < targets.size(); ++i) {
+    const SampleTargets& t = targets[i];
+    const int64_t n = t.agent_labels.defined() ? t.agent_labels.numel() : 0;
+    const auto idx = torch::arange(std::min<int64_t>(n, motion.size(1)), torch::kLong);
+    addMotionLoss(motion[int64_t(i)], motion_logits[int64_t(i)], t, idx, idx, c.loss, reg, mcls,
+                  nmot);
+  }
+  const double nm = double(std::max<int64_t>(nmot, 1));
+  return {{"motion_reg", c.loss.motion_reg * reg / nm},
+          {"motion_cls", c.loss.motion_cls * mcls / nm}};
+}
+
+LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
+                        const InvDriverConfig& c, bool plan_losses) {
+  const LossConfig& l = c.loss;
+  const bool on_gt = groundTruthPerception(c);
+  LossTerms terms = on_gt ? groundTruthMotionLosses(out.motion, out.motion_logits, targets, c)
+                          : mapLosses(out.map_points, out.map_logits, targets, c);
+  if (!on_gt)
+    for (auto& kv :
+         agentLosses(out.agent_logits, out.agent_boxes, out.motion, out.motion_logits, targets, c))
+      terms[kv.first] = kv.second;
+  if (l.aux_layers && !on_gt) {
+    // Deep supervision of the earlier decoder layers (each matched on its own).
+    const auto& mp = out.map.layer_points;
+    for (size_t i = 0; i + 1 < mp.size(); ++i) {
+      auto t = mapLosses(mp[i], out.map.layer_logits[i], targets, c);
+      auto sum = t["map_cls"] + t["map_pts"] + t["map_dir"];
+      terms["aux_map"] = terms.count("aux_map") ? terms["aux_map"] + sum : sum;
+    }
+    const auto& ab = out.agents.layer_boxes;
+    for (size_t i = 0; i + 1 < ab.size(); ++i) {
+      auto t =
+          agentLosses(out.agents.layer_logits[i], ab[i], out.motion, out.motion_logits, targets, c);
+      auto sum = t["det_cls"] + t["det_box"];
+      terms["aux_det"] = terms.count("aux_det") ? terms["aux_det"] + sum : sum;
+    }
+  }
+
+  // Planning: the plan's mode (planMode of the command) against the ego future.
+  const int64_t b = out.plan.size(0), kp = out.plan.size(2);
+  std::vector<int64_t> cmds;
+  std::vector<torch::Tensor> fut, fut_valid;
+  for (const auto& t : targets) {
+    cmds.push_back(planMode(c, t.command));
+    fut.push_back(t.ego_future.to(out.plan.options()));
+    fut_valid.push_back(t.ego_future_valid.to(out.plan.options()));
+  }
+  auto cmd =
+      torch::tensor(cmds, torch::TensorOptions().dtype(torch::kLong).device(out.plan.device()));
+  auto ego = out.plan.gather(1, cmd.view({b, 1, 1, 1}).expand({b, 1, kp, 2})).squeeze(1);
+  auto gt = torch::stack(fut), valid = torch::stack(fut_valid);
+  terms["plan_l1"] =
+      l.plan_l1 * ((ego - gt).abs() * valid.unsqueeze(-1)).sum() / (2 * valid.sum()).clamp_min(1);
+  if (plan_losses) {
+    // Constraints move the ego plan only (agents and map are detached or ground truth).
+    const int64_t steps = std::min<int64_t>(out.motion.size(3), kp);
+    auto ego_s = ego.narrow(1, 0, steps);
+    const ConstraintInputs in = l.constraint_targets == "gt"
+                                    ? groundTruthConstraints(targets, steps, out.plan.options())
+                                    : predictedConstraints(out, c, steps);
+    // The collision box sits at the ego's centre, ahead of the rear axle along the plan.
+    auto heading = ego_s - stepStarts(ego_s).detach();
+    auto unit = heading.detach() / heading.detach().norm(2, -1, true).clamp_min(1e-3);
+    auto still = heading.detach().norm(2, -1, true) < 1e-3;
+    unit = torch::where(still, torch::tensor({1.0, 0.0}, unit.options()).expand_as(unit), unit);
+    auto centre = ego_s + kRearAxleToCentre * unit;
+    terms["plan_collision"] =
+        l.plan_collision * planCollisionCost(centre, in.agents, in.agent_valid, l).mean();
+    terms["plan_boundary"] =
+        l.plan_boundary * planBoundaryCost(ego, in.map, in.boundary_valid, l).mean();
+    terms["plan_direction"] =
+        l.plan_direction * planDirectionCost(ego, in.map, in.divider_valid, l).mean();
+  }
+  auto total = scalar0(out.plan);
+  for (const auto& kv : terms) total = total + kv.second;
+  terms["total"] = total;
+  return terms;
+}
+
+LossTerms egoMlpLoss(const torch::Tensor& plan, const std::vector<SampleTargets>& targets) {
+  std::vector<torch::Tensor> fut, valid;
+  const int64_t steps = plan.size(1);
+  for (const auto& t : targets) {
+    fut.push_back(t.ego_future.narrow(0, 0, steps).to(plan.options()));
+    valid.push_back(t.ego_future_valid.narrow(0, 0, steps).to(plan.options()));
+  }
+  auto gt = torch::stack(fut), v = torch::stack(valid);
+  auto l1 = ((plan - gt).abs() * v.unsqueeze(-1)).sum() / (2 * v.sum()).clamp_min(1);
+  return {{"plan_l1", l1}, {"total", l1}};
+}
+
+}  // namespace invd

@@ -1,0 +1,124 @@
+#include "planner/invdriver/train/trainee.h"
+
+#include <iostream>
+
+#include "planner/invdriver/model/model.h"
+#include "planner/invdriver/train/batch.h"
+
+namespace invd {
+using nlohmann::json;
+
+namespace {
+
+class InvDriverTrainee : public Trainee {
+ public:
+  explicit InvDriverTrainee(const InvDriverConfig& c) : model_(c) {}
+  torch::nn::Module& module() override { return *model_; }
+  std::string kind() const override { return "invdriver"; }
+  std::vector<std::string> terms() const override {
+    if (groundTruthPerception(model_->config()))
+      return {"motion_reg",     "motion_cls",    "plan_l1",
+              "plan_collision", "plan_boundary", "plan_direction"};
+    return {"map_cls",        "map_pts",       "map_dir",       "det_cls",
+            "det_box",        "motion_reg",    "motion_cls",    "plan_l1",
+            "plan_collision", "plan_boundary", "plan_direction"};
+  }
+  bool needsImages() const override { return !groundTruthPerception(model_->config()); }
+  LossTerms losses(const Batch& b, bool plan_losses) override {
+    const ModelOutput out = model_->forward(b.input);
+    LossTerms t = computeLosses(out, b.targets, model_->config(), plan_losses);
+    if (!plan_losses) {
+      // computeLosses keeps plan_l1 without the constraints; VAD's first stage trains no
+      // planning term at all, so the total leaves every plan_* term out (they are still logged).
+      auto total = torch::zeros({}, out.plan.options());
+      for (const auto& kv : t)
+        if (kv.first != "total" && kv.first.rfind("plan_", 0) != 0) total = total + kv.second;
+      t["total"] = total;
+    }
+    return t;
+  }
+  void save(const std::string& path) override { saveCheckpoint(path, model_); }
+  void load(const std::string& path) override { loadCheckpoint(path, model_); }
+  std::vector<std::string> initFrom(const std::string& path) override {
+    return initFromCheckpoint(path, model_);
+  }
+  void initPrior(const std::string& path) override { initPlanPrior(path, model_); }
+  json config() const override { return toJson(model_->config()); }
+  std::string incompatibility(const json& config) const override {
+    std::string why;
+    for (const auto& d : architectureMismatches(fromJson(config), model_->config()))
+      why += "\n  " + d;
+    return why;
+  }
+
+ private:
+  InvDriverModel model_;
+};
+
+class EgoMlpTrainee : public Trainee {
+ public:
+  explicit EgoMlpTrainee(const EgoMlpConfig& c) : model_(c) {}
+  torch::nn::Module& module() override { return *model_; }
+  std::string kind() const override { return "ego-mlp"; }
+  std::vector<std::string> terms() const override { return {"plan_l1"}; }
+  bool needsImages() const override { return false; }
+  LossTerms losses(const Batch& b, bool) override {
+    return egoMlpLoss(model_->forward(b.input.ego_status, b.input.command, b.input.target),
+                      b.targets);
+  }
+  void save(const std::string& path) override { saveEgoMlp(path, model_); }
+  void load(const std::string& path) override {
+    EgoMlp loaded = loadEgoMlp(path);
+    torch::NoGradGuard no_grad;
+    auto dst = model_->named_parameters();
+    for (const auto& kv : loaded->named_parameters()) dst[kv.key()].copy_(kv.value());
+  }
+  json config() const override { return toJson(model_->config()); }
+  std::string incompatibility(const json& config) const override {
+    return config == toJson(model_->config()) ? "" : "\n  ego-MLP config differs";
+  }
+
+ private:
+  EgoMlp model_;
+};
+
+}  // namespace
+
+std::unique_ptr<Trainee> makeInvDriverTrainee(const InvDriverConfig& config) {
+  return std::make_unique<InvDriverTrainee>(config);
+}
+
+std::unique_ptr<Trainee> makeEgoMlpTrainee(const EgoMlpConfig& config) {
+  return std::make_unique<EgoMlpTrainee>(config);
+}
+
+std::string loadStartingWeights(Trainee& trainee, const std::string& init_from,
+                                const std::string& prior_from, bool quiet) {
+  if (!init_from.empty()) {
+    std::vector<std::string> fresh;
+    try {
+      fresh = trainee.initFrom(init_from);
+    } catch (const std::exception& e) {
+      return "cannot start from " + init_from + ": " + e.what();
+    }
+    if (!quiet) {
+      std::cerr << "train: starting from the weights of " << init_from << "\n";
+      if (!fresh.empty()) {
+        std::cerr << "train: " << fresh.size() << " tensors are new (not in it):";
+        for (const auto& name : fresh) std::cerr << " " << name;
+        std::cerr << "\n";
+      }
+    }
+  }
+  if (!prior_from.empty()) {
+    try {
+      trainee.initPrior(prior_from);
+    } catch (const std::exception& e) {
+      return "cannot load the plan prior from " + prior_from + ": " + e.what();
+    }
+    if (!quiet) std::cerr << "train: plan prior from " << prior_from << "\n";
+  }
+  return "";
+}
+
+}  // namespace invd

@@ -1,0 +1,59 @@
+// What train() needs from a model (Trainee): its module, loss terms, checkpoint format and resume
+// compatibility, for InVDriver and for the ego-MLP baseline.
+#pragma once
+
+#include <torch/torch.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "planner/invdriver/ego_mlp.h"
+#include "planner/invdriver/model/config.h"
+#include "planner/invdriver/train/losses.h"
+
+namespace invd {
+
+struct Batch;
+
+class Trainee {
+ public:
+  virtual ~Trainee() = default;
+  virtual torch::nn::Module& module() = 0;
+  virtual std::string kind() const = 0;
+  virtual std::vector<std::string> terms() const = 0;  // without "total"
+  virtual bool needsImages() const = 0;
+  virtual LossTerms losses(const Batch& b, bool plan_losses) = 0;
+  virtual void save(const std::string& path) = 0;
+  // Loads the weights of a checkpoint of the same architecture (resume).
+  virtual void load(const std::string& path) = 0;
+  // Starts from a checkpoint's weights (fine-tuning); returns the parameters it did not have.
+  virtual std::vector<std::string> initFrom(const std::string& path) {
+    load(path);
+    return {};
+  }
+  // Loads a trained ego-MLP into the model's plan prior (InVDriver with plan_prior only).
+  virtual void initPrior(const std::string&) {
+    throw std::runtime_error("only an InVDriver with plan_prior has a plan prior");
+  }
+  virtual nlohmann::json config() const = 0;
+  // Empty if a sidecar with this config can be resumed; otherwise why not.
+  virtual std::string incompatibility(const nlohmann::json& config) const = 0;
+};
+
+// InVDriver ("invdriver"): the perception, prediction and planning losses; with plan_losses off
+// (VAD's first stage) the total leaves every plan_* term out. Checkpoints as saveCheckpoint.
+std::unique_ptr<Trainee> makeInvDriverTrainee(const InvDriverConfig& config);
+
+// The ego-status MLP ("ego-mlp"): L1 on the valid future steps. Checkpoints as saveEgoMlp.
+std::unique_ptr<Trainee> makeEgoMlpTrainee(const EgoMlpConfig& config);
+
+// A fresh run's starting weights: those of the checkpoint `init_from` (Trainee::initFrom), then
+// the ego-MLP `prior_from` in the plan prior; empty paths are skipped. Returns why it failed
+// (empty: done); unless `quiet`, tells stderr what it loaded.
+std::string loadStartingWeights(Trainee& trainee, const std::string& init_from,
+                                const std::string& prior_from, bool quiet);
+
+}  // namespace invd

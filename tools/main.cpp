@@ -7,6 +7,7 @@
 #include <climits>
 
 #include "planner/baselines.h"
+#include "planner/invdriver/fast/per_isa.h"
 #include "tools/commands.h"
 #include "tools/network_generator.h"
 #include "tools/python_planner.h"
@@ -53,6 +54,7 @@ int main(int argc, char** argv) {
   // OpenMP threads that spin while waiting slow everything down when suite workers share the
   // two cores; a user's own setting wins.
   setenv("OMP_WAIT_POLICY", "PASSIVE", 0);
+  invd::kernelIsa();  // a bad INVD_ISA exits 2 here, before anything has run
   CLI::App app{"InvDrive: closed-loop driving simulation with SUMO traffic"};
   app.require_subcommand(1);
   invd::RunArgs run;

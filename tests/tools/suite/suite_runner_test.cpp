@@ -406,6 +406,7 @@ TEST(SuiteRunner, BadInputExitsWithTwoBeforeSimulating) {
                out.string() + " --workers 0"),
             2);
   EXPECT_EQ(sh(kInvdrive + " frobnicate"), 2);
+  EXPECT_EQ(sh("INVD_ISA=avx3000 " + kInvdrive + " run --help"), 2);  // not an instruction set
   std::ofstream(dir / "ghost.yaml")
       << "name: ghost\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 5\n"
       << "ego: {route: [eb1]}\n"

@@ -7,6 +7,7 @@
 #include <torch/torch.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <set>
 
 #include "planner/invdriver/ego_mlp.h"
@@ -156,6 +157,51 @@ TEST(Distributed, TwoRanksStoppedAndResumedContinueTheSameRun) {
   const auto ranks = forkTwoRanks(dir, {3, -1});
   trainOneProcessOfBatchFour(dir);
   expectRanksEqualOneProcess(dir, ranks);
+  std::filesystem::remove_all(dir);
+}
+
+// A rank that dies once it has joined makes the other fail with an error, within the timeout,
+// instead of waiting for it forever.
+TEST(Distributed, ARankThatDiesEndsTheOtherWithAnError) {
+  const std::string dir = tempDir("distributed_dead");
+  writeSixteenSamples(dir);
+  std::vector<pid_t> ranks;
+  for (int r = 0; r < 2; ++r) {
+    const pid_t pid = fork();
+    if (pid != 0) {
+      ranks.push_back(pid);
+      continue;
+    }
+    int rc = 0;
+    try {
+      DistributedOptions d;
+      d.rank = r;
+      d.world_size = 2;
+      d.file_store = dir + "/store";
+      d.timeout_s = 20;
+      TrainingGroup group(d);
+      if (r == 1) _exit(0);  // gone before the first collective
+      TrainOptions o = egoMlpOptions(dir);
+      o.batch_size = 2;
+      o.group = &group;
+      o.out = dir + "/dead.pt";
+      rc = train(o) == 0 ? 0 : 3;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rank %d: %s\n", r, e.what());
+      rc = 4;
+    }
+    _exit(rc);
+  }
+  int status = 0;
+  bool ended = false;
+  for (int tenth = 0; tenth < 900 && !ended; ++tenth) {  // 90 s at most
+    ended = waitpid(ranks[0], &status, WNOHANG) == ranks[0];
+    if (!ended) usleep(100000);
+  }
+  if (!ended) kill(ranks[0], SIGKILL);
+  waitpid(ranks[1], nullptr, 0);
+  ASSERT_TRUE(ended) << "rank 0 still waits for the dead rank after 90 s";
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) != 0) << "rank 0 did not fail";
   std::filesystem::remove_all(dir);
 }
 

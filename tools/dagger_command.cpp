@@ -146,6 +146,8 @@ TrainOptions fineTuning(const DaggerConfig& c, const InvDriverConfig& model, con
   o.warmup_steps = c.warmup;
   o.eval_every = 0;
   o.threads = std::max(1, c.workers * c.threads);
+  o.oversampling.turns = c.oversample_turns;
+  o.oversampling.braking = c.oversample_braking;
   o.stop_signal = [] { return takeStopSignal(); };
   return o;
 }

@@ -38,6 +38,8 @@ DaggerConfig loadDaggerConfig(const std::string& path) {
   c.warmup = int(r.number("warmup", c.warmup, 0, 1e6));
   c.workers = int(r.number("workers", c.workers, 1, 64));
   c.threads = int(r.number("threads", c.threads, 1, 64));
+  c.oversample_turns = int(r.number("oversample_turns", c.oversample_turns, 1, 100));
+  c.oversample_braking = int(r.number("oversample_braking", c.oversample_braking, 1, 100));
   r.finish();
   return c;
 }

@@ -186,6 +186,18 @@ TEST(Config, ALoopConfigReadsBackFromItsYamlExactly) {
   EXPECT_NE(toYaml(LoopConfig{}), toYaml(c));
 }
 
+TEST(Config, DaggerRecipesSayHowOftenTheRareCasesRepeat) {
+  const std::string configs = std::string(INVD_SOURCE_DIR) + "/planner/configs/";
+  const DaggerConfig plain = loadDaggerConfig(configs + "dagger-gt.yaml");
+  EXPECT_EQ(plain.oversample_turns, 1);
+  EXPECT_EQ(plain.oversample_braking, 1);
+  const DaggerConfig rare = loadDaggerConfig(configs + "dagger-gt-oversampled.yaml");
+  EXPECT_EQ(rare.oversample_turns, 3);
+  EXPECT_EQ(rare.oversample_braking, 4);
+  EXPECT_EQ(rare.steps, plain.steps);  // otherwise the same recipe
+  EXPECT_EQ(rare.lr, plain.lr);
+}
+
 TEST(Config, EveryCommittedScenarioLoads) {
   for (const auto& suite : {"default", "train", "eval"}) {
     const SuiteSpec s =

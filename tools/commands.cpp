@@ -131,7 +131,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   std::vector<SuiteJob> jobs;
   nlohmann::json provenance;  // of the run (provenance.h), computed once
   LoopConfig loop;
-  std::string loop_file;
+  std::string loop_file, loop_yaml;
   try {
     if ((a.planner == "invdriver" || a.planner == "ego-mlp") && a.weights.empty())
       throw ConfigError("--planner " + a.planner + " needs --weights CHECKPOINT");
@@ -151,7 +151,8 @@ int cmdRun(const RunArgs& a, const std::string& program) {
     fs::create_directories(a.out);
     // Parsed once, here: the children read these settings back from a file whose hash they check.
     loop_file = (fs::path(a.out) / "loop_config.resolved.yaml").string();
-    writeFileAtomically(loop_file, toYaml(loop));
+    loop_yaml = toYaml(loop);
+    writeFileAtomically(loop_file, loop_yaml);
     provenance = runProvenance(a.planner, a.weights, a.loop_config);
     jobs = selectShard(jobs, a.shard, suite, provenance, a.out);
   } catch (const std::exception& e) {
@@ -171,7 +172,7 @@ int cmdRun(const RunArgs& a, const std::string& program) {
   o.child_args = {"--planner", a.planner, "--threads", std::to_string(threads)};
   if (!a.weights.empty()) o.child_args.insert(o.child_args.end(), {"--weights", a.weights});
   o.child_args.insert(o.child_args.end(),
-                      {"--loop-config", loop_file, "--loop-config-sha256", sha256(toYaml(loop))});
+                      {"--loop-config", loop_file, "--loop-config-sha256", sha256(loop_yaml)});
   if (a.log) o.child_args.push_back("--log");
   if (a.video)
     o.child_args.insert(o.child_args.end(),

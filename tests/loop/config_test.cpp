@@ -186,12 +186,37 @@ TEST(Config, ALoopConfigReadsBackFromItsYamlExactly) {
   EXPECT_NE(toYaml(LoopConfig{}), toYaml(c));
 }
 
+// A committed DAgger recipe copied into a scratch tree that holds, at the same relative places,
+// a stand-in for every file and folder it names: the weights and datasets it starts from are
+// made by tools/train-gt and are not in a fresh clone.
+std::string recipeInScratchTree(const std::string& name) {
+  const fs::path root = fs::path(testing::TempDir()) / "invd_dagger_recipes";
+  const fs::path copy = root / "planner/configs" / name;
+  fs::create_directories(copy.parent_path());
+  fs::copy_file(std::string(INVD_SOURCE_DIR) + "/planner/configs/" + name, copy,
+                fs::copy_options::overwrite_existing);
+  std::ifstream in(copy);
+  for (std::string line; std::getline(in, line);) {
+    const auto colon = line.find(": ");
+    if (line.empty() || line[0] == '#' || colon == std::string::npos) continue;
+    const std::string key = line.substr(0, colon), value = line.substr(colon + 2);
+    const fs::path target = (copy.parent_path() / value).lexically_normal();
+    if (key == "expert_data" || key == "validation_data") {
+      fs::create_directories(target);
+    } else if (key == "model_config" || key == "initial_weights" || key == "collect_suite" ||
+               key == "eval_suite") {
+      fs::create_directories(target.parent_path());
+      std::ofstream(target, std::ios::app).flush();
+    }
+  }
+  return copy.string();
+}
+
 TEST(Config, DaggerRecipesSayHowOftenTheRareCasesRepeat) {
-  const std::string configs = std::string(INVD_SOURCE_DIR) + "/planner/configs/";
-  const DaggerConfig plain = loadDaggerConfig(configs + "dagger-gt.yaml");
+  const DaggerConfig plain = loadDaggerConfig(recipeInScratchTree("dagger-gt.yaml"));
   EXPECT_EQ(plain.oversample_turns, 1);
   EXPECT_EQ(plain.oversample_braking, 1);
-  const DaggerConfig rare = loadDaggerConfig(configs + "dagger-gt-oversampled.yaml");
+  const DaggerConfig rare = loadDaggerConfig(recipeInScratchTree("dagger-gt-oversampled.yaml"));
   EXPECT_EQ(rare.oversample_turns, 3);
   EXPECT_EQ(rare.oversample_braking, 4);
   EXPECT_EQ(rare.steps, plain.steps);  // otherwise the same recipe

@@ -8,6 +8,7 @@
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/model/layers.h"
 #include "planner/invdriver/train/losses.h"
+#include "sim/world/types.h"
 
 namespace invd {
 namespace {
@@ -271,6 +272,70 @@ TEST(InvDriverLosses, ConstraintsActOnTheGroundTruthOfAHandMadeCollidingSample) 
   c.loss.constraint_targets = "gt";
   t.agent_boxes = torch::tensor({{8.0, -6.0, 4.5, 1.9, 0.0}});
   EXPECT_EQ(computeLosses(out, {t}, c, true)["plan_collision"].item<double>(), 0.0);
+}
+
+// One ego step at the origin heading +x, against one agent of the given shape and place.
+double clearanceCost(double x, double y, double yaw, const LossConfig& l,
+                     torch::Tensor* grad = nullptr) {
+  auto centre = torch::zeros({1, 1, 2}, torch::requires_grad());
+  auto heading = torch::tensor({1.0f, 0.0f}).view({1, 1, 2});
+  auto agents = torch::tensor({float(x), float(y)}).view({1, 1, 1, 2});
+  auto shapes = torch::tensor({4.5f, 1.9f, float(yaw)}).view({1, 1, 3});
+  auto cost =
+      planClearanceCost(centre, heading, agents, shapes, torch::ones({1, 1}, torch::kBool), l);
+  if (grad) {
+    cost.sum().backward();
+    *grad = centre.grad();
+  }
+  return cost.item<double>();
+}
+
+TEST(InvDriverLosses, ClearanceCostsAPlanThatCreepsIntoAStoppedLeadBeforeItTouches) {
+  const LossConfig l;
+  const double reach = 0.5 * 4.5 + 0.5 * EgoGeometry{}.length + l.clearance_longitudinal;
+  // A stopped car 6 m ahead (centres): the cars do not touch, but the gap is under the margin.
+  torch::Tensor grad;
+  EXPECT_NEAR(clearanceCost(6.0, 0.0, 0.0, l, &grad), reach - 6.0, 1e-5);
+  EXPECT_GT(grad[0][0][0].item<double>(), 0.0);  // descent moves the ego back
+  // VAD's collision term sees nothing there: the centre is farther than collision_radius.
+  auto ego = torch::zeros({1, 1, 2});
+  EXPECT_EQ(planCollisionCost(ego, torch::tensor({6.0f, 0.0f}).view({1, 1, 1, 2}),
+                              torch::ones({1, 1}, torch::kBool), l)
+                .sum()
+                .item<double>(),
+            0.0);
+  EXPECT_EQ(clearanceCost(reach + 0.5, 0.0, 0.0, l), 0.0);  // far enough
+  EXPECT_EQ(clearanceCost(-5.0, 0.0, 0.0, l), 0.0);         // behind: not the ego's to keep
+  EXPECT_EQ(clearanceCost(5.0, 3.5, 0.0, l), 0.0);          // in the next lane
+  // A car crossing in front, turned 90 degrees: its width, not its length, faces the ego.
+  const double crossing = 0.5 * 1.9 + 0.5 * EgoGeometry{}.length + l.clearance_longitudinal;
+  EXPECT_NEAR(clearanceCost(4.0, 0.0, M_PI / 2, l), crossing - 4.0, 1e-4);
+}
+
+TEST(InvDriverLosses, ClearanceIsATermOnlyWhenItsWeightIsSet) {
+  torch::set_num_threads(1);
+  InvDriverConfig c = smallConfig();
+  c.loss.aux_layers = false;
+  torch::manual_seed(6);
+  InvDriverModel model(c);
+  ModelOutput out = model(randomInput(c, 1));
+  out.plan = straightPlan().view({1, 1, 6, 2}).expand_as(out.plan).clone();
+  SampleTargets t;
+  t.map_labels = torch::zeros({0}, torch::kLong);
+  t.map_points = torch::zeros({0, c.map_points, 2});
+  t.map_closed = torch::zeros({0}, torch::kBool);
+  t.agent_labels = torch::tensor({0}, torch::kLong);
+  t.agent_boxes = torch::tensor({{8.0, 0.0, 4.5, 1.9, 0.0}});
+  t.agent_velocity = torch::zeros({1, 2});
+  t.agent_future = torch::zeros({1, 6, 2});
+  t.agent_future_valid = torch::ones({1, 6}, torch::kBool);
+  t.ego_future = straightPlan();
+  t.ego_future_valid = torch::ones({6}, torch::kBool);
+  EXPECT_EQ(computeLosses(out, {t}, c, true).count("plan_clearance"), 0u);
+  c.loss.plan_clearance = 1.0;
+  const auto terms = computeLosses(out, {t}, c, true);
+  ASSERT_EQ(terms.count("plan_clearance"), 1u);
+  EXPECT_GT(terms.at("plan_clearance").item<double>(), 0.0);
 }
 
 }  // namespace

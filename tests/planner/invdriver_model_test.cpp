@@ -4,7 +4,10 @@
 #include <torch/torch.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
+#include <nlohmann/json.hpp>
+#include <utility>
 
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/ego_mlp.h"
@@ -117,15 +120,101 @@ TEST(InvDriverModel, BevProjectionFindsTheFrontCamera) {
   int64_t ahead = -1, behind = -1;
   for (int64_t i = 0; i < centres.size(0); ++i) {
     const float x = centres[i][0].item<float>(), y = centres[i][1].item<float>();
-    if (ahead < 0 && x > 9 && x < 13 && std::abs(y) < 2) ahead = i;
+    if (x > 9 && x < 13 && (ahead < 0 || std::abs(y) < std::abs(centres[ahead][1].item<float>())))
+      ahead = i;  // the cell nearest the centre line
     if (behind < 0 && x < -9 && std::abs(y) < 2) behind = i;
   }
   ASSERT_GE(ahead, 0);
   ASSERT_GE(behind, 0);
   EXPECT_TRUE(valid[0][1][ahead][0].item<bool>());
-  EXPECT_LT(std::abs(grid[1][ahead][0][0].item<float>()), 0.3);
+  // tiny(): the cell is 1.5 m off the centre line, 8 px at 10 m, of 64 px.
+  EXPECT_LT(std::abs(grid[1][ahead][0][0].item<float>()), 0.6);
   EXPECT_FALSE(valid[0][1][behind][0].item<bool>());
   EXPECT_TRUE(valid[0][4][behind][0].item<bool>());  // CAM_BACK sees it
+}
+
+// The image point (u, v), continuous pixels, that feature (i, j) of the backbone's stride-2
+// stages is centred on: the centroid of its receptive field, from autograd through as many 3x3,
+// stride-2, padding-1 convolutions of ones as the backbone has stages.
+std::pair<double, double> featureCentre(const InvDriverConfig& c, int64_t i, int64_t j) {
+  auto image = torch::zeros({1, 1, c.image_height, c.image_width}, torch::requires_grad());
+  auto x = image;
+  for (size_t k = 0; k < c.backbone_channels.size(); ++k)
+    x = torch::conv2d(x, torch::ones({1, 1, 3, 3}), {}, 2, 1);
+  x[0][0][i][j].backward();
+  auto w = image.grad()[0][0];
+  auto us = torch::arange(c.image_width, torch::kFloat) + 0.5;
+  auto vs = torch::arange(c.image_height, torch::kFloat) + 0.5;
+  const double total = w.sum().item<double>();
+  return {(w.sum(0) * us).sum().item<double>() / total,
+          (w.sum(1) * vs).sum().item<double>() / total};
+}
+
+// For one camera: lift two synthetic feature maps, ramps whose value is each cell's column and
+// row index, at every pillar point the camera sees, and return the largest distance, in feature
+// cells, between where the lift sampled and where the point's pixel lies on the feature grid
+// by the receptive fields' centres (two interior cells' centroids fix the linear map).
+double liftMisregistration(const InvDriverConfig& c, int64_t cam) {
+  BevEncoder bev(c);
+  auto in = randomInput(c, 1);
+  auto [grid, valid] = bev->project(in.intrinsics, in.extrinsics);
+  int64_t hf = c.image_height, wf = c.image_width;
+  for (size_t k = 0; k < c.backbone_channels.size(); ++k) hf = (hf + 1) / 2, wf = (wf + 1) / 2;
+  const auto [u0, v0] = featureCentre(c, 2, 2);
+  const auto [u1, v1] = featureCentre(c, 3, 3);
+  auto ramps = torch::stack({torch::arange(wf, torch::kFloat).view({1, wf}).expand({hf, wf}),
+                             torch::arange(hf, torch::kFloat).view({hf, 1}).expand({hf, wf})})
+                   .unsqueeze(0);  // (1, 2, Hf, Wf)
+  auto lifted = torch::grid_sampler(ramps, grid.narrow(0, cam, 1), 0, 0, false)
+                    .view({2, -1})
+                    .to(torch::kDouble);  // (2, N*Z): the feature column and row sampled
+  // Every pillar point's pixel, by the rig's pinhole.
+  auto pts = bev->pillars.to(torch::kDouble).t();  // (4, N*Z)
+  auto p_cam = torch::matmul(in.extrinsics[0][cam].to(torch::kDouble), pts).narrow(0, 0, 3);
+  auto uvw = torch::matmul(in.intrinsics[0][cam].to(torch::kDouble), p_cam);
+  auto fu = 2 + (uvw[0] / uvw[2] - u0) / (u1 - u0);
+  auto fv = 2 + (uvw[1] / uvw[2] - v0) / (v1 - v0);
+  // Inside the image and half a cell clear of the feature map's zero-padded border.
+  auto inside = valid[0][cam]
+                    .flatten()
+                    .logical_and(fu >= 0)
+                    .logical_and(fu <= wf - 1)
+                    .logical_and(fv >= 0)
+                    .logical_and(fv <= hf - 1);
+  EXPECT_GT(inside.sum().item<int64_t>(), 50) << "camera " << cam;
+  auto err = torch::stack({lifted[0] - fu, lifted[1] - fv}).abs().amax(0).masked_select(inside);
+  return err.max().item<double>();
+}
+
+TEST(InvDriverModel, TheLiftSamplesEachCameraWhereItsFeatureCellsAreCentred) {
+  torch::set_num_threads(1);
+  InvDriverConfig c = cpuProfile();  // 176 x 99: 7 feature rows cover 112 px
+  double worst_edges = 0;
+  for (int64_t cam = 0; cam < c.num_cameras; ++cam) {
+    c.lift_registration = "centres";
+    EXPECT_LT(liftMisregistration(c, cam), 0.02) << "camera " << cam;  // feature cells
+    c.lift_registration = "edges";
+    worst_edges = std::max(worst_edges, liftMisregistration(c, cam));
+  }
+  EXPECT_GT(worst_edges, 0.4);  // the old registration is off by about half a cell
+}
+
+TEST(InvDriverModel, CheckpointsFromBeforeTheRegistrationKeyKeepTheEdges) {
+  InvDriverConfig c = tiny();
+  InvDriverModel a(c);
+  const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_model_test_old.ckpt";
+  {
+    torch::serialize::OutputArchive archive;
+    a->save(archive);
+    auto j = toJson(c);
+    j.erase("lift_registration");
+    archive.write("invd_config", c10::IValue(j.dump()));
+    archive.save_to(path);
+  }
+  EXPECT_EQ(readCheckpointConfig(path).lift_registration, "edges");
+  saveCheckpoint(path, a);
+  EXPECT_EQ(readCheckpointConfig(path).lift_registration, "centres");
+  std::remove(path.c_str());
 }
 
 TEST(InvDriverModel, CheckpointRoundTripAndArchitectureCheck) {

@@ -113,7 +113,21 @@ std::pair<torch::Tensor, torch::Tensor> BevEncoderImpl::project(
   const double w = config_.image_width, h = config_.image_height;
   auto valid =
       (depth > 0.1).logical_and(u >= 0).logical_and(u <= w).logical_and(v >= 0).logical_and(v <= h);
-  auto grid = torch::stack({u / w * 2 - 1, v / h * 2 - 1}, -1)
+  // grid_sample's [-1, 1] spans the feature map's outer edges (align_corners false).
+  torch::Tensor gu = u / w * 2 - 1, gv = v / h * 2 - 1;
+  if (config_.lift_registration == "centres") {
+    int64_t stride = 1, wf = config_.image_width, hf = config_.image_height;
+    for (size_t i = 0; i < config_.backbone_channels.size(); ++i) {
+      stride *= 2;
+      wf = (wf + 1) / 2;  // 3x3, stride 2, padding 1
+      hf = (hf + 1) / 2;
+    }
+    // Feature k is centred on pixel stride * k, continuous coordinate stride * k + 0.5.
+    const double offset = 0.5 * double(stride - 1);
+    gu = (u + offset) / double(stride * wf) * 2 - 1;
+    gv = (v + offset) / double(stride * hf) * 2 - 1;
+  }
+  auto grid = torch::stack({gu, gv}, -1)
                   .masked_fill(valid.logical_not().unsqueeze(-1), -2.0)
                   .view({b * cams, n, z, 2});
   return {grid, valid.view({b, cams, n, z})};

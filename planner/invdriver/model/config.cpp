@@ -22,7 +22,8 @@ namespace {
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \
-  X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob) X(plan_prior_frozen)
+  X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob) X(plan_prior_frozen) \
+  X(lift_registration)
 
 #define INVD_LOSS_FIELDS(X)                                                                    \
   X(map_cls) X(map_pts) X(map_dir) X(det_cls) X(det_box) X(motion_reg) X(motion_cls)          \
@@ -30,7 +31,8 @@ namespace {
   X(match_map_pts) X(match_det_cls) X(match_det_box) X(focal_alpha) X(focal_gamma)            \
   X(velocity_code_weight) X(score_threshold) X(collision_lateral) X(collision_longitudinal)    \
   X(collision_radius) X(boundary_distance) X(direction_distance) X(direction_min_motion)      \
-  X(aux_layers) X(constraint_targets)
+  X(aux_layers) X(constraint_targets) X(plan_clearance) X(clearance_longitudinal)             \
+  X(clearance_lateral)
 
 #define INVD_NOISE_FIELDS(X) X(position) X(heading) X(miss) X(false_agents) X(map_points) X(seed)
 // clang-format on
@@ -110,6 +112,8 @@ void validate(const InvDriverConfig& c) {
   auto finite = [&](const char* name, double v) {
     if (!std::isfinite(v)) fail(std::string(name) + " must be a finite number");
   };
+  if (c.lift_registration != "centres" && c.lift_registration != "edges")
+    fail("lift_registration must be centres or edges, got '" + c.lift_registration + "'");
   finite("dropout", c.dropout);
   finite("plan_dt", c.plan_dt);
   finite("intra_block_prob", c.intra_block_prob);
@@ -144,7 +148,10 @@ void validate(const InvDriverConfig& c) {
            {"loss.collision_radius", l.collision_radius},
            {"loss.boundary_distance", l.boundary_distance},
            {"loss.direction_distance", l.direction_distance},
-           {"loss.direction_min_motion", l.direction_min_motion}}) {
+           {"loss.direction_min_motion", l.direction_min_motion},
+           {"loss.plan_clearance", l.plan_clearance},
+           {"loss.clearance_longitudinal", l.clearance_longitudinal},
+           {"loss.clearance_lateral", l.clearance_lateral}}) {
     finite(name, v);
     if (v < 0) fail(std::string(name) + " must be >= 0, got " + std::to_string(v));
   }

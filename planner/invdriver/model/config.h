@@ -47,6 +47,14 @@ struct LossConfig {
   double boundary_distance = 1.0;       // m
   double direction_distance = 2.0;      // m, divider point farther than this: no loss
   double direction_min_motion = 1.0;    // m, ego moving less than this: no loss
+  // A clearance constraint that knows the boxes (InvDrive's, not VAD's; weight 0 = off): at each
+  // step, how deep the ego box, grown by the margins, overlaps an agent box ahead of it (the
+  // smaller overlap along the ego's two axes). VAD's collision term above skips agents whose
+  // centre is farther than collision_radius, 3 m, so for two cars 4-4.5 m long it acts only once
+  // they overlap, and a plan that creeps into a stopped lead costs nothing until it touches.
+  double plan_clearance = 0.0;
+  double clearance_longitudinal = 2.0;  // m, gap to an agent ahead (idm keeps 3 m standing)
+  double clearance_lateral = 0.3;       // m
   // What the constraints read: the ground-truth agent boxes, futures, boundaries and dividers of
   // the sample (gt; they act from the first step, whatever perception has learnt), or the
   // model's own detections and map above score_threshold (pred, VAD's choice).
@@ -99,6 +107,12 @@ struct InvDriverConfig {
   double range_x_min = -30, range_x_max = 30;
   double range_y_min = -15, range_y_max = 15;
   std::vector<double> pillar_heights = {0.0, 0.5, 1.0, 1.5, 2.0};
+  // Where the lift samples a projected pixel on the stride-16 feature map: "centres" (feature
+  // (i, j) is centred on image pixel (16 i, 16 j), as four 3x3 stride-2 convolutions with
+  // padding 1 make it), or "edges" (the pixel's share of the image width and height, which is
+  // half a stride off and stretches the 7 rows' 112 px over the image's 99). Checkpoints written
+  // before this key existed were trained with "edges" and are read with it.
+  std::string lift_registration = "centres";
   int bev_layers = 1;
   int bev_conv_blocks = 2;  // residual 3x3 conv blocks of BEV refinement per layer
 

@@ -168,7 +168,11 @@ InvDriverConfig readCheckpointConfig(const std::string& path) {
   c10::IValue v;
   if (!archive.try_read(kConfigKey, v) || !v.isString())
     throw std::runtime_error("checkpoint " + path + " carries no InVDriver config");
-  return fromJsonString(v.toStringRef());
+  InvDriverConfig c = fromJsonString(v.toStringRef());
+  // Written before the key existed: trained with the lift that samples at the image's edges.
+  if (!nlohmann::json::parse(v.toStringRef()).contains("lift_registration"))
+    c.lift_registration = "edges";
+  return c;
 }
 
 void loadCheckpoint(const std::string& path, InvDriverModel& model) {

@@ -12,6 +12,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr double kFar = 1e6;  // where filtered-out agents and map points are moved (VAD)
+constexpr double kEgoLength = EgoGeometry{}.length, kEgoWidth = EgoGeometry{}.width;
 
 // mmdet's FocalLossCost: (M, C) logits, (n) labels -> (M, n).
 torch::Tensor focalCost(const torch::Tensor& logits, const torch::Tensor& labels, double alpha,
@@ -263,6 +264,35 @@ torch::Tensor planCollisionCost(const torch::Tensor& ego, const torch::Tensor& a
   return torch::stack({lat, lon}, -1);
 }
 
+torch::Tensor planClearanceCost(const torch::Tensor& centre, const torch::Tensor& heading,
+                                const torch::Tensor& agents, const torch::Tensor& shapes,
+                                const torch::Tensor& valid, const LossConfig& l) {
+  const int64_t b = centre.size(0), t = centre.size(1);
+  if (agents.size(1) == 0) return torch::zeros({b, t}, centre.options());
+  auto d = agents - centre.unsqueeze(1);  // (B, A, T, 2)
+  auto ux = heading.select(-1, 0).unsqueeze(1), uy = heading.select(-1, 1).unsqueeze(1);
+  auto along = d.select(-1, 0) * ux + d.select(-1, 1) * uy;  // (B, A, T)
+  auto across = d.select(-1, 1) * ux - d.select(-1, 0) * uy;
+  torch::Tensor reach_along, reach_across, keep;
+  {
+    torch::NoGradGuard no_grad;
+    // The agent box's half extent along and across the ego's heading, plus the ego's and the
+    // margins.
+    auto rel = shapes.select(-1, 2).unsqueeze(-1) - torch::atan2(uy, ux);  // (B, A, T)
+    auto half_l = 0.5 * shapes.select(-1, 0).unsqueeze(-1);
+    auto half_w = 0.5 * shapes.select(-1, 1).unsqueeze(-1);
+    reach_along = rel.cos().abs() * half_l + rel.sin().abs() * half_w +
+                  (0.5 * kEgoLength + l.clearance_longitudinal);
+    reach_across = rel.sin().abs() * half_l + rel.cos().abs() * half_w +
+                   (0.5 * kEgoWidth + l.clearance_lateral);
+    auto ok = valid.to(torch::kBool);
+    if (ok.dim() == 2) ok = ok.unsqueeze(-1);
+    keep = ok.logical_and(along > 0);
+  }
+  auto overlap = torch::min(reach_along - along.abs(), reach_across - across.abs()).clamp_min(0);
+  return std::get<0>(overlap.masked_fill(keep.logical_not(), 0).max(1));
+}
+
 torch::Tensor planBoundaryCost(const torch::Tensor& ego, const torch::Tensor& boundaries,
                                const torch::Tensor& valid, const LossConfig& l) {
   const int64_t b = ego.size(0), t = ego.size(1);
@@ -317,12 +347,13 @@ torch::Tensor planDirectionCost(const torch::Tensor& ego, const torch::Tensor& d
 
 namespace {
 
-constexpr double kRearAxleToCentre = 1.3;  // m, EgoGeometry::rear_axle_to_centre
+constexpr double kRearAxleToCentre = EgoGeometry{}.rear_axle_to_centre;
 
 // What the planning constraints read: agent positions per future step (B, A, T, 2) with their
-// validity (B, A) or (B, A, T), and map elements (B, V, P, 2) with per-class validity (B, V).
+// validity (B, A) or (B, A, T), their length, width and yaw (B, A, 3), and map elements
+// (B, V, P, 2) with per-class validity (B, V).
 struct ConstraintInputs {
-  torch::Tensor agents, agent_valid, map, boundary_valid, divider_valid;
+  torch::Tensor agents, agent_valid, map, boundary_valid, divider_valid, agent_shapes;
 };
 
 ConstraintInputs predictedConstraints(const ModelOutput& out, const InvDriverConfig& c,
@@ -338,6 +369,10 @@ ConstraintInputs predictedConstraints(const ModelOutput& out, const InvDriverCon
                   .squeeze(2)
                   .narrow(2, 0, steps);
   in.agents = out.agent_boxes.detach().narrow(2, 0, 2).unsqueeze(2) + traj;
+  const auto box = out.agent_boxes.detach();  // box code: x, y, log l, log w, sin, cos, ...
+  in.agent_shapes = torch::stack({box.select(-1, 2).exp(), box.select(-1, 3).exp(),
+                                  torch::atan2(box.select(-1, 4), box.select(-1, 5))},
+                                 -1);
   const BevRange range = BevRange::of(c);
   auto map_score = torch::sigmoid(out.map_logits.detach());
   in.map = range.denormalize(out.map_points.detach());
@@ -358,9 +393,9 @@ ConstraintInputs groundTruthConstraints(const std::vector<SampleTargets>& target
     if (t.map_points.size(0) > 0) p = t.map_points.size(1);
   }
   const auto flags = torch::TensorOptions().dtype(torch::kBool);
-  ConstraintInputs in{torch::zeros({b, na, steps, 2}, opts), torch::zeros({b, na, steps}, flags),
+  ConstraintInputs in{torch::zeros({b, na, steps, 2}, opts),  torch::zeros({b, na, steps}, flags),
                       torch::full({b, nm, p, 2}, kFar, opts), torch::zeros({b, nm}, flags),
-                      torch::zeros({b, nm}, flags)};
+                      torch::zeros({b, nm}, flags),           torch::zeros({b, na, 3}, opts)};
   for (int64_t i = 0; i < b; ++i) {
     const SampleTargets& t = targets[size_t(i)];
     if (const int64_t k = t.agent_boxes.size(0); k > 0) {
@@ -370,6 +405,7 @@ ConstraintInputs groundTruthConstraints(const std::vector<SampleTargets>& target
                                                          t.agent_future.to(opts).narrow(1, 0, n));
       in.agent_valid[i].narrow(0, 0, k).narrow(1, 0, n).copy_(
           t.agent_future_valid.to(torch::kBool).narrow(1, 0, n));
+      in.agent_shapes[i].narrow(0, 0, k).copy_(t.agent_boxes.narrow(1, 2, 3).to(opts));
     }
     if (const int64_t k = t.map_points.size(0); k > 0) {
       in.map[i].narrow(0, 0, k).copy_(t.map_points.to(opts));
@@ -459,6 +495,10 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
     auto centre = ego_s + kRearAxleToCentre * unit;
     terms["plan_collision"] =
         l.plan_collision * planCollisionCost(centre, in.agents, in.agent_valid, l).mean();
+    if (l.plan_clearance > 0)
+      terms["plan_clearance"] =
+          l.plan_clearance *
+          planClearanceCost(centre, unit, in.agents, in.agent_shapes, in.agent_valid, l).mean();
     terms["plan_boundary"] =
         l.plan_boundary * planBoundaryCost(ego, in.map, in.boundary_valid, l).mean();
     terms["plan_direction"] =

@@ -75,6 +75,14 @@ torch::Tensor encodeBoxes(const torch::Tensor& boxes, const torch::Tensor& veloc
 // `radius` at step t.
 torch::Tensor planCollisionCost(const torch::Tensor& ego, const torch::Tensor& agents,
                                 const torch::Tensor& valid, const LossConfig& l);
+// Clearance (LossConfig::plan_clearance): centre (B, T, 2) ego box centres, heading (B, T, 2)
+// unit vectors, agents (B, A, T, 2) future centres, shapes (B, A, 3) length, width, yaw, valid
+// (B, A) or (B, A, T) -> (B, T): over the agents ahead of the ego centre, the largest
+// min(overlap along the ego's heading, overlap across it) of the ego box grown by the clearance
+// margins and the agent box, 0 where none overlaps.
+torch::Tensor planClearanceCost(const torch::Tensor& centre, const torch::Tensor& heading,
+                                const torch::Tensor& agents, const torch::Tensor& shapes,
+                                const torch::Tensor& valid, const LossConfig& l);
 // Boundary: elements (B, V, P, 2) metres, valid (B, V) -> (B, T): max(0, thr - d), zero from
 // the step whose segment crosses the nearest boundary.
 torch::Tensor planBoundaryCost(const torch::Tensor& ego, const torch::Tensor& boundaries,

@@ -16,12 +16,12 @@ class InvDriverTrainee : public Trainee {
   torch::nn::Module& module() override { return *model_; }
   std::string kind() const override { return "invdriver"; }
   std::vector<std::string> terms() const override {
-    if (groundTruthPerception(model_->config()))
-      return {"motion_reg",     "motion_cls",    "plan_l1",
-              "plan_collision", "plan_boundary", "plan_direction"};
-    return {"map_cls",        "map_pts",       "map_dir",       "det_cls",
-            "det_box",        "motion_reg",    "motion_cls",    "plan_l1",
-            "plan_collision", "plan_boundary", "plan_direction"};
+    std::vector<std::string> t = {"motion_reg",     "motion_cls",    "plan_l1",
+                                  "plan_collision", "plan_boundary", "plan_direction"};
+    if (!groundTruthPerception(model_->config()))
+      t.insert(t.begin(), {"map_cls", "map_pts", "map_dir", "det_cls", "det_box"});
+    if (model_->config().loss.plan_clearance > 0) t.push_back("plan_clearance");
+    return t;
   }
   bool needsImages() const override { return !groundTruthPerception(model_->config()); }
   LossTerms losses(const Batch& b, bool plan_losses) override {

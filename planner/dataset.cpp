@@ -1,6 +1,7 @@
 #include "planner/dataset.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
@@ -72,6 +73,14 @@ json sampleJson(const DatasetSample& s, uint64_t& offset) {
     offset += blob.size();
   }
   j["images"] = images;
+  if (!s.depth_cm.empty()) {
+    json blobs = json::array();
+    for (const auto& d : s.depth_cm) {
+      blobs.push_back({offset, d.size() * 2});
+      offset += d.size() * 2;
+    }
+    j["depth"] = {{"width", s.depth_w}, {"height", s.depth_h}, {"cm_u16", blobs}};
+  }
   return j;
 }
 
@@ -105,6 +114,19 @@ DatasetSample sampleFromJson(const json& j, const std::vector<uint8_t>& blobs) {
     if (off + len > blobs.size()) throw ShardError("image blob out of range");
     s.jpeg.emplace_back(blobs.begin() + long(off), blobs.begin() + long(off + len));
   }
+  if (j.contains("depth")) {
+    const json& d = j.at("depth");
+    s.depth_w = d.at("width");
+    s.depth_h = d.at("height");
+    for (const auto& blob : d.at("cm_u16")) {
+      const uint64_t off = blob.at(0), len = blob.at(1);
+      if (off + len > blobs.size() || len != uint64_t(s.depth_w) * uint64_t(s.depth_h) * 2)
+        throw ShardError("depth blob out of range or of the wrong size");
+      std::vector<uint16_t> cm(len / 2);
+      std::memcpy(cm.data(), blobs.data() + off, len);
+      s.depth_cm.push_back(std::move(cm));
+    }
+  }
   return s;
 }
 
@@ -131,6 +153,25 @@ std::vector<uint8_t> encodeJpeg(const CameraImage& image, int quality) {
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   std::vector<uint8_t> out;
   cv::imencode(".jpg", bgr, out, {cv::IMWRITE_JPEG_QUALITY, quality});
+  return out;
+}
+
+std::vector<uint16_t> poolDepth(const CameraDepth& depth, int stride) {
+  if (stride < 1) throw std::invalid_argument("poolDepth: stride must be positive");
+  const int w = (depth.width + stride - 1) / stride, h = (depth.height + stride - 1) / stride;
+  std::vector<uint16_t> out(size_t(w) * h, 0);
+  const int lo = stride / 2, hi = stride - stride / 2;  // pixels stride*k - lo .. stride*k + hi - 1
+  for (int i = 0; i < h; ++i)
+    for (int j = 0; j < w; ++j) {
+      float nearest = 0;
+      for (int r = std::max(0, stride * i - lo); r < std::min(depth.height, stride * i + hi); ++r)
+        for (int c = std::max(0, stride * j - lo); c < std::min(depth.width, stride * j + hi);
+             ++c) {
+          const float m = depth.metres[size_t(r) * depth.width + c];
+          if (m > 0 && (nearest == 0 || m < nearest)) nearest = m;
+        }
+      out[size_t(i) * w + j] = uint16_t(std::min(65535.0, std::round(100.0 * nearest)));
+    }
   return out;
 }
 
@@ -180,8 +221,10 @@ void writeShard(const Shard& shard, const std::string& path) {
   put(&version, 4);
   put(&len, 8);
   put(text.data(), text.size());
-  for (const auto& s : shard.samples)
+  for (const auto& s : shard.samples) {
     for (const auto& blob : s.jpeg) put(blob.data(), blob.size());
+    for (const auto& d : s.depth_cm) put(d.data(), d.size() * 2);
+  }
   const uint32_t crc = crc32(bytes.data(), bytes.size());
   put(&crc, 4);
   try {
@@ -200,9 +243,9 @@ Shard readShard(const std::string& path) {
   uint32_t version, stored_crc;
   uint64_t len;
   std::memcpy(&version, &bytes[8], 4);
-  if (version != kShardVersion)
+  if (version != kShardVersion && version != 2)
     throw ShardError(path + ": shard version " + std::to_string(version) +
-                     " is not supported (this build reads version " +
+                     " is not supported (this build reads versions 2 to " +
                      std::to_string(kShardVersion) + ")");
   std::memcpy(&stored_crc, &bytes[bytes.size() - 4], 4);
   if (crc32(bytes.data(), bytes.size() - 4) != stored_crc)

@@ -14,7 +14,9 @@
 
 namespace invd {
 
-constexpr uint32_t kShardVersion = 2;         // 2: samples carry the navigation target point
+// 2: samples carry the navigation target point; 3: and may carry pooled depth (version 2 reads
+// with none).
+constexpr uint32_t kShardVersion = 3;
 constexpr int kFutureSteps = 6;               // 0.5 s apart
 constexpr int kMapPoints = 20;                // per map element
 constexpr double kRangeX = 30, kRangeY = 15;  // perception range, ego frame
@@ -49,6 +51,10 @@ struct DatasetSample {
   std::vector<SampleMapElement> map;
   std::vector<SampleAgent> agents;
   std::vector<std::vector<uint8_t>> jpeg;  // one per camera, in rig order
+  // The renderer's depth per camera (rig order), pooled by poolDepth to depth_w x depth_h cells
+  // in centimetres; empty when recorded without it.
+  int depth_w = 0, depth_h = 0;
+  std::vector<std::vector<uint16_t>> depth_cm;
 };
 
 struct ShardCamera {
@@ -73,6 +79,11 @@ Shard readShard(const std::string& path);
 // Decodes one sample's images (JPEG -> RGB rows, top first).
 std::vector<CameraImage> decodeImages(const Shard& shard, const DatasetSample& sample);
 std::vector<uint8_t> encodeJpeg(const CameraImage& image, int quality = 90);
+// Depth at a feature stride: cell (i, j) holds the nearest surface among the pixels within half a
+// stride of pixel (stride i, stride j), where feature (i, j) of that many stride-2 stages is
+// centred (lift_registration "centres"), in centimetres (rounded, at most 65535), 0 where every
+// pixel saw sky. ceil(height / stride) x ceil(width / stride) cells, row-major.
+std::vector<uint16_t> poolDepth(const CameraDepth& depth, int stride);
 
 // The shards of a dataset folder (DIR/shards/*.shard), sorted; streamed one at a time by callers.
 std::vector<std::string> listShards(const std::string& dir);

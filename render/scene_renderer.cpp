@@ -116,6 +116,29 @@ Eigen::Matrix4d glProjection(const Camera& cam, double n, double f) {
   return p;
 }
 
+namespace {
+
+// One camera's viewport of the window depth buffer (origin bottom left, at x0, y0) as metric
+// depth along the optical axis: the inverse of glProjection's depth mapping.
+void readDepth(const std::vector<float>& window, int window_w, int x0, int y0, const Camera& cam,
+               const RenderConfig& cfg, CameraDepth* out) {
+  out->camera = cam.name;
+  out->width = cam.width;
+  out->height = cam.height;
+  out->metres.resize(size_t(cam.width) * cam.height);
+  const double n = cfg.near, f = cfg.far;
+  for (int r = 0; r < cam.height; ++r) {
+    const float* src = &window[size_t(y0 + cam.height - 1 - r) * window_w + size_t(x0)];
+    float* dst = &out->metres[size_t(r) * cam.width];
+    for (int c = 0; c < cam.width; ++c) {
+      const double ndc = 2.0 * src[c] - 1.0;
+      dst[c] = src[c] >= 1.0f ? 0.0f : float(2 * f * n / ((f + n) - ndc * (f - n)));
+    }
+  }
+}
+
+}  // namespace
+
 struct SceneRenderer::Gpu {
   const GlApi& g;
   GLuint program = 0, vbo_static = 0, vbo_dynamic = 0, vbo_shadow = 0, vbo_sky = 0;
@@ -130,6 +153,7 @@ struct SceneRenderer::Gpu {
   std::vector<DebugMarker> markers;
   DynamicGeometry dynamic;
   std::vector<uint8_t> pixels;
+  std::vector<float> depth;  // window depth in [0, 1] of the last batch
   RenderStats stats;
 
   explicit Gpu(const GlApi& api) : g(api) {}
@@ -340,12 +364,13 @@ std::vector<CameraImage> SceneRenderer::render(const Scene& scene, const CameraR
 }
 
 void SceneRenderer::render(const Scene& scene, const CameraRig& rig,
-                           std::vector<CameraImage>* images) {
+                           std::vector<CameraImage>* images, std::vector<CameraDepth>* depths) {
   Gpu& G = *gpu_;
   const GlApi& g = G.g;
   GlContext::instance().makeCurrent();
   const int n = int(rig.cameras.size());
   images->resize(size_t(n));
+  if (depths) depths->resize(size_t(n));
   if (n == 0) return;
   int cw = 0, ch = 0;
   for (const Camera& c : rig.cameras) {
@@ -395,6 +420,10 @@ void SceneRenderer::render(const Scene& scene, const CameraRig& rig,
     }
     g.glPixelStorei(GL_PACK_ALIGNMENT, 1);
     g.glReadPixels(0, 0, G.fbo_w, G.fbo_h, GL_RGBA, GL_UNSIGNED_BYTE, G.pixels.data());
+    if (depths) {
+      G.depth.resize(size_t(G.fbo_w) * G.fbo_h);
+      g.glReadPixels(0, 0, G.fbo_w, G.fbo_h, GL_DEPTH_COMPONENT, GL_FLOAT, G.depth.data());
+    }
     for (int k = start; k < end; ++k) {
       const Camera& cam = rig.cameras[size_t(k)];
       const int col = (k - start) % cols, row = (k - start) / cols;
@@ -413,6 +442,9 @@ void SceneRenderer::render(const Scene& scene, const CameraRig& rig,
           dst[3 * c + 2] = src[4 * c + 2];
         }
       }
+      if (depths)
+        readDepth(G.depth, G.fbo_w, col * cw, (rows - 1 - row) * ch, cam, config_,
+                  &(*depths)[size_t(k)]);
     }
   }
   g.glBindFramebuffer(GL_FRAMEBUFFER, 0);

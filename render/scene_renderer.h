@@ -51,7 +51,10 @@ class SceneRenderer {
   // One image per rig camera, in rig order, each at its camera's own width and height, rgb rows
   // top first. The ego is not drawn. Deterministic: the same inputs give the same bytes.
   std::vector<CameraImage> render(const Scene& scene, const CameraRig& rig);
-  void render(const Scene& scene, const CameraRig& rig, std::vector<CameraImage>* images);
+  // With depths, also each camera's depth buffer, read back and made metric (the renderer's
+  // knowledge that camera perception can be supervised with).
+  void render(const Scene& scene, const CameraRig& rig, std::vector<CameraImage>* images,
+              std::vector<CameraDepth>* depths = nullptr);
 
   const RenderConfig& config() const { return config_; }
   RenderStats stats() const;

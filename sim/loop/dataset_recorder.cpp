@@ -63,6 +63,14 @@ Snapshot snapshot(const Scene& scene) {
   return snap;
 }
 
+void addDepth(const std::vector<CameraDepth>& depths, int stride, DatasetSample* s) {
+  for (const auto& d : depths) {
+    s->depth_cm.push_back(poolDepth(d, stride));
+    s->depth_w = (d.width + stride - 1) / stride;
+    s->depth_h = (d.height + stride - 1) / stride;
+  }
+}
+
 }  // namespace
 
 DatasetSample labelScene(const Scene& scene, const ExtractedMap& map) {
@@ -76,6 +84,7 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
   std::vector<Snapshot> history;
   std::vector<std::pair<size_t, Pose2>> keyframes;  // history index and ego pose
   std::vector<CameraImage> images;
+  std::vector<CameraDepth> depths;
   auto observe = [&](const TickView& view) {
     const Scene& scene = view.scene;
     history.push_back(snapshot(scene));
@@ -83,8 +92,9 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
     if (tick % size_t(options.keyframe_ticks) != 0) return;
     DatasetSample s = labelScene(scene, ctx.map);
     if (options.images) {
-      renderer.render(scene, rig, &images);
+      renderer.render(scene, rig, &images, options.depth_stride > 0 ? &depths : nullptr);
       for (const auto& im : images) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
+      if (options.depth_stride > 0) addDepth(depths, options.depth_stride, &s);
     }
     shard.samples.push_back(std::move(s));
     keyframes.push_back({tick, scene.ego.pose});
@@ -104,14 +114,16 @@ Shard recordMixtureRollout(const RunContext& ctx, LabelledPlanner& planner, Scen
   std::vector<Snapshot> history;  // history[i] is the state at time i * step
   std::vector<std::pair<size_t, Pose2>> keyframes;
   std::vector<CameraImage> images;
+  std::vector<CameraDepth> depths;
   const double step = ctx.loop.step;
   const int per_plan = std::max(1, int(std::lround(ctx.loop.replan_period / step)));
   planner.on_plan = [&](const MixtureCall& call) {
     if (history.empty()) history.push_back(snapshot(call.scene));  // the state before step 1
     DatasetSample s = labelScene(call.scene, ctx.map);
     const std::vector<CameraImage>* views = &call.obs.images;
-    if (views->empty() && options.images) {
-      renderer.render(call.scene, rig, &images);
+    if (views->empty() && options.images) {  // the planner's own views carry no depth
+      renderer.render(call.scene, rig, &images, options.depth_stride > 0 ? &depths : nullptr);
+      if (options.depth_stride > 0) addDepth(depths, options.depth_stride, &s);
       views = &images;
     }
     if (options.images)

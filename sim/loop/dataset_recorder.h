@@ -13,6 +13,9 @@ struct DatasetOptions {
   int keyframe_ticks = 5;  // 0.5 s at 0.1 s steps
   int jpeg_quality = 90;
   bool images = true;  // false: no views are rendered or stored (jpeg stays empty)
+  // With images that the recorder renders itself: each camera's depth pooled at this stride
+  // (poolDepth; 8 = the stride-8 feature level of a 4-stage backbone), 0 for none.
+  int depth_stride = 8;
 };
 
 // Runs the scenario with SUMO driving the ego and records one sample per keyframe.

@@ -13,4 +13,12 @@ struct CameraImage {
   std::vector<uint8_t> rgb;  // height * width * 3, row-major
 };
 
+// Per-pixel depth along a camera's optical axis (metres, camera z forward), rows top first as in
+// CameraImage; 0 where nothing was drawn nearer than the far plane (the sky).
+struct CameraDepth {
+  std::string camera;
+  int width = 0, height = 0;
+  std::vector<float> metres;  // height * width, row-major
+};
+
 }  // namespace invd

@@ -33,6 +33,15 @@ TEST(DatasetRecorder, SamplesCarryConsistentLabelsAndImages) {
   for (size_t i = 0; i < shard.samples.size(); ++i) {
     const DatasetSample& s = shard.samples[i];
     ASSERT_EQ(s.jpeg.size(), 6u);
+    // Depth pooled at stride 8 (DatasetOptions' default): 8 x 5 cells per camera; the bottom
+    // row's centre cell of CAM_FRONT sees the road a few metres ahead.
+    ASSERT_EQ(s.depth_cm.size(), 6u);
+    ASSERT_EQ(s.depth_w, 8);
+    ASSERT_EQ(s.depth_h, 5);
+    ASSERT_EQ(s.depth_cm[1].size(), 40u);
+    const uint16_t road = s.depth_cm[1][4 * 8 + 4];
+    EXPECT_GT(road, 100);
+    EXPECT_LT(road, 1500);
     ASSERT_EQ(s.ego_future.size(), size_t(kFutureSteps));
     EXPECT_NEAR(s.time, 0.1 + 0.5 * double(i), 1e-6);
     for (const auto& m : s.map) {

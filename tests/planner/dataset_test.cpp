@@ -4,6 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <string>
 
 namespace invd {
 namespace {
@@ -98,6 +100,49 @@ TEST(Dataset, DamagedOrForeignShardsAreRefused) {
   }
   std::ofstream(testing::TempDir() + "/text.shard") << "hello";
   EXPECT_THROW(readShard(testing::TempDir() + "/text.shard"), ShardError);
+}
+
+TEST(Dataset, DepthPoolsToTheNearestSurfaceAroundEachFeatureCentre) {
+  CameraDepth d;
+  d.width = 20, d.height = 9;  // stride 8: 3 x 2 cells, centred on pixels 0, 8, 16 / 0, 8
+  d.metres.assign(size_t(d.width) * d.height, 0.0f);  // sky
+  auto at = [&](int r, int c) -> float& { return d.metres[size_t(r) * d.width + c]; };
+  at(8, 8) = 12.346f;  // cell (1, 1) covers pixels 4..11 both ways
+  at(5, 10) = 30.0f;   // the same cell, farther: the nearest wins
+  at(3, 8) = 7.0f;     // row 3 belongs to cell (0, 1), rows -4..3
+  at(0, 19) = 700.0f;  // beyond 655.35 m: clamped
+  const auto cm = poolDepth(d, 8);
+  ASSERT_EQ(cm.size(), 6u);
+  EXPECT_EQ(cm[1 * 3 + 1], 1235);  // centimetres, rounded
+  EXPECT_EQ(cm[0 * 3 + 1], 700);
+  EXPECT_EQ(cm[0 * 3 + 2], 65535);
+  EXPECT_EQ(cm[0], 0);  // only sky
+  EXPECT_THROW(poolDepth(d, 0), std::invalid_argument);
+}
+
+TEST(Dataset, DepthRoundTripsAndVersionTwoShardsReadWithNone) {
+  Shard shard = tinyShard();
+  DatasetSample& s = shard.samples[0];
+  s.depth_w = 2, s.depth_h = 1;
+  s.depth_cm = {{100, 65535}};
+  const std::string path = testing::TempDir() + "/depth.shard";
+  writeShard(shard, path);
+  const Shard back = readShard(path);
+  EXPECT_EQ(back.samples[0].depth_cm, s.depth_cm);
+  EXPECT_EQ(back.samples[0].depth_w, 2);
+  EXPECT_EQ(decodeImages(back, back.samples[0]).size(), 1u);  // the images' blobs are intact
+  // A version-2 shard (no depth key; the same bytes otherwise) still reads.
+  writeShard(tinyShard(), path);
+  std::ifstream in(path, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), {});
+  const uint32_t v2 = 2;
+  bytes.replace(8, 4, reinterpret_cast<const char*>(&v2), 4);
+  const uint32_t crc = crc32(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size() - 4);
+  bytes.replace(bytes.size() - 4, 4, reinterpret_cast<const char*>(&crc), 4);
+  std::ofstream(path, std::ios::binary) << bytes;
+  const Shard old = readShard(path);
+  EXPECT_TRUE(old.samples[0].depth_cm.empty());
+  EXPECT_EQ(old.samples[0].command, Command::left);
 }
 
 TEST(Dataset, Crc32KnownValue) {

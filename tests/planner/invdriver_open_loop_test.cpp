@@ -189,6 +189,25 @@ TEST(OpenLoop, PerfectPerceptionScoresOne) {
   EXPECT_DOUBLE_EQ(r["map_ap_boundary"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(r["map_map"].get<double>(), 1.0);
   EXPECT_DOUBLE_EQ(r["det_ap"].get<double>(), 1.0);
+  EXPECT_DOUBLE_EQ(r["det_ap_agnostic"].get<double>(), 1.0);
+  for (int c = 0; c <= int(AgentClass::pedestrian); ++c) {
+    const std::string key = std::string("det_ap_") + toString(AgentClass(c));
+    ASSERT_TRUE(r.contains(key)) << key;
+    EXPECT_TRUE(r[key].is_null() || std::abs(r[key].get<double>() - 1.0) < 1e-9) << key;
+  }
+
+  // Every box in its place but of the wrong class: no class scores, class-agnostic AP is 1.
+  OpenLoopEvaluator wrong_class;
+  for (int k = 0; k < 3; ++k) {
+    const DatasetSample s = syntheticSample(k, 16, 16);
+    OpenLoopPrediction p = perfectPerception(s);
+    for (auto& a : p.agents)
+      a.cls = a.cls == AgentClass::pedestrian ? AgentClass::car : AgentClass::pedestrian;
+    wrong_class.add(s, p);
+  }
+  const auto w = wrong_class.result();
+  EXPECT_DOUBLE_EQ(w["det_ap"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(w["det_ap_agnostic"].get<double>(), 1.0);
   EXPECT_NEAR(r["min_ade"].get<double>(), 0.0, 1e-12);
   EXPECT_NEAR(r["min_fde"].get<double>(), 0.0, 1e-12);
   EXPECT_DOUBLE_EQ(r["miss_rate"].get<double>(), 0.0);
@@ -211,6 +230,7 @@ TEST(OpenLoop, PerfectPerceptionScoresOne) {
   EXPECT_NEAR(o["map_ap_divider"].get<double>(), 1.0 / 3, 1e-12);
   EXPECT_NEAR(o["map_ap_boundary"].get<double>(), 1.0 / 3, 1e-12);
   EXPECT_NEAR(o["det_ap"].get<double>(), 0.5, 1e-12);
+  EXPECT_NEAR(o["det_ap_agnostic"].get<double>(), 0.5, 1e-12);
   EXPECT_DOUBLE_EQ(o["miss_rate"].get<double>(), 0.5);
   EXPECT_NEAR(o["min_fde"].get<double>(), 1.5, 1e-12);  // (0 + 3) / 2
 

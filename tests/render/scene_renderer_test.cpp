@@ -109,6 +109,52 @@ void checkMarkers(int width, int height) {
 
 TEST_F(SceneRendererTest, MarkersLandAtProjectedPixelsInEveryCamera) { checkMarkers(160, 90); }
 
+// Depth along a camera's axis where the pixel (u, v) ray meets the ground that the renderer draws
+// where there is no map (dynamic_scene.cpp: 6 cm below the road surface).
+double groundDepth(const Camera& cam, double u, double v) {
+  const double ground_z = -0.06;
+  const Eigen::Vector3d ray =
+      cam.rotationToEgo() * Eigen::Vector3d((u - cam.cx) / cam.fx, (v - cam.cy) / cam.fy, 1.0);
+  return (ground_z - cam.position.z()) / ray.z();  // the ray's camera z component is 1
+}
+
+TEST_F(SceneRendererTest, DepthIsTheDistanceAlongEachCamerasAxis) {
+  RenderConfig cfg;
+  cfg.width = 160, cfg.height = 90;
+  SceneRenderer renderer(cfg);
+  const CameraRig rig = cfg.rig();
+  std::vector<CameraImage> plain, images;
+  std::vector<CameraDepth> depths;
+  renderer.render(emptyScene(), rig, &plain);
+  renderer.render(emptyScene(), rig, &images, &depths);
+  ASSERT_EQ(depths.size(), rig.cameras.size());
+  for (size_t k = 0; k < rig.cameras.size(); ++k) {
+    const Camera& cam = rig.cameras[k];
+    const CameraDepth& d = depths[k];
+    EXPECT_EQ(d.camera, cam.name);
+    ASSERT_EQ(d.metres.size(), size_t(cam.width) * cam.height);
+    EXPECT_EQ(differingPixels(plain[k], images[k]), 0);  // reading depth changes no colour
+    EXPECT_EQ(d.metres[size_t(cam.width / 2)], 0.0f) << cam.name;  // top row: sky
+    const int r = cam.height - 3, c = cam.width / 2;               // near the bottom: ground
+    const double want = groundDepth(cam, c + 0.5, r + 0.5);
+    EXPECT_NEAR(d.metres[size_t(r) * cam.width + c], want, 0.01 * want) << cam.name;
+  }
+  // A small marker 12 m down each camera's axis: its pixels are 12 m deep, less its half size.
+  for (size_t k = 0; k < rig.cameras.size(); ++k) {
+    const Camera& cam = rig.cameras[k];
+    const Eigen::Vector3d p_ego = cam.position + cam.rotationToEgo() * Eigen::Vector3d(0, 0, 12);
+    renderer.clearDebugMarkers();
+    renderer.addDebugMarker(egoToWorld3d(p_ego), {255, 0, 255}, 0.3);
+    renderer.render(emptyScene(), rig, &images, &depths);
+    int n = 0;
+    const Eigen::Vector2d at = centroid(images[k], magenta, &n);
+    ASSERT_GT(n, 0) << cam.name;
+    const float got = depths[k].metres[size_t(at.y()) * cam.width + size_t(at.x())];
+    EXPECT_GT(got, 12 - 0.15 * std::sqrt(3.0) - 0.01) << cam.name;
+    EXPECT_LT(got, 12.0) << cam.name;
+  }
+}
+
 TEST_F(SceneRendererTest, LargerResolutionWorksAndAgrees) {
   checkMarkers(640, 360);
   RenderConfig cfg;

@@ -77,9 +77,9 @@ OpenLoopEvaluator::OpenLoopEvaluator(const OpenLoopOptions& options)
       col_hit_(kFutureSteps, 0),
       col_n_(kFutureSteps, 0),
       map_dets_(kMapClassCount),
-      agent_dets_(kAgentClassCount),
+      agent_dets_(kAgentClassCount + 1),
       map_gts_(kMapClassCount, 0),
-      agent_gts_(kAgentClassCount, 0) {}
+      agent_gts_(kAgentClassCount + 1, 0) {}
 
 void OpenLoopEvaluator::add(const DatasetSample& gt, const OpenLoopPrediction& p) {
   ++samples_;
@@ -172,15 +172,17 @@ void OpenLoopEvaluator::addMap(const DatasetSample& gt, const OpenLoopPrediction
 }
 
 void OpenLoopEvaluator::addDetection(const DatasetSample& gt, const OpenLoopPrediction& p) {
-  // Detection: per class, greedy in score order to the nearest unmatched centre (nuScenes).
+  // Detection: per class, greedy in score order to the nearest unmatched centre (nuScenes), and
+  // once more with every class as one (c == kAgentClassCount: class-agnostic).
   const size_t ndt = opt_.det_thresholds.size();
-  for (int c = 0; c < kAgentClassCount; ++c) {
+  for (int c = 0; c <= kAgentClassCount; ++c) {
+    auto counts = [c](AgentClass k) { return c == kAgentClassCount || int(k) == c; };
     std::vector<Vec2> g;
     for (const auto& a : gt.agents)
-      if (int(a.cls) == c) g.push_back(a.box.centre());
+      if (counts(a.cls)) g.push_back(a.box.centre());
     std::vector<size_t> pi;
     for (size_t i = 0; i < p.agents.size(); ++i)
-      if (int(p.agents[i].cls) == c) pi.push_back(i);
+      if (counts(p.agents[i].cls)) pi.push_back(i);
     std::stable_sort(pi.begin(), pi.end(),
                      [&](size_t a, size_t b) { return p.agent_scores[a] > p.agent_scores[b]; });
     agent_gts_[size_t(c)] += g.size();
@@ -295,16 +297,25 @@ json OpenLoopEvaluator::result() const {
     map_aps.push_back(ap);
   }
   r["map_map"] = meanOfNonNull(map_aps);
+  // Detection AP per class (null without ground truth), their mean, and class-agnostic.
   std::vector<json> det_aps;
-  for (int c = 0; c < kAgentClassCount; ++c) {
-    if (!perc || agent_gts_[size_t(c)] == 0) continue;
-    double acc = 0;
-    for (size_t k = 0; k < opt_.det_thresholds.size(); ++k) {
-      std::vector<std::pair<double, bool>> d;
-      for (const auto& det : agent_dets_[size_t(c)]) d.emplace_back(det.score, det.tp[k] != 0);
-      acc += apNuScenes(d, agent_gts_[size_t(c)]);
+  for (int c = 0; c <= kAgentClassCount; ++c) {
+    json ap = nullptr;
+    if (perc && agent_gts_[size_t(c)] > 0) {
+      double acc = 0;
+      for (size_t k = 0; k < opt_.det_thresholds.size(); ++k) {
+        std::vector<std::pair<double, bool>> d;
+        for (const auto& det : agent_dets_[size_t(c)]) d.emplace_back(det.score, det.tp[k] != 0);
+        acc += apNuScenes(d, agent_gts_[size_t(c)]);
+      }
+      ap = acc / double(opt_.det_thresholds.size());
     }
-    det_aps.push_back(acc / double(opt_.det_thresholds.size()));
+    if (c == kAgentClassCount) {
+      r["det_ap_agnostic"] = ap;
+    } else {
+      r[std::string("det_ap_") + toString(AgentClass(c))] = ap;
+      det_aps.push_back(ap);
+    }
   }
   r["det_ap"] = meanOfNonNull(det_aps);
   const double mn = perc ? double(motion_n_) : 0;

@@ -11,10 +11,10 @@ using nlohmann::json;
 
 const std::vector<std::string>& openLoopFigureNames() {
   static const std::vector<std::string> names = {
-      "l2_1s",           "l2_2s",      "l2_3s",      "l2_avg",         "col_1s",
-      "col_2s",          "col_3s",     "col_avg",    "map_ap_divider", "map_ap_ped_crossing",
-      "map_ap_boundary", "map_map",    "det_ap",     "min_ade",        "min_fde",
-      "miss_rate",       "smooth_map", "smooth_plan"};
+      "l2_1s",           "l2_2s",     "l2_3s",      "l2_avg",          "col_1s",
+      "col_2s",          "col_3s",    "col_avg",    "map_ap_divider",  "map_ap_ped_crossing",
+      "map_ap_boundary", "map_map",   "det_ap",     "det_ap_agnostic", "min_ade",
+      "min_fde",         "miss_rate", "smooth_map", "smooth_plan"};
   return names;
 }
 

@@ -281,35 +281,32 @@ json OpenLoopEvaluator::result() const {
   r["smooth_plan_gt"] = meanOrNull(smooth_plan_gt_[0], smooth_plan_gt_[1]);
 
   const bool perc = perception_samples_ > 0;
+  // One class's AP averaged over the matching thresholds; null without ground truth.
+  using ApFn = double (*)(std::vector<std::pair<double, bool>>, size_t);
+  auto classAp = [perc](const std::vector<Det>& dets, size_t num_gt, size_t thresholds,
+                        ApFn ap_of) -> json {
+    if (!perc || num_gt == 0) return nullptr;
+    double acc = 0;
+    for (size_t k = 0; k < thresholds; ++k) {
+      std::vector<std::pair<double, bool>> d;
+      for (const auto& det : dets) d.emplace_back(det.score, det.tp[k] != 0);
+      acc += ap_of(d, num_gt);
+    }
+    return acc / double(thresholds);
+  };
   std::vector<json> map_aps;
   for (int c = 0; c < kMapClassCount; ++c) {
-    json ap = nullptr;
-    if (perc && map_gts_[size_t(c)] > 0) {
-      double acc = 0;
-      for (size_t k = 0; k < opt_.map_thresholds.size(); ++k) {
-        std::vector<std::pair<double, bool>> d;
-        for (const auto& det : map_dets_[size_t(c)]) d.emplace_back(det.score, det.tp[k] != 0);
-        acc += apArea(d, map_gts_[size_t(c)]);
-      }
-      ap = acc / double(opt_.map_thresholds.size());
-    }
+    const json ap =
+        classAp(map_dets_[size_t(c)], map_gts_[size_t(c)], opt_.map_thresholds.size(), apArea);
     r[std::string("map_ap_") + kMapClassNames[c]] = ap;
     map_aps.push_back(ap);
   }
   r["map_map"] = meanOfNonNull(map_aps);
-  // Detection AP per class (null without ground truth), their mean, and class-agnostic.
+  // Detection AP per class, their mean, and class-agnostic.
   std::vector<json> det_aps;
   for (int c = 0; c <= kAgentClassCount; ++c) {
-    json ap = nullptr;
-    if (perc && agent_gts_[size_t(c)] > 0) {
-      double acc = 0;
-      for (size_t k = 0; k < opt_.det_thresholds.size(); ++k) {
-        std::vector<std::pair<double, bool>> d;
-        for (const auto& det : agent_dets_[size_t(c)]) d.emplace_back(det.score, det.tp[k] != 0);
-        acc += apNuScenes(d, agent_gts_[size_t(c)]);
-      }
-      ap = acc / double(opt_.det_thresholds.size());
-    }
+    const json ap = classAp(agent_dets_[size_t(c)], agent_gts_[size_t(c)],
+                            opt_.det_thresholds.size(), apNuScenes);
     if (c == kAgentClassCount) {
       r["det_ap_agnostic"] = ap;
     } else {

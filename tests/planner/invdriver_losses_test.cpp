@@ -261,6 +261,11 @@ TEST(InvDriverLosses, ConstraintsActOnTheGroundTruthOfAHandMadeCollidingSample) 
   EXPECT_GT(gt["plan_boundary"].item<double>(), 0.0);
   gt["plan_collision"].backward();
   EXPECT_GT(out.plan.grad().abs().sum().item<double>(), 0.0);  // it moves the plan
+  // The clearance term is there only with its weight set.
+  EXPECT_EQ(gt.count("plan_clearance"), 0u);
+  InvDriverConfig clearance = c;
+  clearance.loss.plan_clearance = 1.0;
+  EXPECT_GT(computeLosses(out, {t}, clearance, true).at("plan_clearance").item<double>(), 0.0);
   // The same sample read through an untrained model's detections (pred, VAD's choice): no agent
   // or boundary reaches the score threshold, so the constraints do nothing.
   c.loss.constraint_targets = "pred";
@@ -310,32 +315,6 @@ TEST(InvDriverLosses, ClearanceCostsAPlanThatCreepsIntoAStoppedLeadBeforeItTouch
   // A car crossing in front, turned 90 degrees: its width, not its length, faces the ego.
   const double crossing = 0.5 * 1.9 + 0.5 * EgoGeometry{}.length + l.clearance_longitudinal;
   EXPECT_NEAR(clearanceCost(4.0, 0.0, M_PI / 2, l), crossing - 4.0, 1e-4);
-}
-
-TEST(InvDriverLosses, ClearanceIsATermOnlyWhenItsWeightIsSet) {
-  torch::set_num_threads(1);
-  InvDriverConfig c = smallConfig();
-  c.loss.aux_layers = false;
-  torch::manual_seed(6);
-  InvDriverModel model(c);
-  ModelOutput out = model(randomInput(c, 1));
-  out.plan = straightPlan().view({1, 1, 6, 2}).expand_as(out.plan).clone();
-  SampleTargets t;
-  t.map_labels = torch::zeros({0}, torch::kLong);
-  t.map_points = torch::zeros({0, c.map_points, 2});
-  t.map_closed = torch::zeros({0}, torch::kBool);
-  t.agent_labels = torch::tensor({0}, torch::kLong);
-  t.agent_boxes = torch::tensor({{8.0, 0.0, 4.5, 1.9, 0.0}});
-  t.agent_velocity = torch::zeros({1, 2});
-  t.agent_future = torch::zeros({1, 6, 2});
-  t.agent_future_valid = torch::ones({1, 6}, torch::kBool);
-  t.ego_future = straightPlan();
-  t.ego_future_valid = torch::ones({6}, torch::kBool);
-  EXPECT_EQ(computeLosses(out, {t}, c, true).count("plan_clearance"), 0u);
-  c.loss.plan_clearance = 1.0;
-  const auto terms = computeLosses(out, {t}, c, true);
-  ASSERT_EQ(terms.count("plan_clearance"), 1u);
-  EXPECT_GT(terms.at("plan_clearance").item<double>(), 0.0);
 }
 
 }  // namespace

@@ -51,6 +51,7 @@ json sampleJson(const DatasetSample& s, uint64_t& offset) {
   j["ego"] = {{"speed", s.speed}, {"accel", s.accel}, {"yaw_rate", s.yaw_rate}};
   j["command"] = toString(s.command);
   j["target"] = vec(s.target);
+  if (!s.route.empty()) j["route"] = points(s.route);
   j["ego_future"] = points(s.ego_future);
   j["ego_future_valid"] = s.ego_future_valid;
   json map = json::array();
@@ -92,6 +93,7 @@ DatasetSample sampleFromJson(const json& j, const std::vector<uint8_t>& blobs) {
   s.yaw_rate = j.at("ego").at("yaw_rate");
   s.command = parseEnum(j.at("command").get<std::string>(), kCommands);
   s.target = vec(j.at("target"));
+  if (j.contains("route")) s.route = points(j.at("route"));
   s.ego_future = points(j.at("ego_future"));
   s.ego_future_valid = j.at("ego_future_valid").get<std::vector<uint8_t>>();
   for (const auto& m : j.at("map"))
@@ -243,7 +245,7 @@ Shard readShard(const std::string& path) {
   uint32_t version, stored_crc;
   uint64_t len;
   std::memcpy(&version, &bytes[8], 4);
-  if (version != kShardVersion && version != 2)
+  if (version < 2 || version > kShardVersion)
     throw ShardError(path + ": shard version " + std::to_string(version) +
                      " is not supported (this build reads versions 2 to " +
                      std::to_string(kShardVersion) + ")");

@@ -14,9 +14,9 @@
 
 namespace invd {
 
-// 2: samples carry the navigation target point; 3: and may carry pooled depth (version 2 reads
-// with none).
-constexpr uint32_t kShardVersion = 3;
+// 2: samples carry the navigation target point; 3: and may carry pooled depth; 4: and the route
+// ahead (older versions read with none).
+constexpr uint32_t kShardVersion = 4;
 constexpr int kFutureSteps = 6;               // 0.5 s apart
 constexpr int kMapPoints = 20;                // per map element
 constexpr double kRangeX = 30, kRangeY = 15;  // perception range, ego frame
@@ -46,6 +46,7 @@ struct DatasetSample {
   double speed = 0, accel = 0, yaw_rate = 0;
   Command command = Command::straight;
   Vec2 target{0, 0};                      // navigation target point, ego frame
+  std::vector<Vec2> route;                // the route ahead (sim/world/route_ahead.h), ego frame
   std::vector<Vec2> ego_future;           // kFutureSteps rear-axle positions, ego frame
   std::vector<uint8_t> ego_future_valid;  // 0 where the rollout ended
   std::vector<SampleMapElement> map;

@@ -19,7 +19,8 @@ struct Observation {
   std::vector<CameraImage> images;  // the six views (empty for planners that do not need them)
   double speed = 0, accel = 0, yaw_rate = 0;
   Command command = Command::straight;
-  Vec2 target{0, 0};  // navigation target point, ego frame (the route point 30 m ahead)
+  Vec2 target{0, 0};        // navigation target point, ego frame (the route point 30 m ahead)
+  std::vector<Vec2> route;  // the route ahead (sim/world/route_ahead.h), ego frame
 };
 
 class Planner {

@@ -4,6 +4,7 @@
 
 #include "sim/world/frames.h"
 #include "sim/world/polyline.h"
+#include "sim/world/route_ahead.h"
 
 namespace invd {
 namespace {
@@ -25,6 +26,7 @@ DatasetSample labelScene(const Scene& scene, const std::vector<MapElement>& map)
   s.yaw_rate = scene.ego.yaw_rate;
   s.command = scene.command;
   s.target = worldToEgo(ego, scene.target);
+  s.route = routeAhead(scene);
   for (const MapElement& el : map) {
     Polyline local;
     for (const auto& p : el.points) local.push_back(worldToEgo(ego, p));

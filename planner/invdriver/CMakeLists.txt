@@ -3,7 +3,7 @@ find_package(Torch REQUIRED GLOBAL)  # GLOBAL: tests link the imported targets t
 invd_library(invd_invdriver
   SOURCES model/config.cpp model/intra_attention.cpp fast/fast_kernels.cpp fast/per_isa.cpp fast/fast_norm.cpp fast/fast_sampling.cpp fast/fast_linear.cpp fast/kernel_switch.cpp model/layers.cpp model/backbone.cpp model/bev_encoder.cpp model/map_decoder.cpp
     model/agent_decoder.cpp model/motion_decoder.cpp model/planning_head.cpp model/model.cpp
-    train/hungarian.cpp train/losses.cpp inference.cpp learned_planners.cpp bench.cpp profile.cpp runtime.cpp
+    train/hungarian.cpp train/losses.cpp train/plan_constraints.cpp inference.cpp learned_planners.cpp bench.cpp profile.cpp runtime.cpp
     train/batch.cpp train/dataset_index.cpp train/oversampling.cpp ego_mlp.cpp ego_mlp_planner.cpp train/train.cpp train/trainee.cpp
     train/train_state.cpp train/loss_log.cpp eval/open_loop.cpp
     eval/open_loop_geometry.cpp eval/open_loop_ap.cpp eval/open_loop_eval.cpp eval/open_loop_report.cpp
@@ -22,7 +22,7 @@ set_source_files_properties(fast/fast_kernels.cpp fast/fast_norm.cpp fast/fast_s
 target_link_libraries(invd_invdriver PUBLIC ${OpenMP_CXX_LIBRARIES})
 invd_torch_pch(invd_invdriver fast/kernel_switch.cpp model/intra_attention.cpp model/layers.cpp model/backbone.cpp
   model/bev_encoder.cpp model/map_decoder.cpp model/agent_decoder.cpp model/motion_decoder.cpp model/planning_head.cpp model/model.cpp
-  train/losses.cpp inference.cpp bench.cpp profile.cpp train/batch.cpp ego_mlp.cpp ego_mlp_planner.cpp train/train.cpp
+ train/losses.cpp train/plan_constraints.cpp inference.cpp bench.cpp profile.cpp train/batch.cpp ego_mlp.cpp ego_mlp_planner.cpp train/train.cpp
   train/trainee.cpp train/train_state.cpp eval/open_loop.cpp eval/image_swap_probe.cpp eval/decode.cpp model/gt_perception.cpp)
 # train/distributed.cpp uses c10d's Gloo process group, whose header is empty without the define.
 set_source_files_properties(train/distributed.cpp TARGET_DIRECTORY invd_invdriver

@@ -7,6 +7,7 @@
 
 #include "sim/loop/plan_check.h"
 #include "sim/world/frames.h"
+#include "sim/world/route_ahead.h"
 
 namespace invd {
 namespace {
@@ -86,6 +87,7 @@ Observation LoopStepper::observe(bool images) const {
   o.yaw_rate = scene.ego.yaw_rate;
   o.command = scene.command;
   o.target = worldToEgo(scene.ego.pose, scene.target);
+  o.route = routeAhead(scene);
   return o;
 }
 

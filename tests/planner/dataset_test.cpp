@@ -28,6 +28,7 @@ Shard tinyShard() {
   d.speed = 3;
   d.command = Command::left;
   d.target = {27.5, -3.25};
+  d.route = {{5, 0}, {10, 0.5}, {15, 1.5}, {20, 3}, {24, 6}, {27.5, -3.25}};
   d.ego_future = std::vector<Vec2>(kFutureSteps, Vec2(1, 2));
   d.ego_future_valid = std::vector<uint8_t>(kFutureSteps, 1);
   d.map.push_back({MapClass::ped_crossing, std::vector<Vec2>(kMapPoints, Vec2(3, 4)), true});
@@ -58,6 +59,8 @@ TEST(Dataset, ShardRoundTrip) {
   const DatasetSample& d = back.samples[0];
   EXPECT_EQ(d.command, Command::left);
   EXPECT_EQ(d.target, Vec2(27.5, -3.25));
+  ASSERT_EQ(d.route.size(), 6u);
+  EXPECT_EQ(d.route[4], Vec2(24, 6));
   EXPECT_EQ(d.map[0].cls, MapClass::ped_crossing);
   EXPECT_TRUE(d.map[0].closed);
   EXPECT_EQ(d.agents[0].cls, AgentClass::bus);

@@ -63,6 +63,27 @@ TEST(InvDriverBatch, ShapesResizeAndCameras) {
   EXPECT_EQ(shape(e.input.ego_status), (std::vector<int64_t>{1, 3}));
 }
 
+// route_points: the route ahead of each sample reaches the batch; a sample recorded without it is
+// refused with the shard's name.
+TEST(InvDriverBatch, RouteAheadOfEachSampleOrAClearRefusal) {
+  Shard sh = syntheticShard(2, 16, 16);
+  for (int k = 0; k < 6; ++k) sh.samples[1].route.push_back({5.0 * (k + 1), 0.5 * k});
+  InvDriverConfig c = tinyConfig();
+  c.route_points = true;
+  const Batch b = makeBatch({{&sh, &sh.samples[1]}}, c, /*with_images=*/false);
+  EXPECT_EQ(shape(b.input.route), (std::vector<int64_t>{1, 6, 2}));
+  EXPECT_FLOAT_EQ(b.input.route[0][5][0].item<float>(), 30.f);
+  EXPECT_FLOAT_EQ(b.input.route[0][2][1].item<float>(), 1.f);
+  try {
+    makeBatch({{&sh, &sh.samples[0]}}, c, /*with_images=*/false);
+    FAIL() << "a sample without the route ahead was batched";
+  } catch (const ShardError& e) {
+    EXPECT_NE(std::string(e.what()).find("shard synthetic"), std::string::npos) << e.what();
+  }
+  c.route_points = false;
+  EXPECT_FALSE(makeBatch({{&sh, &sh.samples[0]}}, c, false).input.route.defined());
+}
+
 TEST(InvDriverBatch, Targets) {
   DatasetSample s = syntheticSample(2, 16, 16);
   InvDriverConfig c = tinyConfig();  // map_points 8: resampled from 20

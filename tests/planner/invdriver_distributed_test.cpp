@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <functional>
 #include <set>
 
 #include "planner/invdriver/ego_mlp.h"
@@ -66,44 +67,55 @@ void writeSixteenSamples(const std::string& dir) {
   writeShard(sh, dir + "/data/shards/d.shard");
 }
 
-// Forks two ranks of batch 2 that train into dir/two-ranks.pt, each once per entry of `runs`
-// (a stop_after_steps, -1 for none; every run after the first resumes), each run meeting
-// through its own FileStore. The ranks fork before this process runs any LibTorch op (OpenMP
-// does not survive fork).
-std::vector<pid_t> forkTwoRanks(const std::string& dir, const std::vector<int>& runs) {
+// Forks `n` ranks, each running child(rank) and exiting with what it returns (1 if it throws).
+// The ranks fork before this process runs any LibTorch op (OpenMP does not survive fork).
+std::vector<pid_t> forkRanks(int n, const std::function<int(int)>& child) {
   std::vector<pid_t> ranks;
-  for (int r = 0; r < 2; ++r) {
+  for (int r = 0; r < n; ++r) {
     const pid_t pid = fork();
     if (pid != 0) {
       ranks.push_back(pid);
       continue;
     }
-    int rc = 0;
-    for (size_t k = 0; k < runs.size() && rc == 0; ++k) {
-      rc = 1;
-      try {
-        DistributedOptions d;
-        d.rank = r;
-        d.world_size = 2;
-        d.file_store = dir + "/store-" + std::to_string(k);
-        d.timeout_s = 60;
-        TrainingGroup group(d);
-        TrainOptions o = egoMlpOptions(dir);
-        o.batch_size = 2;
-        o.group = &group;
-        o.out = dir + "/two-ranks.pt";
-        o.resume = k > 0;
-        o.stop_after_steps = runs[k];
-        TrainSummary sum;
-        rc = train(o, &sum);
-        if (rc == 0 && runs[k] >= 0 && sum.step != runs[k]) rc = 3;  // it did stop there
-      } catch (const std::exception& e) {
-        std::fprintf(stderr, "rank %d: %s\n", r, e.what());
-      }
+    int rc = 1;
+    try {
+      rc = child(r);
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "rank %d: %s\n", r, e.what());
     }
     _exit(rc);
   }
   return ranks;
+}
+
+DistributedOptions rankOptions(int rank, const std::string& store, double timeout_s) {
+  DistributedOptions d;
+  d.rank = rank;
+  d.world_size = 2;
+  d.file_store = store;
+  d.timeout_s = timeout_s;
+  return d;
+}
+
+// Forks two ranks of batch 2 that train into dir/two-ranks.pt, each once per entry of `runs`
+// (a stop_after_steps, -1 for none; every run after the first resumes), each run meeting
+// through its own FileStore.
+std::vector<pid_t> forkTwoRanks(const std::string& dir, const std::vector<int>& runs) {
+  return forkRanks(2, [&](int r) {
+    for (size_t k = 0; k < runs.size(); ++k) {
+      TrainingGroup group(rankOptions(r, dir + "/store-" + std::to_string(k), 60));
+      TrainOptions o = egoMlpOptions(dir);
+      o.batch_size = 2;
+      o.group = &group;
+      o.out = dir + "/two-ranks.pt";
+      o.resume = k > 0;
+      o.stop_after_steps = runs[k];
+      TrainSummary sum;
+      if (const int rc = train(o, &sum); rc != 0) return rc;
+      if (runs[k] >= 0 && sum.step != runs[k]) return 3;  // it did stop there
+    }
+    return 0;
+  });
 }
 
 // Waits for the ranks; then the largest difference between the parameters of dir/one-process.pt
@@ -165,33 +177,15 @@ TEST(Distributed, TwoRanksStoppedAndResumedContinueTheSameRun) {
 TEST(Distributed, ARankThatDiesEndsTheOtherWithAnError) {
   const std::string dir = tempDir("distributed_dead");
   writeSixteenSamples(dir);
-  std::vector<pid_t> ranks;
-  for (int r = 0; r < 2; ++r) {
-    const pid_t pid = fork();
-    if (pid != 0) {
-      ranks.push_back(pid);
-      continue;
-    }
-    int rc = 0;
-    try {
-      DistributedOptions d;
-      d.rank = r;
-      d.world_size = 2;
-      d.file_store = dir + "/store";
-      d.timeout_s = 20;
-      TrainingGroup group(d);
-      if (r == 1) _exit(0);  // gone before the first collective
-      TrainOptions o = egoMlpOptions(dir);
-      o.batch_size = 2;
-      o.group = &group;
-      o.out = dir + "/dead.pt";
-      rc = train(o) == 0 ? 0 : 3;
-    } catch (const std::exception& e) {
-      std::fprintf(stderr, "rank %d: %s\n", r, e.what());
-      rc = 4;
-    }
-    _exit(rc);
-  }
+  const auto ranks = forkRanks(2, [&](int r) {
+    TrainingGroup group(rankOptions(r, dir + "/store", 20));
+    if (r == 1) _exit(0);  // gone before the first collective
+    TrainOptions o = egoMlpOptions(dir);
+    o.batch_size = 2;
+    o.group = &group;
+    o.out = dir + "/dead.pt";
+    return train(o) == 0 ? 0 : 3;
+  });
   int status = 0;
   bool ended = false;
   for (int tenth = 0; tenth < 900 && !ended; ++tenth) {  // 90 s at most

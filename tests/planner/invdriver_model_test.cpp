@@ -308,6 +308,44 @@ TEST(InvDriverModel, NavigationAndEgoStatusInputs) {
   std::remove(path.c_str());
 }
 
+// The route ahead: a route_points model started from a checkpoint without it plans as that
+// checkpoint (the route enters at zero), and once its route input is trained the plan follows
+// where the route bends; a model without route_points needs no route input.
+TEST(InvDriverModel, RoutePointsEnterAtZeroAndThenMoveThePlan) {
+  const InvDriverConfig c = tiny();
+  torch::manual_seed(4);
+  InvDriverModel base(c);
+  const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_route_test.ckpt";
+  saveCheckpoint(path, base);
+  InvDriverConfig with_route = c;
+  with_route.route_points = true;
+  InvDriverModel routed(with_route);
+  const auto fresh = initFromCheckpoint(path, routed);
+  ASSERT_FALSE(fresh.empty());
+  for (const auto& name : fresh) EXPECT_NE(name.find("route_mlp"), std::string::npos) << name;
+  base->eval();
+  routed->eval();
+  torch::NoGradGuard no_grad;
+  torch::manual_seed(6);
+  ModelInput straight = randomInput(c, 1);
+  straight.route = torch::Tensor();
+  EXPECT_FALSE(base(straight).plan.isnan().any().item<bool>());  // no route input needed
+  straight.route =
+      torch::tensor({5.0f, 0.0f, 10.0f, 0.0f, 15.0f, 0.0f, 20.0f, 0.0f, 25.0f, 0.0f, 30.0f, 0.0f})
+          .view({1, 6, 2});
+  EXPECT_TRUE(torch::allclose(base(straight).plan, routed(straight).plan, 1e-5, 1e-5));
+  for (auto& p : routed->planning_head->route_mlp->fc2->parameters()) p.normal_(0, 0.5);
+  ModelInput bend = straight;
+  bend.route = torch::tensor(
+                   {5.0f, 0.0f, 10.0f, 1.0f, 13.0f, 5.0f, 14.0f, 10.0f, 14.0f, 15.0f, 14.0f, 20.0f})
+                   .view({1, 6, 2});
+  EXPECT_GT((routed(straight).plan - routed(bend).plan).abs().max().item<float>(), 1e-4);
+  ModelInput missing = straight;
+  missing.route = torch::Tensor();
+  EXPECT_THROW(routed(missing), c10::Error);
+  std::remove(path.c_str());
+}
+
 // The plan prior: started from a command-only checkpoint and a trained ego-MLP, the plan of every
 // mode is the ego-MLP's for that mode's command (the decoder's head starts at zero); an ego-MLP
 // with other inputs, or a model without the prior, is refused.
@@ -371,7 +409,7 @@ TEST(InvDriverModel, PlanPriorAnchorAndFreeze) {
     fc.plan_prior_frozen = frozen;
     torch::manual_seed(4);
     PlanningHead head(fc);
-    head->forward(status, target, agents, acent, map, mcent).abs().sum().backward();
+    head->forward(status, target, {}, agents, acent, map, mcent).abs().sum().backward();
     double prior_grad = 0, head_grad = 0;
     for (const auto& p : head->prior->parameters())
       if (p.grad().defined()) prior_grad += p.grad().norm().item<double>();
@@ -391,7 +429,7 @@ TEST(InvDriverModel, PlanPriorAnchorAndFreeze) {
     PlanningHead head(ac);
     head->eval();
     auto correction = [&] {
-      return head->forward(status, target, agents, acent, map, mcent) -
+      return head->forward(status, target, {}, agents, acent, map, mcent) -
              head->priorPlan(status, target);
     };
     const auto before = correction();

@@ -56,6 +56,8 @@ check(images.dtype == np.uint8 and images.shape == (6, 99, 176, 3), f"images {im
 check(obs["rig"]["K"].shape == (6, 3, 3) and obs["rig"]["camera_to_ego"].shape == (6, 4, 4),
       "rig shapes")
 check(obs["target"].shape == (2,) and obs["command"] in ("left", "right", "straight"), "target")
+check(obs["route"].shape == (6, 2) and np.allclose(obs["route"][-1], obs["target"]),
+      "the route ahead ends at the target point")
 
 png = tmpdir("render")
 check(run("render", SCENARIO, "--at", "0", "--seed", "0", "--out", png) == 0, "invdrive render")

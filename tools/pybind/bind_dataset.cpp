@@ -6,20 +6,14 @@
 
 #include "planner/dataset.h"
 #include "tools/pybind/bindings.h"
+#include "tools/pybind/convert.h"
 
 namespace invd::py {
 namespace pb = pybind11;
 
 namespace {
 
-pb::array_t<double> points(const std::vector<Vec2>& pts) {
-  pb::array_t<double> a({ssize_t(pts.size()), ssize_t(2)});
-  for (size_t i = 0; i < pts.size(); ++i) {
-    a.mutable_at(ssize_t(i), 0) = pts[i].x();
-    a.mutable_at(ssize_t(i), 1) = pts[i].y();
-  }
-  return a;
-}
+pb::array_t<double> points(const std::vector<Vec2>& pts) { return pointsArray(pts); }
 
 pb::dict sample(const Shard& shard, const DatasetSample& s, bool images) {
   pb::dict d;

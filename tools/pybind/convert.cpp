@@ -57,6 +57,15 @@ std::vector<Trajectory> modes(pb::handle obj) {
 
 }  // namespace
 
+pb::array_t<double> pointsArray(const std::vector<Vec2>& pts) {
+  pb::array_t<double> a({ssize_t(pts.size()), ssize_t(2)});
+  for (size_t i = 0; i < pts.size(); ++i) {
+    a.mutable_at(ssize_t(i), 0) = pts[i].x();
+    a.mutable_at(ssize_t(i), 1) = pts[i].y();
+  }
+  return a;
+}
+
 pb::dict observation(const Observation& obs, const CameraRig& rig) {
   pb::dict d;
   d["time"] = obs.time;
@@ -87,6 +96,7 @@ pb::dict observation(const Observation& obs, const CameraRig& rig) {
   d["yaw_rate"] = obs.yaw_rate;
   d["command"] = toString(obs.command);
   d["target"] = vec2(obs.target);
+  d["route"] = pointsArray(obs.route);
   return d;
 }
 

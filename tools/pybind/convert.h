@@ -2,6 +2,7 @@
 // from arrays or dicts, JSON as Python objects. The GIL must be held.
 #pragma once
 
+#include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <nlohmann/json.hpp>
@@ -13,7 +14,8 @@
 namespace invd::py {
 
 // {"time", "images" (uint8 (6, H, W, 3) or None), "cameras", "rig" {"K" (6, 3, 3),
-// "camera_to_ego" (6, 4, 4)}, "speed", "accel", "yaw_rate", "command", "target" (2,)}.
+// "camera_to_ego" (6, 4, 4)}, "speed", "accel", "yaw_rate", "command", "target" (2,), "route"
+// (6, 2): the route ahead, sim/world/route_ahead.h}.
 pybind11::dict observation(const Observation& obs, const CameraRig& rig);
 // {"time", "ego" [x, y, yaw], "speed", "route_progress", "off_road", "in_corridor",
 //  "wrong_way", "red_light_crossed", "ttc", "collisions" [{agent, class, at_fault, kind}]}.
@@ -21,6 +23,8 @@ pybind11::dict tick(const TickRecord& t);
 // The ground truth: time, ego, agents, stop lines, route progress, speed limit, command, target
 // (world frame).
 pybind11::dict scene(const Scene& s);
+// Points as an (N, 2) array.
+pybind11::array_t<double> pointsArray(const std::vector<Vec2>& pts);
 // An (N, 2) array of ego-frame points (dt 0.5 s); a (K, N, 2) array or a list of them with a
 // chosen index as (modes, chosen); or a dict {"modes", "chosen", "dt", "scores"}. Throws
 // std::invalid_argument saying what is wrong.

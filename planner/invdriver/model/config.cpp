@@ -18,7 +18,8 @@ namespace {
   X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)           \
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
-  X(navigation) X(ego_status) X(ego_accel) X(plan_prior) X(plan_prior_anchor) X(perception)
+  X(navigation) X(route_points) X(ego_status) X(ego_accel) X(plan_prior) X(plan_prior_anchor)      \
+  X(perception)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \

@@ -140,6 +140,10 @@ struct InvDriverConfig {
   // "target" (the route point kTargetDistance ahead, ego frame, enters the ego query; mode 0 is
   // the plan), or "both" (the target point enters the query and the command picks the mode).
   std::string navigation = "command";
+  // The route ahead (sim/world/route_ahead.h: six route points 5 m apart, the last at the
+  // target's 30 m) enters the ego query, so that the plan can follow a bend or a ring that the
+  // one target point skips. Independent of `navigation`; not read by the plan prior.
+  bool route_points = false;
   bool ego_status = true;  // speed, acceleration and yaw rate enter the ego query
   // With ego_status: the acceleration enters too. Off, it reads as 0: in the expert's data the
   // ego already brakes when the expert slows for a lead, so the plan learns to copy its own

@@ -6,6 +6,7 @@
 
 #include "planner/invdriver/profiled_stage.h"
 #include "sim/world/camera_rig.h"
+#include "sim/world/route_ahead.h"
 
 namespace invd {
 
@@ -77,6 +78,8 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   TORCH_CHECK(
       !usesTarget(c) || (in.target.defined() && in.target.sizes() == torch::IntArrayRef({b, 2})),
       "InvDriverModel: target must be (B, 2) for navigation ", c.navigation);
+  TORCH_CHECK(!c.route_points || (in.route.defined() && in.route.size(0) == b),
+              "InvDriverModel: route_points needs the route input (B, 6, 2)");
 
   ModelOutput out;
   const SceneQueries q =
@@ -92,11 +95,12 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   // Agent features for planning: the detection feature plus its strongest mode feature.
   auto agent_feat = q.agent_features + std::get<0>(motion.mode_features.max(2));
   const auto target = usesTarget(c) ? in.target.to(dtype) : torch::Tensor();
+  const auto route = c.route_points ? in.route.to(dtype) : torch::Tensor();
   auto status = in.ego_status.to(dtype);
   if (!c.ego_accel)  // speed and yaw rate only (InvDriverConfig::ego_accel)
     status = status * torch::tensor({1.0, 0.0, 1.0}, status.options());
   out.plan = profiledStage("invd::planning_head", [&] {
-    return planning_head(status, target, agent_feat, q.agent_centres01, q.map_features,
+    return planning_head(status, target, route, agent_feat, q.agent_centres01, q.map_features,
                          q.map_centres01, q.agent_mask, q.map_mask);
   });
   auto mode = usesCommand(c) ? in.command.to(torch::kLong) : torch::zeros({b}, torch::kLong);
@@ -122,6 +126,7 @@ ModelInput randomInput(const InvDriverConfig& c, int64_t batch) {
   in.ego_status = torch::zeros({batch, 3});
   in.command = torch::full({batch}, 2, torch::kLong);
   in.target = torch::zeros({batch, 2});
+  in.route = torch::zeros({batch, kRouteAheadPoints, 2});
   if (groundTruthPerception(c)) {  // a random scene: positions in range, some slots empty
     const BevRange r = BevRange::of(c);
     in.gt.map_points = r.denormalize(torch::rand({batch, c.map_instances, c.map_points, 2}));
@@ -241,6 +246,7 @@ std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverMo
   InvDriverConfig trained = readCheckpointConfig(path);
   trained.navigation = model->config().navigation;
   trained.ego_status = model->config().ego_status;
+  trained.route_points = model->config().route_points;
   trained.plan_prior = model->config().plan_prior;
   const auto diff = architectureMismatches(trained, model->config());
   if (!diff.empty()) {

@@ -25,6 +25,7 @@ struct ModelInput {
   torch::Tensor ego_status;  // (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s)
   torch::Tensor command;     // (B) int64: 0 right, 1 left, 2 straight (Command's order)
   torch::Tensor target;      // (B, 2): navigation target point, ego frame, metres
+  torch::Tensor route;       // (B, 6, 2): the route ahead, ego frame, metres (route_points)
   // perception: ground_truth reads this instead of the images (which it leaves undefined).
   GroundTruthScene gt;
 };
@@ -89,9 +90,9 @@ InvDriverConfig readCheckpointConfig(const std::string& path);
 // the checkpoint's architecture differs.
 void loadCheckpoint(const std::string& path, InvDriverModel& model);
 // Starts a model from a checkpoint whose architecture differs only in its inputs (navigation,
-// ego_status) or plan prior (plan_prior): every parameter and buffer the checkpoint holds is
-// loaded, the model's others keep their initial values (a new target input starts at zero output).
-// Returns the names left at their initial values; throws std::runtime_error for any other
+// route_points, ego_status) or plan prior (plan_prior): every parameter and buffer the checkpoint
+// holds is loaded, the model's others keep their initial values (a new target input starts at zero
+// output). Returns the names left at their initial values; throws std::runtime_error for any other
 // difference or a shape mismatch.
 std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverModel& model);
 // Loads a trained ego-MLP checkpoint (of planPriorConfig's architecture) into the plan prior of

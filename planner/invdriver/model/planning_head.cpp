@@ -1,5 +1,7 @@
 #include "planner/invdriver/model/planning_head.h"
 
+#include "sim/world/route_ahead.h"
+
 namespace invd {
 
 PlanningLayerImpl::PlanningLayerImpl(const InvDriverConfig& c) : points_(c.plan_points) {
@@ -34,6 +36,11 @@ PlanningHeadImpl::PlanningHeadImpl(const InvDriverConfig& c) : config_(c) {
     torch::NoGradGuard no_grad;
     for (auto& p : target_mlp->fc2->parameters()) p.zero_();
   }
+  if (c.route_points) {  // zero output at first, as the target's
+    route_mlp = register_module("route_mlp", Mlp(2 * kRouteAheadPoints, d, d));
+    torch::NoGradGuard no_grad;
+    for (auto& p : route_mlp->fc2->parameters()) p.zero_();
+  }
   query_norm =
       register_module("query_norm", torch::nn::LayerNorm(torch::nn::LayerNormOptions({d})));
   ego_pos = register_module("ego_pos", PositionEncoder(d));
@@ -66,7 +73,7 @@ torch::Tensor PlanningHeadImpl::priorPlan(const torch::Tensor& ego_status,
 }
 
 torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status,
-                                        const torch::Tensor& target) {
+                                        const torch::Tensor& target, const torch::Tensor& route) {
   const int64_t b = ego_status.size(0), d = config_.embed_dim;
   const int64_t k = config_.plan_modes, p = config_.plan_points;
   auto ego = ego_query.expand({b, d});
@@ -79,6 +86,11 @@ torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status,
     TORCH_CHECK(target.defined() && target.sizes() == torch::IntArrayRef({b, 2}),
                 "PlanningHead: target must be (B, 2)");
     ego = ego + target_mlp(target / 30.0);  // metres / the target distance: order one
+  }
+  if (!route_mlp.is_empty()) {
+    TORCH_CHECK(route.defined() && route.sizes() == torch::IntArrayRef({b, kRouteAheadPoints, 2}),
+                "PlanningHead: route must be (B, ", kRouteAheadPoints, ", 2)");
+    ego = ego + route_mlp(route.reshape({b, 2 * kRouteAheadPoints}) / 30.0);
   }
   auto q = ego.view({b, 1, 1, d}) + mode_embed.view({1, k, 1, d}) + point_embed.view({1, 1, p, d});
   return query_norm(q.reshape({b, k * p, d}));
@@ -112,11 +124,11 @@ torch::Tensor PlanningHeadImpl::decode(const torch::Tensor& q, const torch::Tens
 }
 
 torch::Tensor PlanningHeadImpl::forward(
-    const torch::Tensor& ego_status, const torch::Tensor& target,
+    const torch::Tensor& ego_status, const torch::Tensor& target, const torch::Tensor& route,
     const torch::Tensor& agent_features, const torch::Tensor& agent_centres01,
     const torch::Tensor& map_features, const torch::Tensor& map_centres01,
     const torch::Tensor& agent_mask, const torch::Tensor& map_mask) {
-  const auto q = queries(ego_status, target);
+  const auto q = queries(ego_status, target, route);
   if (prior.is_empty())
     return decode(q, agent_features, agent_centres01, map_features, map_centres01, {}, agent_mask,
                   map_mask);

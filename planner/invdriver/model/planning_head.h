@@ -34,17 +34,21 @@ class PlanningHeadImpl : public torch::nn::Module {
  public:
   explicit PlanningHeadImpl(const InvDriverConfig& config);
   // The ego point queries before the decoder layers: (B, K_I * K_P, d). target is undefined
-  // unless the config's navigation uses the target point.
-  torch::Tensor queries(const torch::Tensor& ego_status, const torch::Tensor& target);
+  // unless the config's navigation uses the target point, route (B, 6, 2) ego-frame metres
+  // unless the config has route_points.
+  torch::Tensor queries(const torch::Tensor& ego_status, const torch::Tensor& target,
+                        const torch::Tensor& route = {});
   // ego_status (B, 3): speed (m/s), acceleration (m/s^2), yaw rate (rad/s) (ignored when the
-  // config's ego_status is off); target (B, 2) ego-frame metres or undefined; agent_features
+  // config's ego_status is off); target (B, 2) ego-frame metres or undefined; route as in
+  // queries(); agent_features
   // (B, N_O, d) with centres (B, N_O, 2) in [0, 1]; map_features (B, M_I, d) with centres
   // (B, M_I, 2) -> plan (B, K_I, K_P, 2) ego-frame positions in metres. The masks (B, 1, 1, N)
   // are additive and optional: the empty slots of ground-truth perception.
   torch::Tensor forward(const torch::Tensor& ego_status, const torch::Tensor& target,
-                        const torch::Tensor& agent_features, const torch::Tensor& agent_centres01,
-                        const torch::Tensor& map_features, const torch::Tensor& map_centres01,
-                        const torch::Tensor& agent_mask = {}, const torch::Tensor& map_mask = {});
+                        const torch::Tensor& route, const torch::Tensor& agent_features,
+                        const torch::Tensor& agent_centres01, const torch::Tensor& map_features,
+                        const torch::Tensor& map_centres01, const torch::Tensor& agent_mask = {},
+                        const torch::Tensor& map_mask = {});
   // The decoder on given queries (for tests of the layers): (B, K_I*K_P, d) -> plan. anchors
   // (B, K_I, K_P, 2) ego-frame metres place each query's positional encoding; undefined: all
   // at the ego origin.
@@ -60,6 +64,7 @@ class PlanningHeadImpl : public torch::nn::Module {
   torch::Tensor ego_query, mode_embed, point_embed;  // (1, d), (K_I, d), (K_P, d)
   Mlp status_mlp{nullptr};                           // null when ego_status is off
   Mlp target_mlp{nullptr};                           // null unless navigation uses the target point
+  Mlp route_mlp{nullptr};                            // null unless route_points
   torch::nn::LayerNorm query_norm{nullptr};
   PositionEncoder ego_pos{nullptr}, agent_pos{nullptr}, map_pos{nullptr};
   torch::nn::ModuleList layers{nullptr};

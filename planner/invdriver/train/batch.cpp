@@ -7,6 +7,7 @@
 
 #include "planner/invdriver/model/perception_noise.h"
 #include "sim/world/polyline.h"
+#include "sim/world/route_ahead.h"
 
 namespace invd {
 namespace {
@@ -203,6 +204,19 @@ CameraTensors cameraTensors(const Shard& shard, const DatasetSample& sample,
   return out;
 }
 
+torch::Tensor routeTensor(const std::vector<Vec2>& route, const std::string& where) {
+  if (route.size() != size_t(kRouteAheadPoints))
+    throw ShardError(where + ": the model reads the route ahead (route_points), which has " +
+                     std::to_string(route.size()) + " of " + std::to_string(kRouteAheadPoints) +
+                     " points here; samples recorded before shard version 4 have none");
+  auto t = torch::empty({kRouteAheadPoints, 2});
+  for (int k = 0; k < kRouteAheadPoints; ++k) {
+    t[k][0] = route[size_t(k)].x();
+    t[k][1] = route[size_t(k)].y();
+  }
+  return t;
+}
+
 ModelInput observationInput(const Observation& obs, const CameraRig& rig,
                             const InvDriverConfig& cfg) {
   const int64_t c = int64_t(rig.cameras.size());
@@ -240,6 +254,7 @@ ModelInput observationInput(const Observation& obs, const CameraRig& rig,
       torch::tensor({float(obs.speed), float(obs.accel), float(obs.yaw_rate)}).view({1, 3});
   in.command = torch::full({1}, int64_t(obs.command), torch::kLong);
   in.target = torch::tensor({float(obs.target.x()), float(obs.target.y())}).view({1, 2});
+  if (cfg.route_points) in.route = routeTensor(obs.route, "the observation").unsqueeze(0);
   return in;
 }
 
@@ -298,6 +313,7 @@ ModelInput groundTruthInput(const DatasetSample& scene, const InvDriverConfig& c
       torch::tensor({float(scene.speed), float(scene.accel), float(scene.yaw_rate)}).view({1, 3});
   in.command = torch::full({1}, int64_t(scene.command), torch::kLong);
   in.target = torch::tensor({float(scene.target.x()), float(scene.target.y())}).view({1, 2});
+  if (cfg.route_points) in.route = routeTensor(scene.route, "the scene").unsqueeze(0);
   in.gt = groundTruthScene({makeTargets(perceiveWithNoise(scene, cfg.noise, noise_key), cfg)}, cfg);
   return in;
 }
@@ -312,6 +328,7 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
   b.input.ego_status = torch::empty({n, 3});
   b.input.command = torch::empty({n}, torch::kLong);
   b.input.target = torch::empty({n, 2});
+  if (cfg.route_points) b.input.route = torch::empty({n, kRouteAheadPoints, 2});
   for (int64_t i = 0; i < n; ++i) {
     const Shard& shard = *samples[size_t(i)].first;
     const DatasetSample& s = *samples[size_t(i)].second;
@@ -327,6 +344,10 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
     b.input.command[i] = int64_t(s.command);
     b.input.target[i][0] = s.target.x();
     b.input.target[i][1] = s.target.y();
+    if (cfg.route_points)
+      b.input.route[i] =
+          routeTensor(s.route, "shard " + shard.scenario + " seed " + std::to_string(shard.seed) +
+                                   " at " + std::to_string(s.time) + " s");
     b.targets.push_back(makeTargets(s, cfg));
     if (gt) {
       if (!anyNoise(cfg.noise)) {

@@ -49,6 +49,10 @@ GroundTruthScene groundTruthScene(const std::vector<SampleTargets>& perceived,
 ModelInput groundTruthInput(const DatasetSample& scene, const InvDriverConfig& cfg,
                             uint64_t noise_key);
 
+// A route ahead (sim/world/route_ahead.h) as (6, 2) float; throws ShardError naming `where` if it
+// does not hold six points (samples of shard versions before 4).
+torch::Tensor routeTensor(const std::vector<Vec2>& route, const std::string& where);
+
 // One sample's six images as (C, 3, H, W) float at the config's size, ImageNet-normalised, and
 // the matching intrinsics (C, 3, 3) (K scaled with the resize) and extrinsics (C, 4, 4).
 struct CameraTensors {

@@ -24,6 +24,26 @@ invd_torch_pch(invd_invdriver fast/kernel_switch.cpp model/intra_attention.cpp m
   model/bev_encoder.cpp model/map_decoder.cpp model/agent_decoder.cpp model/motion_decoder.cpp model/planning_head.cpp model/model.cpp
  train/losses.cpp train/plan_constraints.cpp inference.cpp bench.cpp profile.cpp train/batch.cpp ego_mlp.cpp ego_mlp_planner.cpp train/train.cpp
   train/trainee.cpp train/train_state.cpp eval/open_loop.cpp eval/image_swap_probe.cpp eval/decode.cpp model/gt_perception.cpp)
+# Unity builds: each folder's LibTorch files compile as one translation unit, so that LibTorch's
+# inline code is instantiated and compiled once per group instead of once per file (the library
+# from scratch without ccache on 2 cores: 277 s -> 151 s wall). A change to one file then rebuilds
+# its group: -DINVD_UNITY=OFF for file-by-file development builds. Names in an anonymous namespace
+# must differ between the files of a group.
+option(INVD_UNITY "compile invd_invdriver's LibTorch files one unit per folder" ON)
+if(INVD_UNITY)
+  set_target_properties(invd_invdriver PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+  set(unity_groups
+    "perception:model/backbone.cpp,model/bev_encoder.cpp,model/map_decoder.cpp,model/agent_decoder.cpp,model/gt_perception.cpp"
+    "model:model/intra_attention.cpp,model/layers.cpp,model/motion_decoder.cpp,model/planning_head.cpp,model/model.cpp,fast/kernel_switch.cpp"
+    "train:train/losses.cpp,train/plan_constraints.cpp,train/batch.cpp,train/train.cpp,train/trainee.cpp,train/train_state.cpp"
+    "run:inference.cpp,bench.cpp,profile.cpp,ego_mlp.cpp,ego_mlp_planner.cpp,eval/open_loop.cpp,eval/image_swap_probe.cpp,eval/decode.cpp")
+  foreach(group IN LISTS unity_groups)
+    string(REPLACE ":" ";" parts "${group}")
+    list(POP_FRONT parts name)
+    string(REPLACE "," ";" parts "${parts}")
+    set_source_files_properties(${parts} TARGET_DIRECTORY invd_invdriver PROPERTIES UNITY_GROUP ${name})
+  endforeach()
+endif()
 # train/distributed.cpp uses c10d's Gloo process group, whose header is empty without the define.
 set_source_files_properties(train/distributed.cpp TARGET_DIRECTORY invd_invdriver
                             PROPERTIES COMPILE_DEFINITIONS "USE_C10D_GLOO;USE_DISTRIBUTED")

@@ -8,9 +8,6 @@
 #include "planner/invdriver/fast/fast_sampling.h"
 
 namespace invd {
-namespace {
-constexpr double kPi = 3.14159265358979323846;
-}  // namespace
 
 FfnImpl::FfnImpl(int64_t dim, int64_t hidden, double dropout) : dropout_(dropout) {
   fc1 = register_module("fc1", torch::nn::Linear(dim, hidden));
@@ -56,7 +53,7 @@ BevSamplingAttentionImpl::BevSamplingAttentionImpl(int64_t dim, int64_t heads, i
   offsets->weight.zero_();
   auto bias = torch::zeros({heads, points, 2});
   for (int64_t h = 0; h < heads; ++h) {
-    const double a = 2.0 * kPi * double(h) / double(heads);
+    const double a = 2.0 * M_PI * double(h) / double(heads);
     for (int64_t k = 0; k < points; ++k) {
       bias[h][k][0] = std::cos(a) * double(k + 1);
       bias[h][k][1] = std::sin(a) * double(k + 1);
@@ -134,8 +131,8 @@ torch::Tensor MlpImpl::forward(const torch::Tensor& x) {
 }
 
 torch::Tensor sineEncoding(const torch::Tensor& pos01, int64_t num_freqs) {
-  auto freqs = torch::pow(2.0, torch::arange(num_freqs, pos01.options())) * kPi;  // (F)
-  auto p = pos01.unsqueeze(-1) * freqs;                                           // (..., 2, F)
+  auto freqs = torch::pow(2.0, torch::arange(num_freqs, pos01.options())) * M_PI;  // (F)
+  auto p = pos01.unsqueeze(-1) * freqs;                                            // (..., 2, F)
   auto enc = torch::cat({p.sin(), p.cos()}, -1);
   return enc.flatten(-2);  // (..., 4F)
 }

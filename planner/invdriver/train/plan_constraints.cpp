@@ -1,11 +1,12 @@
 #include "planner/invdriver/train/plan_constraints.h"
 
+#include <cmath>
+
 #include "sim/world/types.h"
 
 namespace invd {
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kEgoLength = EgoGeometry{}.length, kEgoWidth = EgoGeometry{}.width;
 
 // Pairs (p1, p2) and (q1, q2) broadcastable (..., 2) -> (...) bool.
@@ -135,7 +136,8 @@ torch::Tensor planDirectionCost(const torch::Tensor& ego, const torch::Tensor& d
   auto safe = torch::where(short_seg.unsqueeze(-1), torch::tensor({1.0, 0.0}, seg.options()), seg);
   auto diff = torch::atan2(safe.select(-1, 1), safe.select(-1, 0)) - lane_yaw;
   diff = torch::atan2(diff.sin(), diff.cos());  // (-pi, pi]
-  diff = torch::where(diff > kPi / 2, diff - kPi, torch::where(diff < -kPi / 2, diff + kPi, diff));
+  diff =
+      torch::where(diff > M_PI / 2, diff - M_PI, torch::where(diff < -M_PI / 2, diff + M_PI, diff));
   auto moved = (ego.select(1, t - 1) - ego.select(1, 0)).detach().norm(2, -1);  // (B)
   auto still = (moved < l.direction_min_motion).unsqueeze(1).expand({b, t});
   return diff.abs().masked_fill(far.logical_or(short_seg).logical_or(still), 0);

@@ -28,8 +28,6 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-constexpr double kPi = 3.14159265358979323846;
-
 double seconds(Clock::time_point a, Clock::time_point b) {
   return std::chrono::duration<double>(b - a).count();
 }
@@ -72,7 +70,7 @@ std::string lossLogPath(const std::string& out, const std::string& ext) {
 double learningRate(const TrainOptions& o, int step) {
   const double floor = o.lr * o.min_lr_ratio;
   const double progress = o.steps > 0 ? std::min(1.0, double(step) / double(o.steps)) : 1.0;
-  double lr = floor + (o.lr - floor) * 0.5 * (1 + std::cos(kPi * progress));
+  double lr = floor + (o.lr - floor) * 0.5 * (1 + std::cos(M_PI * progress));
   if (step < o.warmup_steps && o.warmup_steps > 0)
     lr *= o.warmup_ratio + (1 - o.warmup_ratio) * double(step) / double(o.warmup_steps);
   return lr;

@@ -241,6 +241,18 @@ TEST(InvDriverModel, CheckpointRoundTripAndArchitectureCheck) {
   std::remove(path.c_str());
 }
 
+// Saves `base` at `path` and starts `variant` from it: the parameters left at their initial
+// values must all belong to the variant's new input module `new_module`. Both end in eval mode.
+void expectOnlyTheNewInputStartsFresh(InvDriverModel& base, InvDriverModel& variant,
+                                      const std::string& path, const std::string& new_module) {
+  saveCheckpoint(path, base);
+  const auto fresh = initFromCheckpoint(path, variant);
+  ASSERT_FALSE(fresh.empty());
+  for (const auto& name : fresh) EXPECT_NE(name.find(new_module), std::string::npos) << name;
+  base->eval();
+  variant->eval();
+}
+
 // The navigation inputs: a target-point model fine-tuned from a command model starts as that
 // model (the target enters at zero), reads the target once trained, and with the target alone
 // ignores the command; ego_status off makes the plan independent of the ego status.
@@ -249,16 +261,11 @@ TEST(InvDriverModel, NavigationAndEgoStatusInputs) {
   torch::manual_seed(4);
   InvDriverModel base(c);
   const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_nav_test.ckpt";
-  saveCheckpoint(path, base);
   InvDriverConfig both = c;
   both.navigation = "both";
   torch::manual_seed(5);
   InvDriverModel nav(both);
-  const auto fresh = initFromCheckpoint(path, nav);
-  ASSERT_FALSE(fresh.empty());
-  for (const auto& name : fresh) EXPECT_NE(name.find("target_mlp"), std::string::npos) << name;
-  base->eval();
-  nav->eval();
+  expectOnlyTheNewInputStartsFresh(base, nav, path, "target_mlp");
   torch::NoGradGuard no_grad;
   torch::manual_seed(6);
   ModelInput in = randomInput(c, 2);
@@ -316,15 +323,10 @@ TEST(InvDriverModel, RoutePointsEnterAtZeroAndThenMoveThePlan) {
   torch::manual_seed(4);
   InvDriverModel base(c);
   const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_route_test.ckpt";
-  saveCheckpoint(path, base);
   InvDriverConfig with_route = c;
   with_route.route_points = true;
   InvDriverModel routed(with_route);
-  const auto fresh = initFromCheckpoint(path, routed);
-  ASSERT_FALSE(fresh.empty());
-  for (const auto& name : fresh) EXPECT_NE(name.find("route_mlp"), std::string::npos) << name;
-  base->eval();
-  routed->eval();
+  expectOnlyTheNewInputStartsFresh(base, routed, path, "route_mlp");
   torch::NoGradGuard no_grad;
   torch::manual_seed(6);
   ModelInput straight = randomInput(c, 1);

@@ -13,8 +13,6 @@ namespace pb = pybind11;
 
 namespace {
 
-pb::array_t<double> points(const std::vector<Vec2>& pts) { return pointsArray(pts); }
-
 pb::dict sample(const Shard& shard, const DatasetSample& s, bool images) {
   pb::dict d;
   d["time"] = s.time;
@@ -22,8 +20,8 @@ pb::dict sample(const Shard& shard, const DatasetSample& s, bool images) {
   d["accel"] = s.accel;
   d["yaw_rate"] = s.yaw_rate;
   d["command"] = toString(s.command);
-  d["target"] = points({s.target}).attr("reshape")(2);
-  d["ego_future"] = points(s.ego_future);
+  d["target"] = pointsArray({s.target}).attr("reshape")(2);
+  d["ego_future"] = pointsArray(s.ego_future);
   d["ego_future_valid"] =
       pb::array_t<uint8_t>(ssize_t(s.ego_future_valid.size()), s.ego_future_valid.data());
   d["agents"] = s.agents.size();

@@ -90,7 +90,8 @@ torch::Tensor PlanningHeadImpl::queries(const torch::Tensor& ego_status,
   if (!route_mlp.is_empty()) {
     TORCH_CHECK(route.defined() && route.sizes() == torch::IntArrayRef({b, kRouteAheadPoints, 2}),
                 "PlanningHead: route must be (B, ", kRouteAheadPoints, ", 2)");
-    ego = ego + route_mlp(route.reshape({b, 2 * kRouteAheadPoints}) / 30.0);
+    const double reach = kRouteAheadPoints * kRouteAheadSpacing;  // metres / 30 m: order one
+    ego = ego + route_mlp(route.reshape({b, 2 * kRouteAheadPoints}) / reach);
   }
   auto q = ego.view({b, 1, 1, d}) + mode_embed.view({1, k, 1, d}) + point_embed.view({1, 1, p, d});
   return query_norm(q.reshape({b, k * p, d}));

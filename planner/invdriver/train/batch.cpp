@@ -209,12 +209,9 @@ torch::Tensor routeTensor(const std::vector<Vec2>& route, const std::string& whe
     throw ShardError(where + ": the model reads the route ahead (route_points), which has " +
                      std::to_string(route.size()) + " of " + std::to_string(kRouteAheadPoints) +
                      " points here; samples recorded before shard version 4 have none");
-  auto t = torch::empty({kRouteAheadPoints, 2});
-  for (int k = 0; k < kRouteAheadPoints; ++k) {
-    t[k][0] = route[size_t(k)].x();
-    t[k][1] = route[size_t(k)].y();
-  }
-  return t;
+  std::vector<float> xy;
+  for (const Vec2& p : route) xy.insert(xy.end(), {float(p.x()), float(p.y())});
+  return torch::tensor(xy).view({kRouteAheadPoints, 2});
 }
 
 ModelInput observationInput(const Observation& obs, const CameraRig& rig,

@@ -1,8 +1,11 @@
 // InVDriver on ground-truth perception: built without backbone and BEV, plans from a hand-made
 // scene and reads it (an agent moved in front of the ego moves the plan, an empty slot does
-// not), trains on motion and planning only, decodes no image, and its noise is seeded.
+// not), plans in the route's frame when asked, trains on motion and planning only, decodes no
+// image, and its noise is seeded.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+
+#include <cmath>
 
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/model/perception_noise.h"
@@ -104,6 +107,35 @@ TEST(GtPerception, TrainsMotionAndPlanningAndDecodesNoImage) {
     if (p.key().rfind("gt_perception.agent_mlp", 0) == 0 && p.value().grad().defined())
       encoder_grad = encoder_grad || p.value().grad().abs().sum().item<double>() > 0;
   EXPECT_TRUE(encoder_grad);
+}
+
+// route_frame: the head's outputs are arc length and offset along the route ahead, so a head
+// that says "5 m further, no offset" at every step plans exactly through the route's points, on
+// a bend as on a straight road; without route_points the config is refused.
+TEST(GtPerception, InTheRouteFrameAPlanOfZeroOffsetRunsThroughTheRoutePoints) {
+  InvDriverConfig c = gtConfig();
+  c.route_points = true;
+  c.route_frame = true;
+  torch::manual_seed(3);
+  InvDriverModel model(c);
+  model->eval();
+  torch::NoGradGuard no_grad;
+  auto& fc2 = model->planning_head->head->fc2;
+  fc2->weight.zero_();
+  fc2->bias.copy_(torch::tensor({5.0f, 0.0f}));
+  DatasetSample s = synthetic::syntheticSample(2, 32, 18);
+  Vec2 at(0, 0);  // 5 m chords from the ego origin, turning left by 0.3 rad each
+  for (int k = 0; k < 6; ++k) {
+    at += 5.0 * Vec2(std::cos(0.3 * k), std::sin(0.3 * k));
+    s.route.push_back(at);
+  }
+  const ModelInput in = inputOf(s, c);
+  const auto plan = model->forward(in).plan;  // (1, 3, 6, 2)
+  for (int64_t m = 0; m < plan.size(1); ++m)
+    EXPECT_TRUE(torch::allclose(plan[0][m], in.route[0], 1e-3, 1e-3)) << plan[0][m];
+  InvDriverConfig bad = gtConfig();
+  bad.route_frame = true;  // without route_points
+  EXPECT_THROW(validate(bad), std::invalid_argument);
 }
 
 TEST(GtPerception, ACheckpointOfGroundTruthPerceptionDoesNotLoadIntoACameraModel) {

@@ -18,8 +18,8 @@ namespace {
   X(map_classes) X(map_layers) X(sampling_points) X(agent_queries) X(agent_classes)           \
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
-  X(navigation) X(route_points) X(ego_status) X(ego_accel) X(plan_prior) X(plan_prior_anchor)      \
-  X(perception)
+  X(navigation) X(route_points) X(route_frame) X(ego_status) X(ego_accel) X(plan_prior)        \
+  X(plan_prior_anchor) X(perception)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \
@@ -211,6 +211,8 @@ void validate(const InvDriverConfig& c) {
   if (usesCommand(c) && c.plan_modes < 3)
     fail("navigation " + c.navigation + " needs plan_modes >= 3 (one per command), got " +
          std::to_string(c.plan_modes));
+  if (c.route_frame && (!c.route_points || c.plan_prior))
+    fail("route_frame needs route_points: true and no plan_prior (it plans in the ego frame)");
   if ((c.plan_prior_anchor || c.plan_prior_frozen) && !c.plan_prior)
     fail("plan_prior_anchor and plan_prior_frozen need plan_prior: true");
   if (c.plan_prior && usesCommand(c) && c.plan_modes != 3)

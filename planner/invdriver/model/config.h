@@ -144,6 +144,10 @@ struct InvDriverConfig {
   // target's 30 m) enters the ego query, so that the plan can follow a bend or a ring that the
   // one target point skips. Independent of `navigation`; not read by the plan prior.
   bool route_points = false;
+  // With route_points: the planning head's outputs are the plan in the route's frame (arc length
+  // along the route ahead, offset to its left; model/route_frame.h), not ego-frame positions, so
+  // that a plan of zero offset keeps to the route's lane through a turn or a ring.
+  bool route_frame = false;
   bool ego_status = true;  // speed, acceleration and yaw rate enter the ego query
   // With ego_status: the acceleration enters too. Off, it reads as 0: in the expert's data the
   // ego already brakes when the expert slows for a lead, so the plan learns to copy its own

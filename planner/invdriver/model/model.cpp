@@ -247,6 +247,7 @@ std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverMo
   trained.navigation = model->config().navigation;
   trained.ego_status = model->config().ego_status;
   trained.route_points = model->config().route_points;
+  trained.route_frame = model->config().route_frame;  // fine-tuning learns the new frame
   trained.plan_prior = model->config().plan_prior;
   const auto diff = architectureMismatches(trained, model->config());
   if (!diff.empty()) {

@@ -1,5 +1,6 @@
 #include "planner/invdriver/model/planning_head.h"
 
+#include "planner/invdriver/model/route_frame.h"
 #include "sim/world/route_ahead.h"
 
 namespace invd {
@@ -130,9 +131,11 @@ torch::Tensor PlanningHeadImpl::forward(
     const torch::Tensor& map_features, const torch::Tensor& map_centres01,
     const torch::Tensor& agent_mask, const torch::Tensor& map_mask) {
   const auto q = queries(ego_status, target, route);
-  if (prior.is_empty())
-    return decode(q, agent_features, agent_centres01, map_features, map_centres01, {}, agent_mask,
-                  map_mask);
+  if (prior.is_empty()) {
+    auto plan = decode(q, agent_features, agent_centres01, map_features, map_centres01, {},
+                       agent_mask, map_mask);
+    return config_.route_frame ? routeFrameToEgo(plan, route) : plan;
+  }
   auto base = priorPlan(ego_status, target);
   if (config_.plan_prior_frozen) base = base.detach();
   const auto anchors = config_.plan_prior_anchor ? base.detach() : torch::Tensor();

@@ -45,7 +45,7 @@ struct TrainArgs {
   std::string prior_from;  // ego-MLP checkpoint for a plan_prior model's prior
   bool resume = false, ego_mlp = false;
   int threads = 2, seed = 0, batch = 2, steps = 3000, warmup = 200, stage1_steps = 0;
-  int oversample_turns = 1, oversample_braking = 1;  // copies per epoch of rare samples
+  int oversample_turns = 1, oversample_braking = 1, oversample_stopping = 1;  // of rare samples
   int eval_every = 500;
   double lr = 2e-4, time_budget = 0, checkpoint_minutes = 5;
   bool dist = false;  // one rank of a data-parallel run (planner/invdriver/train/distributed.h)

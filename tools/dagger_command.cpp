@@ -148,6 +148,7 @@ TrainOptions fineTuning(const DaggerConfig& c, const InvDriverConfig& model, con
   o.threads = std::max(1, c.workers * c.threads);
   o.oversampling.turns = c.oversample_turns;
   o.oversampling.braking = c.oversample_braking;
+  o.oversampling.stopping = c.oversample_stopping;
   o.stop_signal = [] { return takeStopSignal(); };
   return o;
 }

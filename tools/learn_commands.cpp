@@ -91,6 +91,7 @@ int cmdTrain(const TrainArgs& a) {
   o.stage1_steps = a.stage1_steps;
   o.oversampling.turns = a.oversample_turns;
   o.oversampling.braking = a.oversample_braking;
+  o.oversampling.stopping = a.oversample_stopping;
   o.eval_every = a.eval_every;
   o.time_budget_minutes = a.time_budget;
   o.checkpoint_minutes = a.checkpoint_minutes;

@@ -238,6 +238,10 @@ int main(int argc, char** argv) {
       ->add_option("--oversample-braking", tr.oversample_braking,
                    "copies per epoch of samples whose label slows by >= 3 m/s")
       ->check(CLI::Range(1, 100));
+  train_cmd
+      ->add_option("--oversample-stopping", tr.oversample_stopping,
+                   "copies per epoch of samples whose label ends standing while the ego moves")
+      ->check(CLI::Range(1, 100));
   train_cmd->add_option("--lr", tr.lr, "peak learning rate")->check(CLI::PositiveNumber);
   train_cmd->add_option("--eval-every", tr.eval_every, "validation every N steps");
   train_cmd->add_option("--time-budget", tr.time_budget, "minutes; stop cleanly when reached")

@@ -65,10 +65,11 @@ struct DaggerConfig {
   int warmup = 50;
   int workers = 2;
   int threads = 1;  // torch threads per worker
-  // Copies per epoch of the aggregate's turn samples and braking labels in the fine-tuning
-  // (train --oversample-turns / --oversample-braking); 1: none.
+  // Copies per epoch of the aggregate's turn samples, braking labels and stopping labels in the
+  // fine-tuning (train --oversample-turns / --oversample-braking / --oversample-stopping); 1: none.
   int oversample_turns = 1;
   int oversample_braking = 1;
+  int oversample_stopping = 1;
 };
 
 ScenarioSpec loadScenario(const std::string& path);

@@ -219,6 +219,10 @@ TEST(Config, DaggerRecipesSayHowOftenTheRareCasesRepeat) {
   const DaggerConfig rare = loadDaggerConfig(recipeInScratchTree("dagger-gt-oversampled.yaml"));
   EXPECT_EQ(rare.oversample_turns, 3);
   EXPECT_EQ(rare.oversample_braking, 4);
+  EXPECT_EQ(rare.oversample_stopping, 1);
+  const DaggerConfig stops =
+      loadDaggerConfig(recipeInScratchTree("dagger-gt-route-frame-stops.yaml"));
+  EXPECT_EQ(stops.oversample_stopping, 4);
   EXPECT_EQ(rare.steps, plain.steps);  // otherwise the same recipe
   EXPECT_EQ(rare.lr, plain.lr);
 }

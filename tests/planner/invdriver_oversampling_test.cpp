@@ -1,5 +1,5 @@
-// Oversampling of turn and braking samples: which samples count, how many copies they get, and
-// that the epoch order is a seeded permutation of the pool.
+// Oversampling of turn, braking and stopping samples: which samples count, how many copies they
+// get, and that the epoch order is a seeded permutation of the pool.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -32,6 +32,21 @@ TEST(Oversampling, BrakingIsTheLabelsSpeedDrop) {
   DatasetSample cut = rollingAt(10, 2, Command::straight);
   cut.ego_future_valid.back() = 0;  // the rollout ended: no speed to read
   EXPECT_FALSE(labelBrakes(cut, 3.0));
+}
+
+TEST(Oversampling, StoppingIsALabelThatEndsStandingWhileTheEgoMoves) {
+  EXPECT_TRUE(labelStops(rollingAt(1.2, 0.0, Command::straight)));   // creeping up to a stop
+  EXPECT_TRUE(labelStops(rollingAt(8.0, 0.2, Command::straight)));   // also a braking label
+  EXPECT_FALSE(labelStops(rollingAt(0.0, 0.0, Command::straight)));  // standing in a queue
+  EXPECT_FALSE(labelStops(rollingAt(1.2, 0.8, Command::straight)));  // still rolling at the end
+  DatasetSample cut = rollingAt(1.2, 0.0, Command::straight);
+  cut.ego_future_valid.back() = 0;
+  EXPECT_FALSE(labelStops(cut));
+  Oversampling o;
+  o.stopping = 6;
+  EXPECT_TRUE(o.active());
+  EXPECT_EQ(copiesOf(rollingAt(1.2, 0.0, Command::straight), o), 6);
+  EXPECT_EQ(copiesOf(rollingAt(0.0, 0.0, Command::straight), o), 1);
 }
 
 TEST(Oversampling, CopiesTakeTheLargerFactor) {

@@ -121,7 +121,8 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   if (o.oversampling.active() && !quiet)
     std::cerr << "train: oversampling " << pool.turn_samples << " turn samples x"
               << o.oversampling.turns << ", " << pool.braking_samples << " braking samples x"
-              << o.oversampling.braking << ": " << epoch_size << " draws per epoch from "
+              << o.oversampling.braking << ", " << pool.stopping_samples << " stopping samples x"
+              << o.oversampling.stopping << ": " << epoch_size << " draws per epoch from "
               << data.size() << " samples\n";
   std::vector<std::shared_ptr<Shard>> val;
   try {

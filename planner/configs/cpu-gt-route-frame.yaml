@@ -1,7 +1,7 @@
 # cpu-gt-route.yaml with the plan in the route's frame (route_frame, model/route_frame.h): the
 # planning head outputs arc length along the route ahead and the offset to its left, so that a
 # plan of zero offset keeps to the route's lane through turns and rings. dagger-gt-route-frame.yaml
-# fine-tunes it from the shipped checkpoint.
+# fine-tunes it from round 5; the shipped gt/invdriver-gt.pt has this config.
 profile: cpu
 perception: ground_truth
 map_layers: 2

@@ -1,8 +1,8 @@
-# The control of dagger-gt-route.yaml: the same round from the shipped checkpoint on the same
-# collection (copy that run's round-0/data and initial/ into this one's --out first), without the
-# route input (cpu-gt-clearance.yaml, the shipped model's own config).
+# The control of dagger-gt-route.yaml: the same round from round 5 (gt/invdriver-gt-r5.pt) on
+# the same collection (copy that run's round-0/data and initial/ into this one's --out first),
+# without the route input (cpu-gt-clearance.yaml, round 5's own config).
 model_config: cpu-gt-clearance.yaml
-initial_weights: ../weights/gt/invdriver-gt.pt
+initial_weights: ../weights/gt/invdriver-gt-r5.pt
 expert_data: ../../data/gt-bc
 validation_data: ../../data/gt-eval
 collect_suite: ../../scenarios/suites/train.yaml

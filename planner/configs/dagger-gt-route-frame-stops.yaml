@@ -2,7 +2,7 @@
 # still moves repeated 4 times per epoch (oversample_stopping), against the plan that creeps into
 # a stopped car: on a copy of that run's --out, --rounds 4 trains round 3 with it.
 model_config: cpu-gt-route-frame.yaml
-initial_weights: ../weights/gt/invdriver-gt.pt
+initial_weights: ../weights/gt/invdriver-gt-r5.pt
 expert_data: ../../data/gt-bc
 validation_data: ../../data/gt-eval
 collect_suite: ../../scenarios/suites/train.yaml

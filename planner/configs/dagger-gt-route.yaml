@@ -1,9 +1,9 @@
-# One DAgger round from the shipped ground-truth checkpoint (DAgger round 5, gt/invdriver-gt.pt)
+# One DAgger round from the ground-truth checkpoint of DAgger round 5 (gt/invdriver-gt-r5.pt)
 # with the route ahead (cpu-gt-route.yaml). Its control is dagger-gt-route-control.yaml: the same
 # round on the same collection without the route input. Data from `tools/train-gt --until
 # aggregate` (expert rollouts of shard version 4, which carry the route ahead).
 model_config: cpu-gt-route.yaml
-initial_weights: ../weights/gt/invdriver-gt.pt
+initial_weights: ../weights/gt/invdriver-gt-r5.pt
 expert_data: ../../data/gt-bc
 validation_data: ../../data/gt-eval
 collect_suite: ../../scenarios/suites/train.yaml

@@ -2,8 +2,9 @@
 // from a learned ego query, the ego status, the navigation target point and mode/point
 // embeddings (status and target each switchable); per layer: ego-agent
 // cross-attention, ego-map cross-attention, intra-instance self-attention per mode
-// (switchable), FFN. Head: per-step displacements summed to positions, added to an ego-MLP
-// prior per mode when plan_prior is on.
+// (switchable), FFN. Head: per-step displacements summed to positions (with route_frame, to arc
+// length and offset along the route ahead, model/route_frame.h), added to an ego-MLP prior per
+// mode when plan_prior is on.
 #pragma once
 
 #include <torch/torch.h>

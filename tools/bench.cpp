@@ -262,7 +262,8 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
   InvDriverConfig cpu;
   if (area == "planner") {
     cpu = loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml");
-    registerPlanner(cpu, loadInvDriverConfig(sourceDir() + "/planner/configs/cpu-gt.yaml"),
+    registerPlanner(cpu,
+                    loadInvDriverConfig(sourceDir() + "/planner/configs/cpu-gt-route-frame.yaml"),
                     a.threads);
   }
   LoopBenchOptions loop;

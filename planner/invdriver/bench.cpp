@@ -15,6 +15,7 @@
 #include "planner/invdriver/inference.h"
 #include "planner/invdriver/model/intra_attention.h"
 #include "planner/invdriver/runtime.h"
+#include "sim/world/route_ahead.h"
 
 namespace invd {
 namespace {
@@ -226,6 +227,8 @@ GroundTruthPlanningBenchResult benchGroundTruthPlanning(const InvDriverConfig& c
   DatasetSample scene;
   scene.speed = 8;
   scene.target = {30, 0};
+  for (int k = 1; k <= kRouteAheadPoints; ++k)  // for a config with route_points
+    scene.route.emplace_back(kRouteAheadSpacing * k, 0.0);
   std::mt19937 rng(3);
   std::uniform_real_distribution<double> u(-1, 1);
   for (int i = 0; i < 24; ++i) {  // lane lines and boundaries at several offsets and headings

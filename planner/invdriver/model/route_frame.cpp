@@ -31,7 +31,8 @@ torch::Tensor routeFrameToEgo(const torch::Tensor& sd, const torch::Tensor& rout
       prev = torch::where(ok, unit(seg.select(1, k)), prev);
       dirs.push_back(prev);
     }
-    // A leading degenerate run takes the first real direction instead.
+    // Degenerate segments then take the next direction: a leading run gets the first real one
+    // (a degenerate segment's own direction only shapes the vertex tangents).
     for (int64_t k = r - 2; k >= 0; --k) {
       auto ok = (seg_len.select(1, k) > kDegenerate).unsqueeze(-1);
       dirs[size_t(k)] = torch::where(ok, dirs[size_t(k)], dirs[size_t(k + 1)]);
@@ -66,7 +67,7 @@ torch::Tensor routeFrameToEgo(const torch::Tensor& sd, const torch::Tensor& rout
     return t.gather(1, i.unsqueeze(-1).expand({b, i.size(1), t.size(2)}));
   };
   auto l0 = lengths.gather(1, idx), l1 = lengths.gather(1, idx + 1);
-  auto frac = (s - l0) / (l1 - l0).clamp_min(kDegenerate);  // outside [0, 1] only past the ends
+  auto frac = (s - l0) / (l1 - l0).clamp_min(kDegenerate);  // in [0, 1] within kExtension
   auto p0 = take(nodes, idx), p1 = take(nodes, idx + 1);
   auto on_route = p0 + frac.unsqueeze(-1) * (p1 - p0);
   auto w = frac.detach().clamp(0, 1).unsqueeze(-1);

@@ -82,6 +82,13 @@ json sampleJson(const DatasetSample& s, uint64_t& offset) {
     }
     j["depth"] = {{"width", s.depth_w}, {"height", s.depth_h}, {"cm_u16", blobs}};
   }
+  if (!s.drivable.empty()) {
+    j["drivable"] = {{"cell", kDrivableCell},
+                     {"width", kDrivableW},
+                     {"height", kDrivableH},
+                     {"bits", {offset, s.drivable.size()}}};
+    offset += s.drivable.size();
+  }
   return j;
 }
 
@@ -128,6 +135,16 @@ DatasetSample sampleFromJson(const json& j, const std::vector<uint8_t>& blobs) {
       std::memcpy(cm.data(), blobs.data() + off, len);
       s.depth_cm.push_back(std::move(cm));
     }
+  }
+  if (j.contains("drivable")) {
+    const json& d = j.at("drivable");
+    if (d.at("cell").get<double>() != kDrivableCell || d.at("width").get<int>() != kDrivableW ||
+        d.at("height").get<int>() != kDrivableH)
+      throw ShardError("drivable mask of another grid than this build's");
+    const uint64_t off = d.at("bits").at(0), len = d.at("bits").at(1);
+    if (off + len > blobs.size() || len != (uint64_t(kDrivableW) * kDrivableH + 7) / 8)
+      throw ShardError("drivable blob out of range or of the wrong size");
+    s.drivable.assign(blobs.begin() + long(off), blobs.begin() + long(off + len));
   }
   return s;
 }
@@ -226,6 +243,7 @@ void writeShard(const Shard& shard, const std::string& path) {
   for (const auto& s : shard.samples) {
     for (const auto& blob : s.jpeg) put(blob.data(), blob.size());
     for (const auto& d : s.depth_cm) put(d.data(), d.size() * 2);
+    put(s.drivable.data(), s.drivable.size());
   }
   const uint32_t crc = crc32(bytes.data(), bytes.size());
   put(&crc, 4);

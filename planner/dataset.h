@@ -15,11 +15,15 @@
 namespace invd {
 
 // 2: samples carry the navigation target point; 3: and may carry pooled depth; 4: and the route
-// ahead (older versions read with none).
-constexpr uint32_t kShardVersion = 4;
+// ahead; 5: and may carry the drivable area around the ego (older versions read with none).
+constexpr uint32_t kShardVersion = 5;
 constexpr int kFutureSteps = 6;               // 0.5 s apart
 constexpr int kMapPoints = 20;                // per map element
 constexpr double kRangeX = 30, kRangeY = 15;  // perception range, ego frame
+// The drivable-area mask of a sample: cells of kDrivableCell metres over the perception range.
+constexpr double kDrivableCell = 0.5;
+constexpr int kDrivableW = int(2 * kRangeX / kDrivableCell),
+              kDrivableH = int(2 * kRangeY / kDrivableCell);
 
 struct ShardError : std::runtime_error {
   using std::runtime_error::runtime_error;
@@ -56,6 +60,14 @@ struct DatasetSample {
   // in centimetres; empty when recorded without it.
   int depth_w = 0, depth_h = 0;
   std::vector<std::vector<uint16_t>> depth_cm;
+  // Where the ego could drive around it: kDrivableW x kDrivableH cells (row-major, rows along y
+  // from -kRangeY, columns along x from -kRangeX, ego frame), one bit each (LSB first), set where
+  // the cell's centre lies on a lane or junction; empty when recorded without it.
+  std::vector<uint8_t> drivable;
+  bool drivableAt(int col, int row) const {
+    const size_t i = size_t(row) * kDrivableW + size_t(col);
+    return (drivable[i / 8] >> (i % 8)) & 1;
+  }
 };
 
 struct ShardCamera {

@@ -52,6 +52,14 @@ struct TrainArgs {
   std::string dist_store;  // with dist: rendezvous through this file instead of MASTER_ADDR
 };
 
+// invdrive checkpoint-config: a checkpoint's config shown, or written again with KEY=VALUE
+// overrides (JSON values; nested keys as loss.depth) that leave its architecture alone.
+struct CheckpointConfigArgs {
+  std::string weights, out;
+  std::vector<std::string> set;
+};
+int cmdCheckpointConfig(const CheckpointConfigArgs& args);
+
 struct EvalArgs {
   std::string weights, ego_mlp_weights, data, out;
   int threads = 2, max_samples = -1;

@@ -2,7 +2,10 @@
 // (kept in this one file so the other tools compile without its headers).
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
+#include <cstdio>
 #include <filesystem>
+#include <nlohmann/json.hpp>
 
 #include "planner/invdriver/eval/open_loop.h"
 #include "planner/invdriver/learned_planners.h"
@@ -128,6 +131,42 @@ int cmdTrain(const TrainArgs& a) {
   spdlog::info("train: step {} of {} ({}), {:.2f} samples/s, checkpoint {}", summary.step, a.steps,
                summary.finished ? "finished" : "stopped", summary.samples_per_s, a.out);
   return summary.signal ? stoppedExitCode(summary.signal) : rc;
+}
+
+int cmdCheckpointConfig(const CheckpointConfigArgs& a) {
+  try {
+    nlohmann::json j;
+    try {
+      j = toJson(readCheckpointConfig(a.weights));
+    } catch (const std::exception& e) {
+      throw ConfigError(a.weights + ": not an InVDriver checkpoint: " + e.what());
+    }
+    if (a.set.empty()) {
+      std::printf("%s\n", j.dump(2).c_str());
+      return 0;
+    }
+    if (a.out.empty()) throw ConfigError("checkpoint-config: --set needs --out");
+    for (const std::string& kv : a.set) {
+      const auto eq = kv.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw ConfigError("checkpoint-config: --set '" + kv + "' is not KEY=VALUE");
+      nlohmann::json value;
+      try {
+        value = nlohmann::json::parse(kv.substr(eq + 1));
+      } catch (const nlohmann::json::exception&) {
+        value = kv.substr(eq + 1);  // a bare word is a string
+      }
+      std::string pointer = "/" + kv.substr(0, eq);
+      std::replace(pointer.begin(), pointer.end(), '.', '/');
+      j[nlohmann::json::json_pointer(pointer)] = value;
+    }
+    rewriteCheckpointConfig(a.weights, fromJson(j), a.out);
+  } catch (const std::exception& e) {
+    spdlog::error("{}: {}", a.weights, e.what());
+    return 2;
+  }
+  spdlog::info("{} -> {}", a.weights, a.out);
+  return 0;
 }
 
 int cmdEval(const EvalArgs& a) {

@@ -255,6 +255,15 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--dist-store", tr.dist_store,
                         "with --dist: rendezvous through this file on a shared filesystem");
 
+  invd::CheckpointConfigArgs cc;
+  auto* cc_cmd = app.add_subcommand("checkpoint-config",
+                                    "show a checkpoint's config, or write it again with overrides");
+  cc_cmd->add_option("--weights", cc.weights, "InVDriver checkpoint")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cc_cmd->add_option("--set", cc.set, "KEY=VALUE (JSON value; nested as loss.depth), repeatable");
+  cc_cmd->add_option("--out", cc.out, "checkpoint to write (may be --weights)");
+
   invd::EvalArgs ev;
   auto* eval_cmd = app.add_subcommand("eval", "open-loop evaluation on a dataset split");
   eval_cmd->add_option("--weights", ev.weights, "InVDriver checkpoint")->check(CLI::ExistingFile);
@@ -315,6 +324,7 @@ int main(int argc, char** argv) {
       return invd::cmdDagger(dagger_config, dagger_rounds, dagger_out, selfPath(), dagger_dist,
                              dagger_store);
     if (*eval_cmd) return invd::cmdEval(ev);
+    if (*cc_cmd) return invd::cmdCheckpointConfig(cc);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp, selfPath());
     if (*ablate_cmd) return invd::cmdAblate(ablate_file, ablate_out, selfPath(), ablate_dry);

@@ -64,7 +64,8 @@ struct InvDriverPlanner::Impl {
   // The one decoding of evaluation and inference (decode.h); command (1) int64.
   Plan postprocess(const ModelOutput& out, const torch::Tensor& command) const {
     return planFromPrediction(decodePredictions(out, command, config).at(0), config.plan_dt,
-                              options.map_score_threshold, options.agent_score_threshold);
+                              options.map_score_threshold, options.agent_score_threshold,
+                              config.plan_stop_speed);
   }
 };
 

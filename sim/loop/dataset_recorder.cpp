@@ -73,6 +73,19 @@ void addDepth(const std::vector<CameraDepth>& depths, int stride, DatasetSample*
 
 }  // namespace
 
+std::vector<uint8_t> drivableMask(const DrivableAreaIndex& area, const Pose2& ego) {
+  std::vector<uint8_t> bits((size_t(kDrivableW) * kDrivableH + 7) / 8, 0);
+  for (int row = 0; row < kDrivableH; ++row)
+    for (int col = 0; col < kDrivableW; ++col) {
+      const Vec2 local(-kRangeX + (col + 0.5) * kDrivableCell,
+                       -kRangeY + (row + 0.5) * kDrivableCell);
+      if (!area.nearDrivable(egoToWorld(ego, local), 0.0)) continue;
+      const size_t i = size_t(row) * kDrivableW + size_t(col);
+      bits[i / 8] = uint8_t(bits[i / 8] | (1u << (i % 8)));
+    }
+  return bits;
+}
+
 DatasetSample labelScene(const Scene& scene, const ExtractedMap& map) {
   return labelScene(scene, map.near(scene.ego.pose.position(), std::hypot(kRangeX, kRangeY) + 1));
 }
@@ -81,6 +94,7 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
                           const DatasetOptions& options) {
   Shard shard = emptyShard(ctx, rig);
   renderer.setStaticMap(ctx.map.elements, ctx.map.drivable);
+  const DrivableAreaIndex area(ctx.map.drivable);
   std::vector<Snapshot> history;
   std::vector<std::pair<size_t, Pose2>> keyframes;  // history index and ego pose
   std::vector<CameraImage> images;
@@ -95,6 +109,7 @@ Shard recordExpertRollout(const RunContext& ctx, SceneRenderer& renderer, const 
       renderer.render(scene, rig, &images, options.depth_stride > 0 ? &depths : nullptr);
       for (const auto& im : images) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
       if (options.depth_stride > 0) addDepth(depths, options.depth_stride, &s);
+      s.drivable = drivableMask(area, scene.ego.pose);
     }
     shard.samples.push_back(std::move(s));
     keyframes.push_back({tick, scene.ego.pose});
@@ -111,6 +126,7 @@ Shard recordMixtureRollout(const RunContext& ctx, LabelledPlanner& planner, Scen
                            const CameraRig& rig, const DatasetOptions& options) {
   Shard shard = emptyShard(ctx, rig);
   renderer.setStaticMap(ctx.map.elements, ctx.map.drivable);
+  const DrivableAreaIndex area(ctx.map.drivable);
   std::vector<Snapshot> history;  // history[i] is the state at time i * step
   std::vector<std::pair<size_t, Pose2>> keyframes;
   std::vector<CameraImage> images;
@@ -126,8 +142,10 @@ Shard recordMixtureRollout(const RunContext& ctx, LabelledPlanner& planner, Scen
       if (options.depth_stride > 0) addDepth(depths, options.depth_stride, &s);
       views = &images;
     }
-    if (options.images)
+    if (options.images) {
       for (const auto& im : *views) s.jpeg.push_back(encodeJpeg(im, options.jpeg_quality));
+      s.drivable = drivableMask(area, call.scene.ego.pose);
+    }
     const Trajectory& label = call.teacher.best();
     for (int k = 0; k < kFutureSteps; ++k) {
       const bool have = size_t(k) < label.points.size();

@@ -5,6 +5,7 @@
 #include "planner/dataset.h"
 #include "planner/labelled_planner.h"
 #include "render/scene_renderer.h"
+#include "sim/collision/drivable_area.h"
 #include "sim/loop/scenario_runner.h"
 
 namespace invd {
@@ -31,6 +32,10 @@ Shard recordMixtureRollout(const RunContext& ctx, LabelledPlanner& planner, Scen
 
 // The labels of one keyframe (no images, no futures): what a sample holds about the scene now.
 DatasetSample labelScene(const Scene& scene, const ExtractedMap& map);
+
+// DatasetSample::drivable around an ego pose: each cell's centre tested against the area.
+// Recorded with the images (the dense perception targets), not for image-free data.
+std::vector<uint8_t> drivableMask(const DrivableAreaIndex& area, const Pose2& ego);
 
 // Seeded per-scenario variation for data diversity: traffic density and lighting.
 ScenarioSpec varyScenario(const ScenarioSpec& spec, int seed);

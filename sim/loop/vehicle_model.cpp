@@ -37,6 +37,8 @@ void PlanTracker::setPlan(const Plan& plan, const EgoState& at, double time) {
   plan_time_ = time;
   dt_ = plan.dt;
   has_plan_ = world_.size() >= 2;
+  stop_ = plan.stop;
+  if (stop_) integral_ = 0;
   // Segment k's mean speed belongs to its mid-time; the plan starts at the current speed.
   speed_t_ = {0.0};
   speed_v_ = {at.speed};
@@ -70,11 +72,12 @@ Control PlanTracker::control(const EgoState& now, double time, double dt) {
     return s_[i] + f * (s_[i + 1] - s_[i]);
   };
   const double horizon = dt_ * double(s_.size() - 1);
-  const auto [v_ref, a_ff] = speedProfile(tau + dt);
+  auto [v_ref, a_ff] = speedProfile(tau + dt);
   const auto here = project(world_, s_, now.pose.position());
-  const double pos_err = std::clamp(posAt(std::min(tau, horizon)) - here.s, -5.0, 5.0);
+  double pos_err = std::clamp(posAt(std::min(tau, horizon)) - here.s, -5.0, 5.0);
+  if (stop_) v_ref = a_ff = pos_err = 0;  // a committed stop: only the speed error, towards 0
   const double speed_err = v_ref - now.speed;
-  integral_ = std::clamp(integral_ + speed_err * dt, -5.0, 5.0);
+  if (!stop_) integral_ = std::clamp(integral_ + speed_err * dt, -5.0, 5.0);
   c.accel = a_ff + config_.speed_gain * speed_err + config_.position_gain * pos_err +
             config_.integral_gain * integral_;
   if (v_ref < 0.05 && now.speed < 0.3) c.accel = -now.speed / std::max(dt, 1e-3);  // hold still

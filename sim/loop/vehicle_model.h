@@ -1,5 +1,6 @@
 // The ego's kinematic bicycle model (rear-axle reference) and the plan-tracking controller:
-// pure pursuit laterally, PI on the plan's speed profile longitudinally.
+// pure pursuit laterally, PI on the plan's speed profile longitudinally (towards 0 and then
+// holding still when the plan commits to a stop).
 #pragma once
 
 #include "planner/planner.h"
@@ -42,8 +43,6 @@ class PlanTracker {
   // Planned speed and its slope at time tau after the plan was made.
   std::pair<double, double> speedProfile(double tau) const;
 
- public:
- private:
   ControllerConfig config_;
   double wheelbase_;
   Polyline world_;                         // the planned pose at plan time first
@@ -52,6 +51,7 @@ class PlanTracker {
   double plan_time_ = 0, dt_ = 0.5;
   double integral_ = 0;
   bool has_plan_ = false;
+  bool stop_ = false;  // Plan::stop of the current plan
 };
 
 }  // namespace invd

@@ -25,6 +25,9 @@ struct Plan {
   std::vector<Trajectory> modes;
   int chosen = 0;
   double dt = 0.5;
+  // The planner commits to standing still: the tracker brakes to a stop and holds there,
+  // whatever small motion the modes still contain.
+  bool stop = false;
   PlanDebug debug;
   const Trajectory& best() const { return modes.at(size_t(chosen)); }
 };

@@ -42,6 +42,11 @@ TEST(DatasetRecorder, SamplesCarryConsistentLabelsAndImages) {
     const uint16_t road = s.depth_cm[1][4 * 8 + 4];
     EXPECT_GT(road, 100);
     EXPECT_LT(road, 1500);
+    // The drivable mask: the ego stands on the road, and 14 m to either side of an arterial is
+    // off it somewhere.
+    ASSERT_EQ(s.drivable.size(), size_t((kDrivableW * kDrivableH + 7) / 8));
+    EXPECT_TRUE(s.drivableAt(kDrivableW / 2, kDrivableH / 2));
+    EXPECT_FALSE(s.drivableAt(kDrivableW / 2, 1) && s.drivableAt(kDrivableW / 2, kDrivableH - 2));
     ASSERT_EQ(s.ego_future.size(), size_t(kFutureSteps));
     EXPECT_NEAR(s.time, 0.1 + 0.5 * double(i), 1e-6);
     for (const auto& m : s.map) {

@@ -80,5 +80,32 @@ TEST(PlanTracker, BrakesToAStopOnAStoppingPlan) {
   EXPECT_LT(s.pose.x, 10.0);
 }
 
+// A plan that keeps a few centimetres of motion every step, replanned every 0.5 s from where the
+// ego stands, creeps on; the same plan committed to a stop (Plan::stop) holds still.
+TEST(PlanTracker, ACommittedStopHoldsWhereACreepingPlanCreeps) {
+  for (bool stop : {false, true}) {
+    PlanTracker tracker(ControllerConfig{}, 2.588);
+    EgoState s;
+    s.speed = 1.0;
+    for (int tick = 0; tick < 200; ++tick) {
+      if (tick % 5 == 0) {
+        Plan p;
+        Trajectory traj;
+        for (int k = 1; k <= 6; ++k) traj.points.emplace_back(0.1 * k, 0.0);  // 0.2 m/s
+        p.modes.push_back(traj);
+        p.stop = stop;
+        tracker.setPlan(p, s, tick * 0.1);
+      }
+      s = stepBicycle(s, tracker.control(s, tick * 0.1, 0.1), 0.1, 2.588, VehicleLimits{});
+    }
+    if (stop) {
+      EXPECT_LT(s.pose.x, 1.0);  // braked from 1 m/s and held
+      EXPECT_EQ(s.speed, 0.0);
+    } else {
+      EXPECT_GT(s.pose.x, 3.0);  // 20 s of creeping at about 0.2 m/s
+    }
+  }
+}
+
 }  // namespace
 }  // namespace invd

@@ -148,6 +148,26 @@ TEST(Dataset, DepthRoundTripsAndVersionTwoShardsReadWithNone) {
   EXPECT_EQ(old.samples[0].command, Command::left);
 }
 
+TEST(Dataset, TheDrivableMaskRoundTripsBesideDepthAndImages) {
+  Shard shard = tinyShard();
+  DatasetSample& s = shard.samples[0];
+  s.depth_w = 2, s.depth_h = 1;
+  s.depth_cm = {{100, 65535}};
+  s.drivable.assign((kDrivableW * kDrivableH + 7) / 8, 0);
+  s.drivable[0] = 0x05;                         // cells (0, 0) and (2, 0)
+  s.drivable[(kDrivableW * 3 + 7) / 8] = 0x80;  // a cell of row 3
+  const std::string path = testing::TempDir() + "/drivable.shard";
+  writeShard(shard, path);
+  const Shard back = readShard(path);
+  EXPECT_EQ(back.samples[0].drivable, s.drivable);
+  EXPECT_TRUE(back.samples[0].drivableAt(0, 0));
+  EXPECT_FALSE(back.samples[0].drivableAt(1, 0));
+  EXPECT_TRUE(back.samples[0].drivableAt(2, 0));
+  EXPECT_EQ(back.samples[0].depth_cm, s.depth_cm);
+  EXPECT_EQ(decodeImages(back, back.samples[0]).size(), 1u);
+  EXPECT_TRUE(readShard(path).samples.size() == shard.samples.size());
+}
+
 TEST(Dataset, Crc32KnownValue) {
   const std::string s = "123456789";
   EXPECT_EQ(crc32(reinterpret_cast<const uint8_t*>(s.data()), s.size()), 0xCBF43926u);

@@ -84,6 +84,38 @@ TEST(InvDriverBatch, RouteAheadOfEachSampleOrAClearRefusal) {
   EXPECT_FALSE(makeBatch({{&sh, &sh.samples[0]}}, c, false).input.route.defined());
 }
 
+// loss.depth: each camera's pooled depth reaches the targets in metres on the model's stride-8
+// grid; a sample without depth, or with depth of another grid, is refused with the shard's name.
+TEST(InvDriverBatch, DepthTargetsInMetresOrAClearRefusal) {
+  Shard sh = syntheticShard(2, 64, 36);
+  InvDriverConfig c = tinyConfig();  // 64 x 36: 8 x 5 cells at stride 8
+  c.depth_bins = 10;
+  c.loss.depth = 1.0;
+  DatasetSample& s = sh.samples[1];
+  s.depth_w = 8;
+  s.depth_h = 5;
+  for (int cam = 0; cam < 6; ++cam) {
+    std::vector<uint16_t> cm(40);
+    for (size_t i = 0; i < cm.size(); ++i) cm[i] = uint16_t(100 * cam + i);
+    s.depth_cm.push_back(cm);
+  }
+  const Batch b = makeBatch({{&sh, &s}}, c);
+  ASSERT_TRUE(b.targets[0].depth.defined());
+  EXPECT_EQ(shape(b.targets[0].depth), (std::vector<int64_t>{6, 5, 8}));
+  EXPECT_FLOAT_EQ(b.targets[0].depth[3][1][2].item<float>(), 3.10f);  // camera 3, cell 10
+  for (const DatasetSample* bad : {&sh.samples[0], &s}) {
+    if (bad == &s) s.depth_w = 9;
+    try {
+      makeBatch({{&sh, bad}}, c);
+      FAIL() << "a sample without usable depth was batched";
+    } catch (const ShardError& e) {
+      EXPECT_NE(std::string(e.what()).find("shard synthetic"), std::string::npos) << e.what();
+    }
+  }
+  c.loss.depth = 0;  // no depth loss: no depth needed
+  EXPECT_FALSE(makeBatch({{&sh, &sh.samples[0]}}, c).targets[0].depth.defined());
+}
+
 TEST(InvDriverBatch, Targets) {
   DatasetSample s = syntheticSample(2, 16, 16);
   InvDriverConfig c = tinyConfig();  // map_points 8: resampled from 20

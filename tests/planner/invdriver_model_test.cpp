@@ -241,6 +241,27 @@ TEST(InvDriverModel, CheckpointRoundTripAndArchitectureCheck) {
   std::remove(path.c_str());
 }
 
+TEST(InvDriverModel, ACheckpointsDecodingIsRewrittenAndItsArchitectureIsNot) {
+  const InvDriverConfig c = tiny();
+  torch::manual_seed(5);
+  InvDriverModel a(c);
+  const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_model_test_rewrite.ckpt";
+  saveCheckpoint(path, a);
+  InvDriverConfig decoding = c;
+  decoding.plan_stop_speed = 0.4;
+  rewriteCheckpointConfig(path, decoding, path);
+  EXPECT_EQ(readCheckpointConfig(path).plan_stop_speed, 0.4);
+  InvDriverModel b(decoding);
+  loadCheckpoint(path, b);
+  auto pa = a->parameters(), pb = b->parameters();
+  for (size_t i = 0; i < pa.size(); ++i) EXPECT_TRUE(torch::equal(pa[i], pb[i]));
+  InvDriverConfig wider = c;
+  wider.embed_dim *= 2;
+  EXPECT_THROW(rewriteCheckpointConfig(path, wider, path), std::invalid_argument);
+  EXPECT_EQ(readCheckpointConfig(path).embed_dim, c.embed_dim);  // left as it was
+  std::remove(path.c_str());
+}
+
 // Saves `base` at `path` and starts `variant` from it: the parameters left at their initial
 // values must all belong to the variant's new input module `new_module`. Both end in eval mode.
 void expectOnlyTheNewInputStartsFresh(InvDriverModel& base, InvDriverModel& variant,

@@ -377,6 +377,20 @@ TEST(OpenLoop, PlanModeScoresFollowThePredictedAgents) {
   ASSERT_EQ(plan.debug.agents.size(), 1u);
   EXPECT_EQ(plan.debug.agents[0].id, "det0");
   EXPECT_EQ(plan.debug.agent_futures[0][0], q.futures[0][1]);
+  EXPECT_FALSE(plan.stop);  // no stop speed: never
+}
+
+TEST(Decode, APlanSlowerThanTheStopSpeedOverItsFirstSecondCommitsToAStop) {
+  OpenLoopPrediction p;
+  p.chosen = 0;
+  p.plan_modes.emplace_back();
+  for (double x : {0.1, 0.3, 1.0, 3.0, 6.0, 9.0}) p.plan_modes[0].emplace_back(x, 0.0);  // 0.3 m/s
+  EXPECT_NEAR(meanSpeedOver(p.plan_modes[0], 0.5, 1.0), 0.3, 1e-12);
+  EXPECT_TRUE(planFromPrediction(p, 0.5, 0.5, 0.5, 0.4).stop);
+  EXPECT_FALSE(planFromPrediction(p, 0.5, 0.5, 0.5, 0.25).stop);
+  EXPECT_FALSE(planFromPrediction(p, 0.5, 0.5, 0.5, 0.0).stop);
+  p.plan_modes[0][1] = Vec2(0.5, 0.0);  // starting off: 0.5 m in the first second
+  EXPECT_FALSE(planFromPrediction(p, 0.5, 0.5, 0.5, 0.4).stop);
 }
 
 // A model whose plan ignores the images: the ego-MLP prior with the decoder's head zeroed.

@@ -66,6 +66,12 @@ TEST(NetworkGenerator, TrainingAndClosedEvalSeedsAreDisjoint) {
   const GeneratorSpec train = loadGeneratorSpec(kSource + "/scenarios/generated/train.yaml");
   const GeneratorSpec eval = loadGeneratorSpec(kSource + "/scenarios/generated/closed-eval.yaml");
   EXPECT_TRUE(train.last_seed < eval.first_seed || eval.last_seed < train.first_seed);
+  // The camera perception's evaluation networks are neither trained on nor closed-eval's.
+  const GeneratorSpec perception =
+      loadGeneratorSpec(kSource + "/scenarios/generated/perception-eval.yaml");
+  for (const GeneratorSpec* other : {&train, &eval})
+    EXPECT_TRUE(perception.last_seed < other->first_seed ||
+                other->last_seed < perception.first_seed);
   // Every committed generated scenario comes from the closed-eval range, and closed-eval runs them.
   int committed = 0;
   for (const auto& f : fs::directory_iterator(kSource + "/scenarios/generated_eval/scenarios")) {

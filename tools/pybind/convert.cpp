@@ -171,6 +171,7 @@ Plan plan(pb::handle obj) {
     p.modes = modes(d["modes"]);
     if (d.contains("chosen")) p.chosen = d["chosen"].cast<int>();
     if (d.contains("dt")) p.dt = d["dt"].cast<double>();
+    if (d.contains("stop")) p.stop = d["stop"].cast<bool>();
     if (d.contains("scores")) {
       const auto s = d["scores"].cast<std::vector<double>>();
       if (s.size() != p.modes.size()) throw std::invalid_argument("one score per mode");

@@ -26,7 +26,7 @@ pybind11::dict scene(const Scene& s);
 // Points as an (N, 2) array.
 pybind11::array_t<double> pointsArray(const std::vector<Vec2>& pts);
 // An (N, 2) array of ego-frame points (dt 0.5 s); a (K, N, 2) array or a list of them with a
-// chosen index as (modes, chosen); or a dict {"modes", "chosen", "dt", "scores"}. Throws
+// chosen index as (modes, chosen); or a dict {"modes", "chosen", "dt", "scores", "stop"}. Throws
 // std::invalid_argument saying what is wrong.
 Plan plan(pybind11::handle obj);
 pybind11::object fromJson(const nlohmann::json& j);

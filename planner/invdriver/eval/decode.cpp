@@ -133,8 +133,20 @@ std::vector<double> planModeScores(const OpenLoopPrediction& p, const EgoGeometr
   return scores;
 }
 
+double meanSpeedOver(const std::vector<Vec2>& points, double dt, double seconds) {
+  double length = 0, t = 0;
+  Vec2 prev = Vec2::Zero();
+  for (const Vec2& q : points) {
+    if (t + dt > seconds + 1e-9) break;
+    length += (q - prev).norm();
+    prev = q;
+    t += dt;
+  }
+  return t > 0 ? length / t : 0.0;
+}
+
 Plan planFromPrediction(const OpenLoopPrediction& p, double dt, double map_score_threshold,
-                        double agent_score_threshold) {
+                        double agent_score_threshold, double stop_speed) {
   Plan plan;
   plan.dt = dt;
   for (size_t k = 0; k < p.plan_modes.size(); ++k) {
@@ -144,6 +156,8 @@ Plan planFromPrediction(const OpenLoopPrediction& p, double dt, double map_score
     plan.modes.push_back(std::move(t));
   }
   plan.chosen = p.chosen;
+  if (stop_speed > 0 && !plan.modes.empty())
+    plan.stop = meanSpeedOver(plan.best().points, dt, 1.0) < stop_speed;
   for (size_t i = 0; i < p.map.size(); ++i)
     if (p.map_scores[i] >= map_score_threshold) plan.debug.map.push_back(p.map[i]);
   for (size_t i = 0; i < p.agents.size(); ++i) {

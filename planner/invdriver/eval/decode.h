@@ -30,8 +30,12 @@ std::vector<double> planModeScores(const OpenLoopPrediction& p, const EgoGeometr
 
 // The Plan of a decoded prediction: every mode with its score, chosen, dt, and as debug output
 // the map elements and agents whose score reaches the thresholds, each agent's futures most
-// likely first.
+// likely first. With stop_speed > 0, Plan::stop when the chosen mode's mean speed over its
+// first second (its path length to t = 1 s) is below stop_speed.
 Plan planFromPrediction(const OpenLoopPrediction& p, double dt, double map_score_threshold,
-                        double agent_score_threshold);
+                        double agent_score_threshold, double stop_speed = 0);
+
+// The mean speed over the first `seconds` of a plan of points at dt (the path from the origin).
+double meanSpeedOver(const std::vector<Vec2>& points, double dt, double seconds);
 
 }  // namespace invd

@@ -1,5 +1,7 @@
 #include "planner/invdriver/model/backbone.h"
 
+#include <iterator>
+
 #include "planner/invdriver/fast/fast_norm.h"
 #include "planner/invdriver/model/layers.h"
 
@@ -15,14 +17,16 @@ BackboneImpl::BackboneImpl(const InvDriverConfig& config) {
     for (int i = 0; i < config.backbone_blocks; ++i) seq->push_back(ConvResBlock(c));
     in = c;
     stride_ *= 2;
+    if (stride_ == 8) stride8_end_ = seq->size();
   }
   body = register_module("body", seq);
   proj =
       register_module("proj", torch::nn::Conv2d(torch::nn::Conv2dOptions(in, config.embed_dim, 1)));
 }
 
-torch::Tensor BackboneImpl::forward(const torch::Tensor& images) {
+torch::Tensor BackboneImpl::forwardLevels(const torch::Tensor& images, torch::Tensor* stride8) {
   TORCH_CHECK(images.dim() == 5, "Backbone: images must be (B, C, 3, H, W)");
+  TORCH_CHECK(!stride8 || stride8_end_ > 0, "Backbone: no stride-8 stage");
   const int64_t b = images.size(0), c = images.size(1);
   auto x = images.flatten(0, 1);
   if (fastInference(x)) x = x.contiguous(torch::MemoryFormat::ChannelsLast);
@@ -36,6 +40,7 @@ torch::Tensor BackboneImpl::forward(const torch::Tensor& images) {
     } else {
       x = it->forward(x);
     }
+    if (stride8 && size_t(std::distance(body->begin(), it)) + 1 == stride8_end_) *stride8 = x;
   }
   auto f = proj(x).contiguous();
   return f.view({b, c, f.size(1), f.size(2), f.size(3)});

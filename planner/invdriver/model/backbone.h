@@ -13,7 +13,10 @@ class BackboneImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   explicit BackboneImpl(const InvDriverConfig& config);
   // images (B, C, 3, H, W) normalised -> features (B, C, d, H/16, W/16) (rounded up).
-  torch::Tensor forward(const torch::Tensor& images);
+  torch::Tensor forward(const torch::Tensor& images) { return forwardLevels(images, nullptr); }
+  // The same, and with stride8 the third stage's output (B*C, channels[2], H/8, W/8), the level
+  // the depth head reads.
+  torch::Tensor forwardLevels(const torch::Tensor& images, torch::Tensor* stride8);
   int64_t stride() const { return stride_; }
   // With the switch on (the default; FastKernelSwitch), inference with autograd off runs the
   // convolutions channels last, which oneDNN takes without reordering every activation to its
@@ -24,6 +27,7 @@ class BackboneImpl : public torch::nn::Module, public FastKernelSwitch {
 
  private:
   int64_t stride_ = 1;
+  size_t stride8_end_ = 0;  // modules of body up to the end of the stride-8 stage
 };
 TORCH_MODULE(Backbone);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "planner/invdriver/fast/fast_sampling.h"
+#include "planner/invdriver/model/depth_head.h"
 
 namespace invd {
 
@@ -26,7 +27,8 @@ BevLayerImpl::BevLayerImpl(const InvDriverConfig& c)
 }
 
 torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor& pos,
-                                    const torch::Tensor& value, const BevVisibility& vis) {
+                                    const torch::Tensor& value, const BevVisibility& vis,
+                                    const torch::Tensor& depth_factor) {
   const int64_t b = q.size(0), n = q.size(1), d = q.size(2);
   auto v = linear(value_proj, value.permute({0, 2, 3, 1}));  // (B*C, Hf, Wf, d)
   // Learned per-camera/per-height weights, softmax over the valid points only; a cell no camera
@@ -34,6 +36,7 @@ torch::Tensor BevLayerImpl::forward(const torch::Tensor& q, const torch::Tensor&
   auto logits = linear(weights, q + pos).view({b, n, cams_, heights_});
   logits = logits.masked_fill(vis.valid.logical_not(), -1e4);
   auto w = torch::softmax(logits.flatten(2), -1).view({b, n, cams_, heights_});
+  if (depth_factor.defined()) w = w * depth_factor;
   auto x = addNorm(norm, q, linear(out_proj, lift(v, w, vis)));
   // Convolutional refinement on the grid.
   if (!refine->is_empty()) {
@@ -100,37 +103,66 @@ torch::Tensor BevEncoderImpl::cellCentres() const {
   return torch::stack({mesh[1].flatten(), mesh[0].flatten()}, -1);
 }
 
+BevEncoderImpl::PillarProjection BevEncoderImpl::projectPillars(
+    const torch::Tensor& intrinsics, const torch::Tensor& extrinsics) const {
+  auto cam = torch::matmul(extrinsics, pillars.t());          // (B, C, 4, N*Z)
+  auto uvw = torch::matmul(intrinsics, cam.narrow(2, 0, 3));  // (B, C, 3, N*Z)
+  PillarProjection p;
+  p.depth = uvw.select(2, 2);
+  auto safe = p.depth.clamp_min(1e-3);
+  p.u = uvw.select(2, 0) / safe;
+  p.v = uvw.select(2, 1) / safe;
+  const double w = config_.image_width, h = config_.image_height;
+  p.valid = (p.depth > 0.1)
+                .logical_and(p.u >= 0)
+                .logical_and(p.u <= w)
+                .logical_and(p.v >= 0)
+                .logical_and(p.v <= h);
+  return p;
+}
+
+namespace {
+// The size of a feature map of `stride` (3x3 stride-2 convolutions with padding 1).
+int64_t featureSize(int64_t pixels, int64_t stride) {
+  for (int64_t s = 1; s < stride; s *= 2) pixels = (pixels + 1) / 2;
+  return pixels;
+}
+}  // namespace
+
 std::pair<torch::Tensor, torch::Tensor> BevEncoderImpl::project(
     const torch::Tensor& intrinsics, const torch::Tensor& extrinsics) const {
   const int64_t b = intrinsics.size(0), cams = intrinsics.size(1);
   const int64_t n = int64_t(config_.bev_size_x) * config_.bev_size_y;
   const int64_t z = int64_t(config_.pillar_heights.size());
-  auto cam = torch::matmul(extrinsics, pillars.t());          // (B, C, 4, N*Z)
-  auto uvw = torch::matmul(intrinsics, cam.narrow(2, 0, 3));  // (B, C, 3, N*Z)
-  auto depth = uvw.select(2, 2);
-  auto safe = depth.clamp_min(1e-3);
-  auto u = uvw.select(2, 0) / safe, v = uvw.select(2, 1) / safe;
-  const double w = config_.image_width, h = config_.image_height;
-  auto valid =
-      (depth > 0.1).logical_and(u >= 0).logical_and(u <= w).logical_and(v >= 0).logical_and(v <= h);
-  // grid_sample's [-1, 1] spans the feature map's outer edges (align_corners false).
-  torch::Tensor gu = u / w * 2 - 1, gv = v / h * 2 - 1;
+  const PillarProjection p = projectPillars(intrinsics, extrinsics);
+  torch::Tensor grid;
   if (config_.lift_registration == "centres") {
-    int64_t stride = 1, wf = config_.image_width, hf = config_.image_height;
-    for (size_t i = 0; i < config_.backbone_channels.size(); ++i) {
-      stride *= 2;
-      wf = (wf + 1) / 2;  // 3x3, stride 2, padding 1
-      hf = (hf + 1) / 2;
-    }
-    // Feature k is centred on pixel stride * k, continuous coordinate stride * k + 0.5.
-    const double offset = 0.5 * double(stride - 1);
-    gu = (u + offset) / double(stride * wf) * 2 - 1;
-    gv = (v + offset) / double(stride * hf) * 2 - 1;
+    const int64_t stride = int64_t(1) << config_.backbone_channels.size();
+    grid = featureCentreGrid(p.u, p.v, stride, featureSize(config_.image_width, stride),
+                             featureSize(config_.image_height, stride));
+  } else {  // grid_sample's [-1, 1] spans the feature map's outer edges (align_corners false)
+    grid =
+        torch::stack({p.u / config_.image_width * 2 - 1, p.v / config_.image_height * 2 - 1}, -1);
   }
-  auto grid = torch::stack({gu, gv}, -1)
-                  .masked_fill(valid.logical_not().unsqueeze(-1), -2.0)
-                  .view({b * cams, n, z, 2});
-  return {grid, valid.view({b, cams, n, z})};
+  grid = grid.masked_fill(p.valid.logical_not().unsqueeze(-1), -2.0).view({b * cams, n, z, 2});
+  return {grid, p.valid.view({b, cams, n, z})};
+}
+
+torch::Tensor BevEncoderImpl::depthFactors(const torch::Tensor& depth_probs,
+                                           const torch::Tensor& intrinsics,
+                                           const torch::Tensor& extrinsics) const {
+  const int64_t b = intrinsics.size(0), cams = intrinsics.size(1);
+  const int64_t n = int64_t(config_.bev_size_x) * config_.bev_size_y;
+  const int64_t z = int64_t(config_.pillar_heights.size());
+  TORCH_CHECK(depth_probs.dim() == 4 && depth_probs.size(0) == b * cams &&
+                  depth_probs.size(1) == config_.depth_bins,
+              "BevEncoder: depth_probs must be (B*C, ", config_.depth_bins, ", H8, W8)");
+  const PillarProjection p = projectPillars(intrinsics, extrinsics);
+  auto grid8 = featureCentreGrid(p.u, p.v, 8, depth_probs.size(3), depth_probs.size(2))
+                   .masked_fill(p.valid.logical_not().unsqueeze(-1), -2.0)
+                   .flatten(0, 1);  // (B*C, N*Z, 2)
+  auto f = depthFactor(depth_probs, grid8, p.depth.flatten(0, 1), config_);
+  return f.view({b, cams, n, z}).permute({0, 2, 1, 3});
 }
 
 BevVisibility BevEncoderImpl::visibility(const torch::Tensor& intrinsics,
@@ -180,7 +212,8 @@ const BevVisibility& BevEncoderImpl::fastVisibility(const torch::Tensor& intrins
 
 torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
                                       const torch::Tensor& intrinsics,
-                                      const torch::Tensor& extrinsics) {
+                                      const torch::Tensor& extrinsics,
+                                      const torch::Tensor& depth_probs) {
   TORCH_CHECK(features.dim() == 5 && features.size(1) == config_.num_cameras,
               "BevEncoder: features must be (B, ", config_.num_cameras, ", d, Hf, Wf)");
   const int64_t b = features.size(0), cams = features.size(1), d = features.size(2);
@@ -190,8 +223,11 @@ torch::Tensor BevEncoderImpl::forward(const torch::Tensor& features,
   const BevVisibility vis = cached ? fastVisibility(intr, extr) : visibility(intr, extr, fast);
   const auto pos = cached ? cellEncoding() : pos_enc(cells01).unsqueeze(0);
   auto value = (features + cam_embed.view({1, cams, d, 1, 1})).flatten(0, 1);
+  const auto factor = depth_probs.defined()
+                          ? depthFactors(depth_probs.to(features.scalar_type()), intr, extr)
+                          : torch::Tensor();
   auto x = queries.unsqueeze(0).expand({b, -1, -1});
-  for (const auto& layer : *layers) x = layer->as<BevLayer>()->forward(x, pos, value, vis);
+  for (const auto& layer : *layers) x = layer->as<BevLayer>()->forward(x, pos, value, vis, factor);
   const int64_t hb = config_.bev_size_y, wb = config_.bev_size_x;
   // The fast path hands its rows on as they are, a channels-last (B, d, Hb, Wb) view.
   return vis.fast ? x.view({b, hb, wb, d}).permute({0, 3, 1, 2})

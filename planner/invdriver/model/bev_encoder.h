@@ -31,9 +31,11 @@ struct BevVisibility {
 class BevLayerImpl : public torch::nn::Module, public FastKernelSwitch {
  public:
   BevLayerImpl(const InvDriverConfig& config);
-  // q (B, N, d), pos (1, N, d), value (B*C, d, Hf, Wf).
+  // q (B, N, d), pos (1, N, d), value (B*C, d, Hf, Wf); depth_factor (B, N, C, Z) scales each
+  // point's weight where defined (BevEncoderImpl::depthFactors).
   torch::Tensor forward(const torch::Tensor& q, const torch::Tensor& pos,
-                        const torch::Tensor& value, const BevVisibility& vis);
+                        const torch::Tensor& value, const BevVisibility& vis,
+                        const torch::Tensor& depth_factor = {});
   torch::nn::Linear weights{nullptr}, value_proj{nullptr}, out_proj{nullptr};
   torch::nn::LayerNorm norm{nullptr};
   torch::nn::Sequential refine{nullptr};
@@ -52,12 +54,25 @@ class BevEncoderImpl : public torch::nn::Module, public FastKernelSwitch {
   explicit BevEncoderImpl(const InvDriverConfig& config);
   // features (B, C, d, Hf, Wf), intrinsics (B, C, 3, 3) in pixels of the model input image,
   // extrinsics (B, C, 4, 4) ego -> camera (x right, y down, z forward) -> BEV (B, d, Hb, Wb).
+  // With depth_probs (B*C, D, H8, W8) (the depth head's softmax; config.depth_lift) each pillar
+  // point is weighted by depthFactors.
   torch::Tensor forward(const torch::Tensor& features, const torch::Tensor& intrinsics,
-                        const torch::Tensor& extrinsics);
+                        const torch::Tensor& extrinsics, const torch::Tensor& depth_probs = {});
+  // Every pillar point in every camera: pixel coordinates u, v, depth along the camera axis
+  // and validity (in front of the camera, depth > 0.1 m, and inside the image), (B, C, N*Z) each.
+  struct PillarProjection {
+    torch::Tensor u, v, depth, valid;
+  };
+  PillarProjection projectPillars(const torch::Tensor& intrinsics,
+                                  const torch::Tensor& extrinsics) const;
   // Every cell's pillar points in every camera: grid_sample coordinates (B*C, N, Z, 2) and
   // validity (B, C, N, Z): in front of the camera (depth > 0.1 m) and inside the image.
   std::pair<torch::Tensor, torch::Tensor> project(const torch::Tensor& intrinsics,
                                                   const torch::Tensor& extrinsics) const;
+  // depth_factor (depth_head.h) of every pillar point under depth_probs (B*C, D, H8, W8),
+  // (B, N, C, Z); 0 where a point is not valid.
+  torch::Tensor depthFactors(const torch::Tensor& depth_probs, const torch::Tensor& intrinsics,
+                             const torch::Tensor& extrinsics) const;
   // With fast = true only valid and dense_grid are filled (the fused lifting reads no more).
   BevVisibility visibility(const torch::Tensor& intrinsics, const torch::Tensor& extrinsics,
                            bool fast = false) const;

@@ -19,12 +19,12 @@ namespace {
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
   X(navigation) X(route_points) X(route_frame) X(ego_status) X(ego_accel) X(plan_prior)        \
-  X(plan_prior_anchor) X(perception)
+  X(plan_prior_anchor) X(perception) X(depth_bins) X(depth_min) X(depth_max) X(bev_heads)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \
   X(dropout) X(image_width) X(image_height) X(plan_dt) X(intra_block_prob) X(plan_prior_frozen) \
-  X(lift_registration)
+  X(lift_registration) X(depth_lift) X(plan_stop_speed) X(trunk_only)
 
 #define INVD_LOSS_FIELDS(X)                                                                    \
   X(map_cls) X(map_pts) X(map_dir) X(det_cls) X(det_box) X(motion_reg) X(motion_cls)          \
@@ -33,7 +33,7 @@ namespace {
   X(velocity_code_weight) X(score_threshold) X(collision_lateral) X(collision_longitudinal)    \
   X(collision_radius) X(boundary_distance) X(direction_distance) X(direction_min_motion)      \
   X(aux_layers) X(constraint_targets) X(plan_clearance) X(clearance_longitudinal)             \
-  X(clearance_lateral)
+  X(clearance_lateral) X(depth) X(bev_raster) X(bev_centre) X(bev_box)
 
 #define INVD_NOISE_FIELDS(X) X(position) X(heading) X(miss) X(false_agents) X(map_points) X(seed)
 // clang-format on
@@ -152,7 +152,12 @@ void validate(const InvDriverConfig& c) {
            {"loss.direction_min_motion", l.direction_min_motion},
            {"loss.plan_clearance", l.plan_clearance},
            {"loss.clearance_longitudinal", l.clearance_longitudinal},
-           {"loss.clearance_lateral", l.clearance_lateral}}) {
+           {"loss.clearance_lateral", l.clearance_lateral},
+           {"loss.depth", l.depth},
+           {"loss.bev_raster", l.bev_raster},
+           {"loss.bev_centre", l.bev_centre},
+           {"loss.bev_box", l.bev_box},
+           {"plan_stop_speed", c.plan_stop_speed}}) {
     finite(name, v);
     if (v < 0) fail(std::string(name) + " must be >= 0, got " + std::to_string(v));
   }
@@ -211,6 +216,20 @@ void validate(const InvDriverConfig& c) {
   if (usesCommand(c) && c.plan_modes < 3)
     fail("navigation " + c.navigation + " needs plan_modes >= 3 (one per command), got " +
          std::to_string(c.plan_modes));
+  if (c.depth_bins < 0) fail("depth_bins must be >= 0, got " + std::to_string(c.depth_bins));
+  finite("depth_min", c.depth_min);
+  finite("depth_max", c.depth_max);
+  if (c.depth_bins > 0 && !(c.depth_min >= 0 && c.depth_max > c.depth_min))
+    fail("depth_min and depth_max must satisfy 0 <= depth_min < depth_max");
+  if (c.depth_bins > 0 && c.backbone_channels.size() < 3)
+    fail("depth_bins needs a backbone with a stride-8 level (3 or more backbone_channels)");
+  if ((c.depth_lift || c.loss.depth > 0) && (c.depth_bins == 0 || groundTruthPerception(c)))
+    fail("depth_lift and loss.depth need depth_bins > 0 and perception camera");
+  const bool dense_loss = c.loss.bev_raster > 0 || c.loss.bev_centre > 0 || c.loss.bev_box > 0;
+  if ((dense_loss || c.trunk_only) && (!c.bev_heads || groundTruthPerception(c)))
+    fail(
+        "loss.bev_raster, loss.bev_centre, loss.bev_box and trunk_only need bev_heads: true "
+        "and perception camera");
   if (c.route_frame && (!c.route_points || c.plan_prior))
     fail("route_frame needs route_points: true and no plan_prior (it plans in the ego frame)");
   if ((c.plan_prior_anchor || c.plan_prior_frozen) && !c.plan_prior)

@@ -63,6 +63,13 @@ struct LossConfig {
   // earlier decoder layer's outputs (summed into "aux_map" and "aux_det"). Off by default so that
   // runs started before it existed resume unchanged.
   bool aux_layers = false;
+  // Cross-entropy of the depth head's bins against the renderer's depth (depth_bins > 0).
+  double depth = 0.0;
+  // The dense BEV heads (bev_heads): balanced cross-entropy of the rasters, CenterNet's focal
+  // loss of the centre heatmap, L1 of the boxes at the centres.
+  double bev_raster = 0.0;
+  double bev_centre = 0.0;
+  double bev_box = 0.0;
 };
 
 // Seeded perception error for perception: ground_truth (off when every value is 0): what the
@@ -113,6 +120,21 @@ struct InvDriverConfig {
   // half a stride off and stretches the 7 rows' 112 px over the image's 99). Checkpoints written
   // before this key existed were trained with "edges" and are read with it.
   std::string lift_registration = "centres";
+  // A depth head (BEVDepth's bins) on the backbone's stride-8 level: per feature cell, a
+  // distribution over depth_bins bins of equal width in [depth_min, depth_max] metres along the
+  // camera axis, the last bin also holding every farther surface and the sky; 0 builds no head.
+  int depth_bins = 0;
+  double depth_min = 1.0, depth_max = 41.0;
+  // With depth_bins: the lift weights each pillar point by depth_bins times the predicted
+  // probability of its own depth along its camera ray, so that what a cell receives depends on
+  // where the image sees a surface (a uniform prediction leaves the lift as it was).
+  bool depth_lift = false;
+  // Dense heads on the BEV (model/bev_heads.h): rasters of drivable area, dividers, boundaries,
+  // crossings, vehicles and pedestrians, and a centre heatmap with boxes (planner/bev_raster.h).
+  bool bev_heads = false;
+  // Training and evaluating the shared trunk alone: the forward stops after the BEV heads (no
+  // map or agent decoders, motion or plan) and the losses are the depth and dense terms.
+  bool trunk_only = false;
   int bev_layers = 1;
   int bev_conv_blocks = 2;  // residual 3x3 conv blocks of BEV refinement per layer
 
@@ -136,6 +158,11 @@ struct InvDriverConfig {
   int plan_points = 6;
   int plan_layers = 1;
   double plan_dt = 0.5;
+  // Decoding (not architecture): a plan whose mean speed over its first second is below this
+  // (m/s) commits to stopping (Plan::stop), as TransFuser's controller brakes below 0.4 m/s of
+  // desired speed; 0 = never. Without it a plan that keeps a few centimetres of motion creeps,
+  // replanned every 0.5 s, into a stopped lead.
+  double plan_stop_speed = 0.0;
   // Route guidance the planning head reads: "command" (the three-way command picks the mode),
   // "target" (the route point kTargetDistance ahead, ego frame, enters the ego query; mode 0 is
   // the plan), or "both" (the target point enters the query and the command picks the mode).

@@ -1,5 +1,6 @@
 #include "planner/invdriver/model/model.h"
 
+#include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <stdexcept>
@@ -16,7 +17,9 @@ InvDriverModelImpl::InvDriverModelImpl(const InvDriverConfig& config) : config_(
     gt_perception = register_module("gt_perception", GtPerception(config));
   } else {
     backbone = register_module("backbone", Backbone(config));
+    if (config.depth_bins > 0) depth_head = register_module("depth_head", DepthHead(config));
     bev_encoder = register_module("bev_encoder", BevEncoder(config));
+    if (config.bev_heads) bev_heads = register_module("bev_heads", BevHeads(config));
     map_decoder = register_module("map_decoder", MapDecoder(config));
     agent_decoder = register_module("agent_decoder", AgentDecoder(config));
   }
@@ -29,9 +32,21 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
   const auto& c = config_;
   TORCH_CHECK(in.images.dim() == 5 && in.images.size(1) == c.num_cameras && in.images.size(2) == 3,
               "InvDriverModel: images must be (B, ", c.num_cameras, ", 3, H, W)");
-  auto feats = profiledStage("invd::backbone", [&] { return backbone(in.images); });
-  out.bev = profiledStage("invd::bev_encoder",
-                          [&] { return bev_encoder(feats, in.intrinsics, in.extrinsics); });
+  torch::Tensor stride8, depth_probs;
+  auto feats = profiledStage("invd::backbone", [&] {
+    return backbone->forwardLevels(in.images, depth_head ? &stride8 : nullptr);
+  });
+  if (depth_head) {
+    auto logits = profiledStage("invd::depth_head", [&] { return depth_head(stride8); });
+    const int64_t b = in.images.size(0), cams = in.images.size(1);
+    out.depth_logits = logits.view({b, cams, logits.size(1), logits.size(2), logits.size(3)});
+    if (c.depth_lift) depth_probs = torch::softmax(logits, 1);
+  }
+  out.bev = profiledStage("invd::bev_encoder", [&] {
+    return bev_encoder(feats, in.intrinsics, in.extrinsics, depth_probs);
+  });
+  if (bev_heads) out.dense = profiledStage("invd::bev_heads", [&] { return bev_heads(out.bev); });
+  if (c.trunk_only) return {};
   out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(out.bev); });
   out.agents = profiledStage("invd::agent_decoder", [&] { return agent_decoder(out.bev); });
   out.map_points = out.map.points;
@@ -84,6 +99,7 @@ ModelOutput InvDriverModelImpl::forward(const ModelInput& in) {
   ModelOutput out;
   const SceneQueries q =
       groundTruthPerception(c) ? perceiveGroundTruth(in, out) : perceiveCameras(in, out);
+  if (c.trunk_only) return out;
   const auto dtype = q.agent_features.scalar_type();
   auto motion = profiledStage("invd::motion_decoder", [&] {
     return motion_decoder(q.agent_features, q.agent_centres01, q.map_features, q.map_centres01,
@@ -193,6 +209,21 @@ void loadCheckpoint(const std::string& path, InvDriverModel& model) {
   torch::serialize::InputArchive archive;
   archive.load_from(path);
   model->load(archive);
+}
+
+void rewriteCheckpointConfig(const std::string& in, const InvDriverConfig& config,
+                             const std::string& out) {
+  const auto diff = architectureMismatches(readCheckpointConfig(in), config);
+  if (!diff.empty()) {
+    std::string msg = "checkpoint " + in + ": the new config changes the architecture:";
+    for (const auto& d : diff) msg += "\n  " + d;
+    throw std::invalid_argument(msg);
+  }
+  InvDriverModel model(config);
+  loadCheckpoint(in, model);
+  const std::string tmp = out + ".tmp";
+  saveCheckpoint(tmp, model);
+  std::filesystem::rename(tmp, out);
 }
 
 namespace {

@@ -10,7 +10,9 @@
 #include "planner/invdriver/model/agent_decoder.h"
 #include "planner/invdriver/model/backbone.h"
 #include "planner/invdriver/model/bev_encoder.h"
+#include "planner/invdriver/model/bev_heads.h"
 #include "planner/invdriver/model/config.h"
+#include "planner/invdriver/model/depth_head.h"
 #include "planner/invdriver/model/gt_perception.h"
 #include "planner/invdriver/model/map_decoder.h"
 #include "planner/invdriver/model/motion_decoder.h"
@@ -31,7 +33,10 @@ struct ModelInput {
 };
 
 struct ModelOutput {
-  torch::Tensor bev;            // (B, d, Hb, Wb); undefined on ground-truth perception
+  torch::Tensor bev;           // (B, d, Hb, Wb); undefined on ground-truth perception
+  torch::Tensor depth_logits;  // (B, C, depth_bins, H8, W8) with a depth head
+  BevHeadsOutput dense;        // with bev_heads
+  // With trunk_only everything below stays undefined.
   torch::Tensor map_points;     // (B, M_I, M_P, 2) normalised [0, 1] over the range
   torch::Tensor map_logits;     // (B, M_I, 3)
   torch::Tensor agent_logits;   // (B, N_O, 6)
@@ -56,7 +61,9 @@ class InvDriverModelImpl : public torch::nn::Module {
 
   // Camera perception only (null on ground truth).
   Backbone backbone{nullptr};
+  DepthHead depth_head{nullptr};  // depth_bins > 0 only
   BevEncoder bev_encoder{nullptr};
+  BevHeads bev_heads{nullptr};  // bev_heads only
   MapDecoder map_decoder{nullptr};
   AgentDecoder agent_decoder{nullptr};
   GtPerception gt_perception{nullptr};  // ground-truth perception only
@@ -86,6 +93,12 @@ ModelInput randomInput(const InvDriverConfig& config, int64_t batch);
 void saveCheckpoint(const std::string& path, InvDriverModel& model);
 // The config a checkpoint was trained with.
 InvDriverConfig readCheckpointConfig(const std::string& path);
+// The checkpoint at `in` written to `out` (which may be `in`) under `config`, which must have
+// the checkpoint's architecture (architectureMismatches empty): how its plans are decoded or how
+// it would train on changes, its weights do not. Throws std::invalid_argument listing the
+// differences otherwise.
+void rewriteCheckpointConfig(const std::string& in, const InvDriverConfig& config,
+                             const std::string& out);
 // Loads into a model built from a config; throws std::runtime_error listing the differences if
 // the checkpoint's architecture differs.
 void loadCheckpoint(const std::string& path, InvDriverModel& model);

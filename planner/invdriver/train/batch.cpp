@@ -5,6 +5,7 @@
 #include <numeric>
 #include <opencv2/imgproc.hpp>
 
+#include "planner/bev_raster.h"
 #include "planner/invdriver/model/perception_noise.h"
 #include "sim/world/polyline.h"
 #include "sim/world/route_ahead.h"
@@ -315,6 +316,55 @@ ModelInput groundTruthInput(const DatasetSample& scene, const InvDriverConfig& c
   return in;
 }
 
+torch::Tensor depthTargets(const Shard& shard, const DatasetSample& s, const InvDriverConfig& cfg) {
+  const auto cells = [](int64_t pixels) { return (pixels + 7) / 8; };
+  const int64_t w = cells(cfg.image_width), h = cells(cfg.image_height);
+  const std::string where = "shard " + shard.scenario + " seed " + std::to_string(shard.seed) +
+                            " at " + std::to_string(s.time) + " s";
+  if (s.depth_cm.empty())
+    throw ShardError(where +
+                     ": the depth head trains on depth (loss.depth), which this sample "
+                     "does not carry (record it again: shard version 3 or later)");
+  if (int64_t(s.depth_cm.size()) != cfg.num_cameras || s.depth_w != w || s.depth_h != h)
+    throw ShardError(where + ": depth of " + std::to_string(s.depth_cm.size()) + " cameras at " +
+                     std::to_string(s.depth_w) + " x " + std::to_string(s.depth_h) +
+                     " cells; the model's stride-8 grid is " + std::to_string(cfg.num_cameras) +
+                     " x " + std::to_string(w) + " x " + std::to_string(h));
+  auto out = torch::empty({cfg.num_cameras, h, w});
+  auto* dst = out.data_ptr<float>();
+  for (const auto& cam : s.depth_cm)
+    for (uint16_t cm : cam) *dst++ = float(cm) * 0.01f;
+  return out;
+}
+
+void addBevTargets(const DatasetSample& s, const InvDriverConfig& cfg, SampleTargets* t) {
+  BevGrid g;
+  g.width = cfg.bev_size_x;
+  g.height = cfg.bev_size_y;
+  g.x_min = cfg.range_x_min;
+  g.x_max = cfg.range_x_max;
+  g.y_min = cfg.range_y_min;
+  g.y_max = cfg.range_y_max;
+  const BevRaster r = rasterize(s, g);
+  const int64_t h = g.height, w = g.width;
+  t->bev_rasters = torch::empty({kBevRasterChannels, h, w});
+  t->bev_known = torch::empty({kBevRasterChannels}, torch::kBool);
+  for (int c = 0; c < kBevRasterChannels; ++c) {
+    const auto& cells = r.cells[size_t(c)];
+    t->bev_rasters[c].copy_(
+        torch::from_blob(const_cast<uint8_t*>(cells.data()), {h, w}, torch::kUInt8));
+    t->bev_known[c] = r.known[size_t(c)];
+  }
+  t->bev_heatmap =
+      torch::from_blob(const_cast<float*>(r.heatmap.data()), {1, h, w}, torch::kFloat).clone();
+  t->bev_boxes =
+      torch::from_blob(const_cast<float*>(r.boxes.data()), {h, w, kBevBoxCode}, torch::kFloat)
+          .permute({2, 0, 1})
+          .contiguous();
+  t->bev_peaks = torch::from_blob(const_cast<uint8_t*>(r.peaks.data()), {h, w}, torch::kUInt8)
+                     .to(torch::kBool);
+}
+
 Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,
                 bool with_images) {
   Batch b;
@@ -346,6 +396,8 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
           routeTensor(s.route, "shard " + shard.scenario + " seed " + std::to_string(shard.seed) +
                                    " at " + std::to_string(s.time) + " s");
     b.targets.push_back(makeTargets(s, cfg));
+    if (with_images && cfg.loss.depth > 0) b.targets.back().depth = depthTargets(shard, s, cfg);
+    if (cfg.bev_heads) addBevTargets(s, cfg, &b.targets.back());
     if (gt) {
       if (!anyNoise(cfg.noise)) {
         perceived.push_back(b.targets.back());

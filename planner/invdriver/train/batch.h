@@ -28,7 +28,8 @@ struct Batch {
 // models, ground-truth perception): no JPEG is decoded. On ground-truth perception input.gt is
 // the scene as the config's noise perceives it (perceiveWithNoise, keyed by scenario, seed and
 // time), and the targets' agents are those perceived agents (their futures move with them;
-// false agents have none), so that agent slot k is target agent k. Throws ShardError if a
+// false agents have none), so that agent slot k is target agent k. With images and loss.depth
+// the targets carry depthTargets, with bev_heads addBevTargets. Throws ShardError if a
 // sample's camera count differs from the config's or an image does not decode.
 Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,
                 bool with_images = true);
@@ -48,6 +49,15 @@ GroundTruthScene groundTruthScene(const std::vector<SampleTargets>& perceived,
 // `noise_key`.
 ModelInput groundTruthInput(const DatasetSample& scene, const InvDriverConfig& cfg,
                             uint64_t noise_key);
+
+// A sample's depth targets for the depth head, (C, H8, W8) float metres (0: sky) on the stride-8
+// grid of the config's image size. Throws ShardError naming the shard if the sample carries no
+// depth (shards before version 3, or recorded without it) or depth of another grid.
+torch::Tensor depthTargets(const Shard& shard, const DatasetSample& sample,
+                           const InvDriverConfig& cfg);
+
+// The BevRaster of a sample on the config's BEV grid as the targets' bev_* tensors.
+void addBevTargets(const DatasetSample& sample, const InvDriverConfig& cfg, SampleTargets* t);
 
 // A route ahead (sim/world/route_ahead.h) as (6, 2) float; throws ShardError naming `where` if it
 // does not hold six points (samples of shard versions before 4).

@@ -309,10 +309,80 @@ LossTerms groundTruthMotionLosses(const torch::Tensor& motion, const torch::Tens
           {"motion_cls", c.loss.motion_cls * mcls / nm}};
 }
 
+LossTerms bevLosses(const BevHeadsOutput& dense, const std::vector<SampleTargets>& targets) {
+  std::vector<torch::Tensor> rasters, known, heat, boxes, peaks;
+  for (const auto& t : targets) {
+    TORCH_CHECK(t.bev_rasters.defined(), "bevLosses: a sample without BEV targets");
+    rasters.push_back(t.bev_rasters);
+    known.push_back(t.bev_known);
+    heat.push_back(t.bev_heatmap);
+    boxes.push_back(t.bev_boxes);
+    peaks.push_back(t.bev_peaks);
+  }
+  const auto opts = dense.rasters.options();
+  auto r = torch::stack(rasters).to(opts);                            // (B, K, H, W)
+  auto k = torch::stack(known).to(opts).view({-1, r.size(1), 1, 1});  // (B, K, 1, 1)
+  // Balanced: each channel's positives weigh its negatives per positive in the batch.
+  auto pos = (r * k).sum({0, 2, 3}), all = k.sum({0, 2, 3}) * double(r.size(2) * r.size(3));
+  auto pos_weight = ((all - pos) / pos.clamp_min(1)).clamp(1, 20).view({1, -1, 1, 1}).detach();
+  auto bce = torch::binary_cross_entropy_with_logits(dense.rasters, r, {}, pos_weight,
+                                                     at::Reduction::None);
+  auto raster = (bce * k).sum() / (k.sum() * double(r.size(2) * r.size(3))).clamp_min(1);
+  // CenterNet: -(1-p)^2 log p at the peaks, -(1-y)^4 p^2 log(1-p) elsewhere, over the peaks.
+  auto y = torch::stack(heat).to(opts);
+  auto is_peak = torch::stack(peaks).to(dense.heatmap.device()).unsqueeze(1);  // (B, 1, H, W)
+  auto logp = torch::nn::functional::logsigmoid(dense.heatmap);
+  auto log1mp = torch::nn::functional::logsigmoid(-dense.heatmap);
+  auto p = torch::sigmoid(dense.heatmap);
+  auto peak_term = (1 - p).pow(2) * logp;
+  auto other_term = (1 - y).pow(4) * p.pow(2) * log1mp;
+  const auto npos = is_peak.sum().to(opts.dtype()).clamp_min(1);
+  auto centre = -torch::where(is_peak, peak_term, other_term).sum() / npos;
+  auto b = torch::stack(boxes).to(opts);
+  auto box = ((dense.boxes - b).abs() * is_peak).sum() / (npos * double(b.size(1)));
+  return {{"bev_raster", raster}, {"bev_centre", centre}, {"bev_box", box}};
+}
+
+torch::Tensor depthLoss(const ModelOutput& out, const std::vector<SampleTargets>& targets,
+                        const InvDriverConfig& c) {
+  std::vector<torch::Tensor> depths;
+  for (const auto& t : targets) {
+    TORCH_CHECK(t.depth.defined(), "depthLoss: a sample without depth targets");
+    depths.push_back(t.depth);
+  }
+  const auto& logits = out.depth_logits;                                // (B, C, D, H8, W8)
+  auto target = depthBin(torch::stack(depths).to(logits.device()), c);  // (B, C, H8, W8)
+  TORCH_CHECK(target.sizes() == torch::IntArrayRef({logits.size(0), logits.size(1), logits.size(3),
+                                                    logits.size(4)}),
+              "depthLoss: depth targets ", target.sizes(), " for logits ", logits.sizes());
+  return torch::nn::functional::cross_entropy(logits.flatten(0, 1), target.flatten(0, 1));
+}
+
+LossTerms trunkLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
+                      const InvDriverConfig& c) {
+  const LossConfig& l = c.loss;
+  LossTerms terms;
+  if (l.depth > 0 && out.depth_logits.defined())
+    terms["depth"] = l.depth * depthLoss(out, targets, c);
+  if (out.dense.rasters.defined() && (l.bev_raster > 0 || l.bev_centre > 0 || l.bev_box > 0)) {
+    const LossTerms d = bevLosses(out.dense, targets);
+    if (l.bev_raster > 0) terms["bev_raster"] = l.bev_raster * d.at("bev_raster");
+    if (l.bev_centre > 0) terms["bev_centre"] = l.bev_centre * d.at("bev_centre");
+    if (l.bev_box > 0) terms["bev_box"] = l.bev_box * d.at("bev_box");
+  }
+  TORCH_CHECK(!c.trunk_only || !terms.empty(),
+              "trunk_only: no trunk loss is on (loss.depth, loss.bev_raster, ...)");
+  torch::Tensor total;
+  for (const auto& kv : terms) total = total.defined() ? total + kv.second : kv.second;
+  if (total.defined()) terms["total"] = total;
+  return terms;
+}
+
 LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
                         const InvDriverConfig& c, bool plan_losses) {
   const LossConfig& l = c.loss;
   const bool on_gt = groundTruthPerception(c);
+  if (c.trunk_only) return trunkLosses(out, targets, c);
   LossTerms terms = on_gt ? groundTruthMotionLosses(out.motion, out.motion_logits, targets, c)
                           : mapLosses(out.map_points, out.map_logits, targets, c);
   if (!on_gt)
@@ -335,6 +405,9 @@ LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>
       terms["aux_det"] = terms.count("aux_det") ? terms["aux_det"] + sum : sum;
     }
   }
+
+  for (auto& kv : trunkLosses(out, targets, c))
+    if (kv.first != "total") terms[kv.first] = kv.second;
 
   // Planning: the plan's mode (planMode of the command) against the ego future.
   const int64_t b = out.plan.size(0), kp = out.plan.size(2);

@@ -28,13 +28,21 @@ struct SampleTargets {
   torch::Tensor ego_future;          // (K_P, 2) future rear-axle positions
   torch::Tensor ego_future_valid;    // (K_P) bool
   int64_t command = 2;               // Command order: 0 right, 1 left, 2 straight
+  torch::Tensor depth;               // (C, H8, W8) float metres, 0 sky; with loss.depth only
+  // With bev_heads: the sample's BevRaster (planner/bev_raster.h) on the model's BEV grid.
+  torch::Tensor bev_rasters;  // (kBevRasterChannels, Hb, Wb) float 0/1
+  torch::Tensor bev_known;    // (kBevRasterChannels) bool: the raster's target is known
+  torch::Tensor bev_heatmap;  // (1, Hb, Wb) float
+  torch::Tensor bev_boxes;    // (kBevBoxCode, Hb, Wb) float, set at the peaks
+  torch::Tensor bev_peaks;    // (Hb, Wb) bool
 };
 
 // Named, weighted loss terms; "total" is their sum. Keys: map_cls, map_pts, map_dir, det_cls,
 // det_box, motion_reg, motion_cls, plan_l1, with planning constraints plan_collision,
 // plan_boundary, plan_direction, and with loss.aux_layers (and more than one decoder layer)
 // aux_map (map_cls + map_pts + map_dir over the earlier map layers) and aux_det (det_cls +
-// det_box over the earlier detection layers). All are scalars.
+// det_box over the earlier detection layers), and trunkLosses' terms. With trunk_only only
+// trunkLosses. All are scalars.
 using LossTerms = std::map<std::string, torch::Tensor>;
 
 // The ego-MLP baseline's loss: {"plan_l1": mean |error| over valid future coordinates, "total":
@@ -44,6 +52,22 @@ LossTerms egoMlpLoss(const torch::Tensor& plan, const std::vector<SampleTargets>
 // plan_losses = false (VAD stage 1) drops the constraints; train.cpp also drops plan_l1 from total.
 LossTerms computeLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
                         const InvDriverConfig& config, bool plan_losses = true);
+
+// The shared trunk's weighted terms ("depth", "bev_raster", "bev_centre", "bev_box" where their
+// weights are on) and their "total"; computeLosses with trunk_only is this alone.
+LossTerms trunkLosses(const ModelOutput& out, const std::vector<SampleTargets>& targets,
+                      const InvDriverConfig& config);
+
+// The dense BEV heads' terms (each unweighted): "bev_raster" (binary cross-entropy per known
+// raster, its positives weighted by the batch's negatives per positive, at most 20),
+// "bev_centre" (CenterNet's penalty-reduced focal loss over the positives), "bev_box" (L1 of
+// the box code at the centres).
+LossTerms bevLosses(const BevHeadsOutput& dense, const std::vector<SampleTargets>& targets);
+
+// The depth head's mean cross-entropy over every camera's stride-8 cells (out.depth_logits)
+// against the bins (depthBin) of the targets' depth; unweighted.
+torch::Tensor depthLoss(const ModelOutput& out, const std::vector<SampleTargets>& targets,
+                        const InvDriverConfig& config);
 
 LossTerms mapLosses(const torch::Tensor& points01, const torch::Tensor& logits,
                     const std::vector<SampleTargets>& targets, const InvDriverConfig& config);

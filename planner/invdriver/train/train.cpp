@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -15,6 +16,7 @@
 #include "planner/invdriver/runtime.h"
 #include "planner/invdriver/train/batch.h"
 #include "planner/invdriver/train/dataset_index.h"
+#include "planner/invdriver/train/dense_metrics.h"
 #include "planner/invdriver/train/distributed.h"
 #include "planner/invdriver/train/loss_log.h"
 #include "planner/invdriver/train/oversampling.h"
@@ -175,22 +177,48 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     plotLossCsv(csv, png);
   };
 
-  auto validation = [&]() -> std::pair<double, double> {
+  // The validation losses, and the dense metrics (dense_metrics.h) where the model has them,
+  // printed and appended to STEM.val.csv (step, then each metric).
+  const std::string val_csv =
+      (out_path.parent_path() / (out_path.stem().string() + ".val.csv")).string();
+  bool val_started = false;  // a run from step 0 starts the file again
+  auto validation = [&](int at) -> std::pair<double, double> {
     if (val.empty() || !lead) return {-1, -1};
     torch::NoGradGuard no_grad;
     module.eval();
     double total = 0, plan = 0;
     size_t n = 0;
+    std::map<std::string, double> counts;
     for (size_t i = 0; i < val.size(); i += size_t(o.batch_size)) {
       std::vector<SampleRef> refs;
       for (size_t j = i; j < std::min(val.size(), i + size_t(o.batch_size)); ++j)
         refs.emplace_back(val[j].get(), &val[j]->samples[0]);
-      const LossTerms t = trainee->losses(makeBatch(refs, batch_cfg, trainee->needsImages()), true);
+      const LossTerms t =
+          trainee->validationLosses(makeBatch(refs, batch_cfg, trainee->needsImages()), &counts);
       total += t.at("total").item<double>() * double(refs.size());
-      plan += t.at("plan_l1").item<double>() * double(refs.size());
+      if (t.count("plan_l1")) plan += t.at("plan_l1").item<double>() * double(refs.size());
       n += refs.size();
     }
     module.train();
+    const auto metrics = denseMetrics(counts);
+    if (!metrics.empty()) {
+      const bool fresh = !fs::exists(val_csv) || (!val_started && sum.start_step == 0);
+      val_started = true;
+      std::ofstream csv_out(val_csv, fresh ? std::ios::trunc : std::ios::app);
+      if (fresh) {
+        csv_out << "step";
+        for (const auto& kv : metrics) csv_out << "," << kv.first;
+        csv_out << "\n";
+      }
+      csv_out << at;
+      std::string line;
+      for (const auto& kv : metrics) {
+        csv_out << "," << kv.second;
+        line += " " + kv.first + " " + std::to_string(kv.second).substr(0, 6);
+      }
+      csv_out << "\n";
+      if (!quiet) std::fprintf(stderr, "[train] step %d val%s\n", at, line.c_str());
+    }
     return {total / double(n), plan / double(n)};
   };
 
@@ -281,7 +309,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     double val_total = -1, val_plan = -1;
     if ((o.eval_every > 0 && step % o.eval_every == 0) || step == o.steps) {
       try {
-        std::tie(val_total, val_plan) = validation();
+        std::tie(val_total, val_plan) = validation(step);
       } catch (const std::exception& e) {
         return fail(std::string("validation: ") + e.what());
       }

@@ -4,6 +4,7 @@
 
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/train/batch.h"
+#include "planner/invdriver/train/dense_metrics.h"
 
 namespace invd {
 using nlohmann::json;
@@ -16,18 +17,27 @@ class InvDriverTrainee : public Trainee {
   torch::nn::Module& module() override { return *model_; }
   std::string kind() const override { return "invdriver"; }
   std::vector<std::string> terms() const override {
-    std::vector<std::string> t = {"motion_reg",     "motion_cls",    "plan_l1",
-                                  "plan_collision", "plan_boundary", "plan_direction"};
-    if (!groundTruthPerception(model_->config()))
-      t.insert(t.begin(), {"map_cls", "map_pts", "map_dir", "det_cls", "det_box"});
-    if (model_->config().loss.plan_clearance > 0) t.push_back("plan_clearance");
+    const InvDriverConfig& c = model_->config();
+    std::vector<std::string> t;
+    if (!c.trunk_only) {
+      t = {"motion_reg",     "motion_cls",    "plan_l1",
+           "plan_collision", "plan_boundary", "plan_direction"};
+      if (!groundTruthPerception(c))
+        t.insert(t.begin(), {"map_cls", "map_pts", "map_dir", "det_cls", "det_box"});
+      if (c.loss.plan_clearance > 0) t.push_back("plan_clearance");
+    }
+    for (const auto& [name, weight] : {std::pair<const char*, double>{"depth", c.loss.depth},
+                                       {"bev_raster", c.loss.bev_raster},
+                                       {"bev_centre", c.loss.bev_centre},
+                                       {"bev_box", c.loss.bev_box}})
+      if (weight > 0) t.push_back(name);
     return t;
   }
   bool needsImages() const override { return !groundTruthPerception(model_->config()); }
   LossTerms losses(const Batch& b, bool plan_losses) override {
     const ModelOutput out = model_->forward(b.input);
     LossTerms t = computeLosses(out, b.targets, model_->config(), plan_losses);
-    if (!plan_losses) {
+    if (!plan_losses && !model_->config().trunk_only) {
       // computeLosses keeps plan_l1 without the constraints; VAD's first stage trains no
       // planning term at all, so the total leaves every plan_* term out (they are still logged).
       auto total = torch::zeros({}, out.plan.options());
@@ -36,6 +46,11 @@ class InvDriverTrainee : public Trainee {
       t["total"] = total;
     }
     return t;
+  }
+  LossTerms validationLosses(const Batch& b, std::map<std::string, double>* counts) override {
+    const ModelOutput out = model_->forward(b.input);
+    if (counts) addCounts(denseCounts(out, b.targets, model_->config()), counts);
+    return computeLosses(out, b.targets, model_->config(), true);
   }
   void save(const std::string& path) override { saveCheckpoint(path, model_); }
   void load(const std::string& path) override { loadCheckpoint(path, model_); }

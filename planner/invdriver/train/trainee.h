@@ -26,6 +26,11 @@ class Trainee {
   virtual std::vector<std::string> terms() const = 0;  // without "total"
   virtual bool needsImages() const = 0;
   virtual LossTerms losses(const Batch& b, bool plan_losses) = 0;
+  // The validation losses, and where the model has them the counts of dense_metrics.h added to
+  // `counts`.
+  virtual LossTerms validationLosses(const Batch& b, std::map<std::string, double>* /*counts*/) {
+    return losses(b, true);
+  }
   virtual void save(const std::string& path) = 0;
   // Loads the weights of a checkpoint of the same architecture (resume).
   virtual void load(const std::string& path) = 0;

@@ -266,5 +266,34 @@ TEST(InvDriverTrainPlot, WritesAPng) {
   fs::remove_all(dir);
 }
 
+// The validation log: a header with the first row, a resumed run keeps the rows up to its
+// checkpoint and drops those after it; the plot is a PNG.
+TEST(InvDriverTrainPlot, TheValidationLogResumesAtItsCheckpoint) {
+  const std::string dir = tempDir("val");
+  const std::string csv = dir + "/trunk.val.csv";
+  const auto lines = [&] {
+    std::ifstream in(csv);
+    std::vector<std::string> out;
+    for (std::string l; std::getline(in, l);) out.push_back(l);
+    return out;
+  };
+  {
+    ValidationLog log(csv, 0);
+    for (int step : {1000, 2000, 3000})
+      log.row(step, {{"iou_vehicle", step / 1e4}, {"depth_abs_rel", 0.3}});
+  }
+  EXPECT_EQ(lines(), (std::vector<std::string>{"step,depth_abs_rel,iou_vehicle", "1000,0.3,0.1",
+                                               "2000,0.3,0.2", "3000,0.3,0.3"}));
+  {
+    ValidationLog log(csv, 2500);  // resumed from the checkpoint of step 2500
+    log.row(3000, {{"iou_vehicle", 0.35}, {"depth_abs_rel", 0.3}});
+  }
+  EXPECT_EQ(lines(), (std::vector<std::string>{"step,depth_abs_rel,iou_vehicle", "1000,0.3,0.1",
+                                               "2000,0.3,0.2", "3000,0.3,0.35"}));
+  EXPECT_TRUE(plotValidationCsv(csv, dir + "/trunk.val.png"));
+  EXPECT_GT(fs::file_size(dir + "/trunk.val.png"), 1000u);
+  fs::remove_all(dir);
+}
+
 }  // namespace
 }  // namespace invd

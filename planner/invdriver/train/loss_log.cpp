@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <opencv2/imgcodecs.hpp>
 #include <opencv2/imgproc.hpp>
 #include <sstream>
@@ -55,32 +56,132 @@ void LossLog::row(int step, double epoch, double lr, const std::map<std::string,
   out_.flush();
 }
 
-// --- the loss plot ------------------------------------------------------------------------------
+// --- the plots ----------------------------------------------------------------------------------
 
-bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
-  std::ifstream in(csv_path);
+namespace {
+
+// A CSV's header names and, per column after the first, its (first column, value) points of
+// finite positive values. False if the file has no header.
+bool readCsvColumns(const std::string& path, std::vector<std::string>* names,
+                    std::vector<std::vector<std::pair<double, double>>>* cols) {
+  std::ifstream in(path);
   std::string line;
   if (!std::getline(in, line)) return false;
-  std::vector<std::string> names;
-  {
-    std::stringstream ss(line);
-    std::string c;
-    while (std::getline(ss, c, ',')) names.push_back(c);
-  }
-  std::vector<std::vector<std::pair<double, double>>> cols(names.size());
-  while (std::getline(in, line)) {
+  const auto split = [](const std::string& text) {
     std::vector<std::string> cells;
-    std::stringstream ss(line);
+    std::stringstream ss(text);
     std::string c;
     while (std::getline(ss, c, ',')) cells.push_back(c);
+    return cells;
+  };
+  *names = split(line);
+  cols->assign(names->size(), {});
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
     if (cells.empty()) continue;
     const double x = std::atof(cells[0].c_str());
-    for (size_t i = 1; i < cells.size() && i < names.size(); ++i) {
+    for (size_t i = 1; i < cells.size() && i < names->size(); ++i) {
       if (cells[i].empty()) continue;
       const double v = std::atof(cells[i].c_str());
-      if (std::isfinite(v) && v > 0) cols[i].emplace_back(x, v);
+      if (std::isfinite(v) && v > 0) (*cols)[i].emplace_back(x, v);
     }
   }
+  return true;
+}
+
+// The frame of a plot: axes box, x ticks at fifths of x_max and the x label.
+void drawFrame(cv::Mat& img, int left, int right, int top, int bottom, double x_max,
+               const std::function<int(double)>& px, const char* title) {
+  const int w = img.cols, h = img.rows;
+  const auto font = cv::FONT_HERSHEY_SIMPLEX;
+  for (int i = 0; i <= 5; ++i) {
+    const double x = x_max * i / 5;
+    const int xx = px(x);
+    cv::line(img, {xx, top}, {xx, h - bottom}, {235, 235, 235});
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.0f", x);
+    cv::putText(img, buf, {xx - 12, h - bottom + 18}, font, 0.4, {60, 60, 60}, 1, cv::LINE_AA);
+  }
+  cv::rectangle(img, {left, top}, {w - right, h - bottom}, {120, 120, 120});
+  cv::putText(img, "step", {w / 2 - 20, h - 12}, font, 0.5, {60, 60, 60}, 1, cv::LINE_AA);
+  cv::putText(img, title, {left, 20}, font, 0.5, {60, 60, 60}, 1, cv::LINE_AA);
+}
+
+}  // namespace
+
+ValidationLog::ValidationLog(const std::string& path, int resume_step) : path_(path) {
+  if (resume_step <= 0) return;
+  std::ifstream in(path_);
+  std::string line;
+  while (std::getline(in, line))
+    if (kept_.empty() ||
+        (!line.empty() && std::stol(line.substr(0, line.find(','))) <= resume_step))
+      kept_.push_back(line);
+}
+
+void ValidationLog::row(int step, const std::map<std::string, double>& metrics) {
+  std::string header = "step";
+  for (const auto& kv : metrics) header += "," + kv.first;
+  std::ofstream out;
+  if (!started_) {
+    out.open(path_, std::ios::trunc);
+    out << header << "\n";
+    if (!kept_.empty() && kept_[0] == header)
+      for (size_t i = 1; i < kept_.size(); ++i) out << kept_[i] << "\n";
+    started_ = true;
+  } else {
+    out.open(path_, std::ios::app);
+  }
+  out << step;
+  for (const auto& kv : metrics) out << "," << kv.second;
+  out << "\n";
+}
+
+bool plotValidationCsv(const std::string& csv_path, const std::string& png_path) {
+  std::vector<std::string> names;
+  std::vector<std::vector<std::pair<double, double>>> cols;
+  if (!readCsvColumns(csv_path, &names, &cols)) return false;
+  const int w = 960, h = 540, left = 60, right = 170, top = 30, bottom = 50;
+  cv::Mat img(h, w, CV_8UC3, cv::Scalar(255, 255, 255));
+  double x_max = 1;
+  for (const auto& c : cols)
+    for (const auto& p : c) x_max = std::max(x_max, p.first);
+  const auto px = [&](double x) { return left + int((w - left - right) * x / x_max); };
+  const auto py = [&](double y) {
+    return top + int((h - top - bottom) * (1 - std::clamp(y, 0.0, 1.0)));
+  };
+  const auto font = cv::FONT_HERSHEY_SIMPLEX;
+  for (int i = 0; i <= 10; ++i) {
+    const int yy = py(i / 10.0);
+    cv::line(img, {left, yy}, {w - right, yy},
+             i % 5 ? cv::Scalar(235, 235, 235) : cv::Scalar(200, 200, 200));
+    char buf[16];
+    std::snprintf(buf, sizeof buf, "%.1f", i / 10.0);
+    cv::putText(img, buf, {20, yy + 4}, font, 0.4, {60, 60, 60}, 1, cv::LINE_AA);
+  }
+  drawFrame(img, left, right, top, bottom, x_max, px, "validation (IoU per raster, depth abs-rel)");
+  const cv::Scalar palette[] = {{40, 40, 200}, {20, 140, 20}, {200, 120, 0}, {160, 0, 160},
+                                {0, 140, 200}, {90, 90, 90},  {0, 200, 200}, {200, 0, 90}};
+  int legend_y = top + 10;
+  for (size_t i = 1; i < names.size(); ++i) {
+    if (cols[i].empty()) continue;
+    const cv::Scalar colour = palette[(i - 1) % 8];
+    std::vector<cv::Point> poly;
+    for (const auto& p : cols[i]) poly.emplace_back(px(p.first), py(p.second));
+    cv::polylines(img, poly, false, colour, 2, cv::LINE_AA);
+    for (const auto& q : poly) cv::circle(img, q, 3, colour, cv::FILLED, cv::LINE_AA);
+    cv::line(img, {w - right + 10, legend_y}, {w - right + 35, legend_y}, colour, 2);
+    cv::putText(img, names[i], {w - right + 40, legend_y + 4}, font, 0.45, {40, 40, 40}, 1,
+                cv::LINE_AA);
+    legend_y += 20;
+  }
+  return cv::imwrite(png_path, img);
+}
+
+bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
+  std::vector<std::string> names;
+  std::vector<std::vector<std::pair<double, double>>> cols;
+  if (!readCsvColumns(csv_path, &names, &cols)) return false;
   struct Series {
     const char* name;
     cv::Scalar colour;  // BGR
@@ -93,7 +194,9 @@ bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
                                       {"map_pts", {200, 120, 0}, true, false, nullptr},
                                       {"det_box", {160, 0, 160}, true, false, nullptr},
                                       {"motion_reg", {0, 140, 200}, true, false, nullptr},
-                                      {"plan_l1", {90, 90, 90}, true, false, nullptr}};
+                                      {"plan_l1", {90, 90, 90}, true, false, nullptr},
+                                      {"depth", {0, 160, 160}, true, false, nullptr},
+                                      {"bev_raster", {200, 0, 90}, true, false, nullptr}};
   std::vector<std::pair<const Series*, std::vector<std::pair<double, double>>>> draw;
   double x_max = 1, y_lo = 1e30, y_hi = -1e30;
   for (const auto& s : wanted) {
@@ -141,17 +244,7 @@ bool plotLossCsv(const std::string& csv_path, const std::string& png_path) {
       if (m == 1 || ly1 - ly0 <= 2)
         cv::putText(img, buf, {4, yy + 4}, font, 0.4, {60, 60, 60}, 1, cv::LINE_AA);
     }
-  for (int i = 0; i <= 5; ++i) {
-    const double x = x_max * i / 5;
-    const int xx = px(x);
-    cv::line(img, {xx, top}, {xx, h - bottom}, {235, 235, 235});
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.0f", x);
-    cv::putText(img, buf, {xx - 12, h - bottom + 18}, font, 0.4, {60, 60, 60}, 1, cv::LINE_AA);
-  }
-  cv::rectangle(img, {left, top}, {w - right, h - bottom}, {120, 120, 120});
-  cv::putText(img, "step", {w / 2 - 20, h - 12}, font, 0.5, {60, 60, 60}, 1, cv::LINE_AA);
-  cv::putText(img, "loss (log scale)", {left, 20}, font, 0.5, {60, 60, 60}, 1, cv::LINE_AA);
+  drawFrame(img, left, right, top, bottom, x_max, px, "loss (log scale)");
   int legend_y = top + 10;
   for (const auto& [s, pts] : draw) {
     std::vector<cv::Point> poly;

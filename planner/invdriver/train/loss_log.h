@@ -1,5 +1,5 @@
 // The training loss log: a CSV with one row per optimizer step (LossLog) and its log-scale plot
-// (plotLossCsv).
+// (plotLossCsv); the validation metrics' CSV (ValidationLog) and its plot.
 #pragma once
 
 #include <fstream>
@@ -28,5 +28,21 @@ class LossLog {
 
 // Draws loss.csv as a log-scale PNG (train total, validation, main terms). False if unreadable.
 bool plotLossCsv(const std::string& csv_path, const std::string& png_path);
+
+// The validation metrics' CSV (step, then each metric by name; dense_metrics.h): the header is
+// written with the first row; a resumed run keeps the rows up to its checkpoint's step.
+class ValidationLog {
+ public:
+  ValidationLog(const std::string& path, int resume_step);
+  void row(int step, const std::map<std::string, double>& metrics);
+
+ private:
+  std::string path_;
+  std::vector<std::string> kept_;  // the header and rows of a resumed run, until the first row
+  bool started_ = false;
+};
+
+// Draws a validation CSV on a linear 0-1 scale, one line with markers per metric.
+bool plotValidationCsv(const std::string& csv_path, const std::string& png_path);
 
 }  // namespace invd

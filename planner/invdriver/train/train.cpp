@@ -7,7 +7,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <sstream>
@@ -178,10 +177,10 @@ int train(const TrainOptions& o, TrainSummary* summary) {
   };
 
   // The validation losses, and the dense metrics (dense_metrics.h) where the model has them,
-  // printed and appended to STEM.val.csv (step, then each metric).
-  const std::string val_csv =
-      (out_path.parent_path() / (out_path.stem().string() + ".val.csv")).string();
-  bool val_started = false;  // a run from step 0 starts the file again
+  // printed, appended to STEM.val.csv and drawn in STEM.val.png.
+  const std::string val_stem = (out_path.parent_path() / out_path.stem()).string();
+  std::unique_ptr<ValidationLog> val_log;
+  if (lead) val_log = std::make_unique<ValidationLog>(val_stem + ".val.csv", step);
   auto validation = [&](int at) -> std::pair<double, double> {
     if (val.empty() || !lead) return {-1, -1};
     torch::NoGradGuard no_grad;
@@ -202,21 +201,11 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     module.train();
     const auto metrics = denseMetrics(counts);
     if (!metrics.empty()) {
-      const bool fresh = !fs::exists(val_csv) || (!val_started && sum.start_step == 0);
-      val_started = true;
-      std::ofstream csv_out(val_csv, fresh ? std::ios::trunc : std::ios::app);
-      if (fresh) {
-        csv_out << "step";
-        for (const auto& kv : metrics) csv_out << "," << kv.first;
-        csv_out << "\n";
-      }
-      csv_out << at;
+      val_log->row(at, metrics);
+      plotValidationCsv(val_stem + ".val.csv", val_stem + ".val.png");
       std::string line;
-      for (const auto& kv : metrics) {
-        csv_out << "," << kv.second;
+      for (const auto& kv : metrics)
         line += " " + kv.first + " " + std::to_string(kv.second).substr(0, 6);
-      }
-      csv_out << "\n";
       if (!quiet) std::fprintf(stderr, "[train] step %d val%s\n", at, line.c_str());
     }
     return {total / double(n), plan / double(n)};

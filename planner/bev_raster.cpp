@@ -115,4 +115,39 @@ BevRaster rasterize(const DatasetSample& s, const BevGrid& g) {
   return out;
 }
 
+std::vector<BevCentre> decodeCentres(const std::vector<float>& heatmap,
+                                     const std::vector<float>& boxes, const BevGrid& g,
+                                     double min_score, size_t max_count) {
+  std::vector<BevCentre> out;
+  const int w = g.width, h = g.height;
+  for (int r = 0; r < h; ++r)
+    for (int c = 0; c < w; ++c) {
+      const int i = r * w + c;
+      const float v = heatmap[size_t(i)];
+      bool peak = v >= min_score;
+      for (int nr = std::max(0, r - 1); peak && nr <= std::min(h - 1, r + 1); ++nr)
+        for (int nc = std::max(0, c - 1); peak && nc <= std::min(w - 1, c + 1); ++nc) {
+          const int n = nr * w + nc;
+          const float u = heatmap[size_t(n)];
+          if (u > v || (u == v && n < i)) peak = false;
+        }
+      if (!peak) continue;
+      const float* code = &boxes[size_t(i) * kBevBoxCode];
+      const Vec2 centre = g.centre(r, c);
+      BevCentre a;
+      a.box.x = centre.x() + code[0] * g.dx();
+      a.box.y = centre.y() + code[1] * g.dy();
+      a.box.length = std::exp(code[2]);
+      a.box.width = std::exp(code[3]);
+      a.box.yaw = std::atan2(code[4], code[5]);
+      a.velocity = {code[6], code[7]};
+      a.score = v;
+      out.push_back(a);
+    }
+  std::stable_sort(out.begin(), out.end(),
+                   [](const BevCentre& a, const BevCentre& b) { return a.score > b.score; });
+  if (out.size() > max_count) out.resize(max_count);
+  return out;
+}
+
 }  // namespace invd

@@ -52,4 +52,19 @@ struct BevRaster {
 // least a half cell).
 BevRaster rasterize(const DatasetSample& sample, const BevGrid& grid);
 
+// An agent read back from a centre heatmap: its box, velocity and the peak's value.
+struct BevCentre {
+  Box2 box;
+  Vec2 velocity{0, 0};
+  double score = 0;
+};
+
+// CenterPoint's decoding, rasterize's heatmap and boxes read backwards: each cell whose value
+// (a probability) reaches min_score and is the largest of its 3 x 3 neighbourhood (of equal
+// values the first in row-major order) is an agent, its box from the cell's code; best first,
+// at most max_count. heatmap: one value per cell; boxes: kBevBoxCode per cell, as BevRaster's.
+std::vector<BevCentre> decodeCentres(const std::vector<float>& heatmap,
+                                     const std::vector<float>& boxes, const BevGrid& grid,
+                                     double min_score = 0.05, size_t max_count = 64);
+
 }  // namespace invd

@@ -15,9 +15,11 @@
 #include <nlohmann/json.hpp>
 
 #include "planner/baselines.h"
+#include "planner/dataset.h"
 #include "planner/invdriver/fast/per_isa.h"
 #include "planner/invdriver/profile.h"
 #include "planner/invdriver/runtime.h"
+#include "planner/invdriver/train/train_bench.h"
 #include "render/memory.h"
 #include "render/scene_renderer.h"
 #include "sim/loop/scenario_runner.h"
@@ -229,6 +231,24 @@ void registerPlanner(const InvDriverConfig& config, const InvDriverConfig& gt_co
   });
 }
 
+// Training throughput on a real split: the trunk, the camera model's heads on cached BEV
+// features, and the whole camera model, one after the other in one run.
+void registerTrain(const std::string& data, int threads) {
+  const InvDriverConfig trunk = loadInvDriverConfig(sourceDir() + "/planner/configs/trunk.yaml");
+  const InvDriverConfig camera = loadInvDriverConfig(sourceDir() + "/planner/configs/camera.yaml");
+  auto add = [&](const char* name, const InvDriverConfig& config, bool cached_bev) {
+    registerPlannerCase(name, [config, data, threads, cached_bev] {
+      const TrainBenchResult r = benchTrainingSteps(config, data, cached_bev, 4, threads, 10, 2);
+      return std::vector<std::pair<const char*, double>>{{"samples_per_s", r.samples_per_s},
+                                                         {"step_ms_mean", r.step_ms_mean},
+                                                         {"step_ms_p95", r.step_ms_p95}};
+    });
+  };
+  add("train/trunk", trunk, false);
+  add("train/heads_on_cached_bev", camera, true);
+  add("train/camera_model", camera, false);
+}
+
 void registerLoop(const LoopBenchOptions& options,
                   std::shared_ptr<std::vector<LoopBenchCase>> result) {
   benchmark::RegisterBenchmark(
@@ -259,6 +279,13 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
     registerCollisionBenchmarks();
   }
   if (area == "render") registerRender();
+  if (area == "train") {
+    if (a.data.empty() || listShards(a.data).empty()) {
+      std::fprintf(stderr, "bench train: --data must name a split recorded with images\n");
+      return 2;
+    }
+    registerTrain(a.data, a.threads);
+  }
   InvDriverConfig cpu;
   if (area == "planner") {
     cpu = loadInvDriverConfig(sourceDir() + "/planner/configs/cpu.yaml");
@@ -329,6 +356,15 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
         for (size_t i = 0; i < profile.ops.size() && i < 10; ++i)
           out["top_ops_self_ms"][profile.ops[i].op] = profile.ops[i].self_ms;
       }
+      std::printf("%s\n", out.dump(2).c_str());
+      return 0;
+    }
+    if (area == "train") {
+      for (const char* c : {"trunk", "heads_on_cached_bev", "camera_model"})
+        for (const char* k : {"samples_per_s", "step_ms_mean", "step_ms_p95"})
+          out[std::string(c) + "_" + k] = get(std::string("train/") + c + "/" + k);
+      out["kernel_isa"] = kernelIsa();
+      out["blas_core"] = blasCore();
       std::printf("%s\n", out.dump(2).c_str());
       return 0;
     }

@@ -41,8 +41,10 @@ struct RunArgs {
 
 struct TrainArgs {
   std::string config = "planner/configs/cpu.yaml", data, eval, out;
-  std::string init;        // start from these weights (fine-tuning)
-  std::string prior_from;  // ego-MLP checkpoint for a plan_prior model's prior
+  std::string init;                     // start from these weights (fine-tuning)
+  std::vector<std::string> init_parts;  // or from the fitting tensors of these checkpoints
+  std::string prior_from;               // ego-MLP checkpoint for a plan_prior model's prior
+  std::string bev_cache;  // the trunk's cached BEV features of --data (cache-features)
   bool resume = false, ego_mlp = false;
   int threads = 2, seed = 0, batch = 2, steps = 3000, warmup = 200, stage1_steps = 0;
   int oversample_turns = 1, oversample_braking = 1, oversample_stopping = 1;  // of rare samples
@@ -75,6 +77,14 @@ void checkWeights(const std::string& planner, const std::string& weights, const 
 int cmdTrain(const TrainArgs& args);
 InvDriverConfig loadInvDriverConfig(const std::string& path);
 int cmdEval(const EvalArgs& args);
+
+// invdrive cache-features: a camera checkpoint's BEV features of a split, for training the
+// decoders, motion and planning on them (planner/invdriver/train/bev_cache.h).
+struct CacheFeaturesArgs {
+  std::string weights, data, out;
+  int threads = 2, batch = 4;
+};
+int cmdCacheFeatures(const CacheFeaturesArgs& args);
 
 struct DatasetArgs {
   std::string target;  // suite (dataset) or scenario (dataset-one)
@@ -154,10 +164,11 @@ int cmdDatasetPreview(const std::string& dir, const std::string& out, int count)
 int cmdDagger(const std::string& config, int rounds, const std::string& out_dir,
               const std::string& program, bool dist = false, const std::string& dist_store = "");
 struct BenchArgs {
-  std::string area;      // sim | render | planner | loop
+  std::string area;      // sim | render | planner | loop | train
   bool json = false;     // one JSON object of named figures instead of tables
   bool profile = false;  // planner: also the operator-by-operator profile and multiply-adds
   std::string weights;   // loop: InVDriver checkpoint (default: the shipped one)
+  std::string data;      // train: a split with images (a camera dataset)
   int threads = 2;       // planner, loop: torch threads
   std::vector<std::string> benchmark_args;  // passed to Google Benchmark
 };

@@ -9,6 +9,7 @@
 
 #include "planner/invdriver/eval/open_loop.h"
 #include "planner/invdriver/learned_planners.h"
+#include "planner/invdriver/train/bev_cache.h"
 #include "planner/invdriver/train/distributed.h"
 #include "planner/invdriver/train/train.h"
 #include "sim/loop/config.h"
@@ -86,7 +87,9 @@ int cmdTrain(const TrainArgs& a) {
   o.seed = uint64_t(a.seed);
   o.resume = a.resume;
   o.init_from = a.init;
+  o.init_parts = a.init_parts;
   o.prior_from = a.prior_from;
+  o.bev_cache = a.bev_cache;
   o.batch_size = a.batch;
   o.steps = a.steps;
   o.lr = a.lr;
@@ -182,6 +185,20 @@ int cmdEval(const EvalArgs& a) {
     return 2;
   }
   return evaluate(o) == 0 ? 0 : 2;
+}
+
+int cmdCacheFeatures(const CacheFeaturesArgs& a) {
+  if (listShards(a.data).empty()) {
+    spdlog::error("{}: no shards", a.data);
+    return 2;
+  }
+  BevCacheOptions o;
+  o.weights = a.weights;
+  o.data_dir = a.data;
+  o.out = a.out;
+  o.threads = a.threads;
+  o.batch_size = a.batch;
+  return writeBevCache(o) == 0 ? 0 : 2;
 }
 
 }  // namespace invd

@@ -217,6 +217,13 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--init", tr.init, "start from this checkpoint's weights (fine-tune)")
       ->check(CLI::ExistingFile);
   train_cmd
+      ->add_option("--init-parts", tr.init_parts,
+                   "start from the tensors of these checkpoints that fit by name and shape, "
+                   "later over earlier (comma-separated)")
+      ->delimiter(',')
+      ->check(CLI::ExistingFile)
+      ->excludes("--init");
+  train_cmd
       ->add_option("--prior-from", tr.prior_from,
                    "ego-MLP checkpoint: the plan prior of a plan_prior model")
       ->check(CLI::ExistingFile);
@@ -255,6 +262,22 @@ int main(int argc, char** argv) {
   train_cmd->add_option("--dist-store", tr.dist_store,
                         "with --dist: rendezvous through this file on a shared filesystem");
 
+  train_cmd
+      ->add_option("--bev-cache", tr.bev_cache,
+                   "read the BEV features of --data from this cache (cache-features)")
+      ->check(CLI::ExistingFile);
+
+  invd::CacheFeaturesArgs cf;
+  auto* cf_cmd = app.add_subcommand("cache-features",
+                                    "cache a camera checkpoint's BEV features of a split (fp16)");
+  cf_cmd->add_option("--weights", cf.weights, "InVDriver camera checkpoint (the trunk)")
+      ->required()
+      ->check(CLI::ExistingFile);
+  cf_cmd->add_option("--data", cf.data, "split folder")->required()->check(CLI::ExistingDirectory);
+  cf_cmd->add_option("--out", cf.out, "cache file")->required();
+  cf_cmd->add_option("--threads", cf.threads, "torch threads")->check(CLI::Range(1, 64));
+  cf_cmd->add_option("--batch", cf.batch, "samples per forward pass")->check(CLI::Range(1, 256));
+
   invd::CheckpointConfigArgs cc;
   auto* cc_cmd = app.add_subcommand("checkpoint-config",
                                     "show a checkpoint's config, or write it again with overrides");
@@ -278,9 +301,11 @@ int main(int argc, char** argv) {
 
   invd::BenchArgs bench;
   auto* bench_cmd = app.add_subcommand("bench", "benchmarks (Google Benchmark)");
-  bench_cmd->add_option("area", bench.area, "sim, render, planner or loop")
+  bench_cmd->add_option("area", bench.area, "sim, render, planner, loop or train")
       ->required()
-      ->check(CLI::IsMember({"sim", "render", "planner", "loop"}));
+      ->check(CLI::IsMember({"sim", "render", "planner", "loop", "train"}));
+  bench_cmd->add_option("--data", bench.data, "train: a split recorded with images")
+      ->check(CLI::ExistingDirectory);
   bench_cmd->add_flag("--json", bench.json, "print one JSON object of named figures");
   bench_cmd->add_flag("--profile", bench.profile,
                       "planner: also where a call's time goes, operator by operator, and its "
@@ -325,6 +350,7 @@ int main(int argc, char** argv) {
                              dagger_store);
     if (*eval_cmd) return invd::cmdEval(ev);
     if (*cc_cmd) return invd::cmdCheckpointConfig(cc);
+    if (*cf_cmd) return invd::cmdCacheFeatures(cf);
     if (*table_cmd) return invd::cmdTable(table_files);
     if (*cmp_cmd) return invd::cmdCompare(cmp, selfPath());
     if (*ablate_cmd) return invd::cmdAblate(ablate_file, ablate_out, selfPath(), ablate_dry);

@@ -8,7 +8,7 @@ invd_library(invd_invdriver
     train/train_state.cpp train/loss_log.cpp eval/open_loop.cpp
     eval/open_loop_geometry.cpp eval/open_loop_ap.cpp eval/open_loop_eval.cpp eval/open_loop_report.cpp
     eval/open_loop_draw.cpp eval/image_swap_probe.cpp eval/decode.cpp model/perception_noise.cpp model/gt_perception.cpp
-    gt_planner.cpp eval/agent_removal_probe.cpp train/distributed.cpp train/dense_metrics.cpp
+    gt_planner.cpp eval/agent_removal_probe.cpp train/distributed.cpp train/dense_metrics.cpp train/bev_cache.cpp train/train_bench.cpp
   DEPS invd_planner invd_world nlohmann_json::nlohmann_json Boost::headers Eigen3::Eigen
     ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 # at::parallel_for is a header template that uses OpenMP only where the including file is
@@ -24,7 +24,7 @@ invd_torch_pch(invd_invdriver fast/kernel_switch.cpp model/intra_attention.cpp m
   model/bev_encoder.cpp model/map_decoder.cpp model/agent_decoder.cpp model/motion_decoder.cpp model/planning_head.cpp model/route_frame.cpp model/model.cpp
  train/losses.cpp train/plan_constraints.cpp inference.cpp bench.cpp profile.cpp train/batch.cpp ego_mlp.cpp ego_mlp_planner.cpp train/train.cpp
   train/trainee.cpp train/train_state.cpp eval/open_loop.cpp eval/image_swap_probe.cpp eval/decode.cpp model/gt_perception.cpp
-  train/dense_metrics.cpp)
+  train/dense_metrics.cpp train/bev_cache.cpp train/train_bench.cpp)
 # Unity builds: each folder's LibTorch files compile as one translation unit, so that LibTorch's
 # inline code is instantiated and compiled once per group instead of once per file (the library
 # from scratch without ccache on 2 cores: 277 s -> 151 s wall). A change to one file then rebuilds
@@ -36,7 +36,7 @@ if(INVD_UNITY)
   set(unity_groups
     "perception:model/backbone.cpp,model/depth_head.cpp,model/bev_encoder.cpp,model/bev_heads.cpp,model/map_decoder.cpp,model/agent_decoder.cpp,model/gt_perception.cpp"
     "model:model/intra_attention.cpp,model/layers.cpp,model/motion_decoder.cpp,model/planning_head.cpp,model/route_frame.cpp,model/model.cpp,fast/kernel_switch.cpp"
-    "train:train/losses.cpp,train/plan_constraints.cpp,train/batch.cpp,train/train.cpp,train/trainee.cpp,train/train_state.cpp,train/dense_metrics.cpp"
+    "train:train/losses.cpp,train/plan_constraints.cpp,train/batch.cpp,train/train.cpp,train/trainee.cpp,train/train_state.cpp,train/dense_metrics.cpp,train/bev_cache.cpp,train/train_bench.cpp"
     "run:inference.cpp,bench.cpp,profile.cpp,ego_mlp.cpp,ego_mlp_planner.cpp,eval/open_loop.cpp,eval/image_swap_probe.cpp,eval/decode.cpp")
   foreach(group IN LISTS unity_groups)
     string(REPLACE ":" ";" parts "${group}")

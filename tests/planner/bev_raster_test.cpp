@@ -1,4 +1,5 @@
-// Dense BEV targets: a hand-made sample rasterises to known cells.
+// Dense BEV targets: a hand-made sample rasterises to known cells, and its centre heatmap and
+// boxes decode back to its agents.
 #include "planner/bev_raster.h"
 
 #include <gtest/gtest.h>
@@ -90,6 +91,37 @@ TEST(BevRaster, TheDrivableMaskIsTheMajorityOfItsCellsInEachGridCell) {
     for (int c = 0; c < 50; ++c)
       EXPECT_EQ(r.cells[kDrivable][size_t(row * 50 + c)], row < 12 ? 1 : 0) << row << ", " << c;
   }
+}
+
+TEST(BevRaster, ItsCentreHeatmapAndBoxesDecodeBackToTheAgents) {
+  DatasetSample s = handMade();
+  SampleAgent truck;  // two cells from the car's: a second peak, not suppressed by the car's
+  truck.cls = AgentClass::truck;
+  truck.box = {8.7, -2.3, 0.4, 7.0, 2.5};
+  s.agents.push_back(truck);
+  const BevRaster r = rasterize(s, BevGrid{});
+  const std::vector<BevCentre> found = decodeCentres(r.heatmap, r.boxes, r.grid, 0.5);
+  ASSERT_EQ(found.size(), 3u);
+  for (const SampleAgent& a : s.agents) {
+    const BevCentre* match = nullptr;
+    for (const BevCentre& f : found)
+      if ((f.box.centre() - a.box.centre()).norm() < 1e-4) match = &f;
+    ASSERT_NE(match, nullptr) << a.box.x << ", " << a.box.y;
+    EXPECT_FLOAT_EQ(float(match->score), 1.f);
+    EXPECT_NEAR(match->box.length, a.box.length, 1e-4);
+    EXPECT_NEAR(match->box.width, a.box.width, 1e-4);
+    EXPECT_NEAR(match->box.yaw, a.box.yaw, 1e-5);
+    EXPECT_NEAR((match->velocity - a.velocity).norm(), 0, 1e-5);
+  }
+  // A lower threshold admits the Gaussians' shoulders only where they are a local maximum:
+  // none here; a cap keeps the best.
+  EXPECT_EQ(decodeCentres(r.heatmap, r.boxes, r.grid, 0.01).size(), 3u);
+  EXPECT_EQ(decodeCentres(r.heatmap, r.boxes, r.grid, 0.5, 2).size(), 2u);
+  // A plateau of equal values is one agent, not nine.
+  std::vector<float> flat(r.heatmap.size(), 0.f);
+  for (int row = 3; row <= 5; ++row)
+    for (int col = 3; col <= 5; ++col) flat[size_t(row * 50 + col)] = 0.7f;
+  EXPECT_EQ(decodeCentres(flat, r.boxes, r.grid, 0.5).size(), 1u);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/ego_mlp.h"
@@ -319,6 +320,44 @@ TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
   EXPECT_TRUE(fs::exists(dir + "/eval/open_loop.md"));
   EXPECT_TRUE(fs::exists(dir + "/eval/bev_00.png"));
   EXPECT_TRUE(fs::exists(dir + "/eval/bev_01.png"));
+  fs::remove_all(dir);
+}
+
+// A trunk (dense heads, no decoders, no plan) is evaluated on its rasters and its centre
+// heatmap's peaks; it has no planning rows.
+TEST(OpenLoop, ATrunkIsEvaluatedOnItsDenseHeads) {
+  torch::set_num_threads(1);
+  torch::manual_seed(0);
+  const std::string dir = tempDir("openloop-trunk");
+  writeSyntheticShard(dir + "/data", "a", 0, 3, 64, 36);
+  InvDriverConfig c = tinyConfig();
+  c.bev_heads = true;
+  c.trunk_only = true;
+  InvDriverModel model(c);
+  saveCheckpoint(dir + "/trunk.pt", model);
+  EvalOptions o;
+  o.weights = dir + "/trunk.pt";
+  o.data_dir = dir + "/data";
+  o.out_dir = dir + "/eval";
+  o.threads = 1;
+  o.bev_images = 1;
+  ASSERT_EQ(evaluate(o), 0);
+  std::ifstream in_json(dir + "/eval/open_loop.json");
+  const auto j = nlohmann::json::parse(in_json);
+  EXPECT_FALSE(j["planners"].contains("invdriver"));
+  EXPECT_TRUE(j["planners"].contains("constant-velocity"));
+  const auto& d = j["dense"];
+  ASSERT_TRUE(d.is_object());
+  EXPECT_EQ(d["samples"], 3);
+  for (const char* k : {"iou_divider", "iou_boundary", "iou_vehicle", "heatmap_det_ap_agnostic"}) {
+    ASSERT_TRUE(d[k].is_number()) << k;
+    EXPECT_GE(d[k].get<double>(), 0.0) << k;
+    EXPECT_LE(d[k].get<double>(), 1.0) << k;
+  }
+  EXPECT_FALSE(d.contains("iou_drivable"));  // the synthetic samples carry no drivable mask
+  std::ifstream md(dir + "/eval/open_loop.md");
+  const std::string text((std::istreambuf_iterator<char>(md)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("## Dense BEV heads"), std::string::npos);
   fs::remove_all(dir);
 }
 

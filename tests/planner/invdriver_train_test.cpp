@@ -14,6 +14,7 @@
 #include "planner/invdriver/ego_mlp.h"
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/train/train.h"
+#include "planner/invdriver/train/trainee.h"
 
 namespace invd {
 namespace {
@@ -171,6 +172,45 @@ TEST_F(InvDriverTrain, NonFiniteLossStopsAndKeepsTheCheckpoint) {
   EXPECT_NE(err.find("not finite"), std::string::npos) << err;
   EXPECT_EQ(fs::last_write_time(o.out), before);
   EXPECT_EQ(fs::file_size(o.out), size);
+}
+
+// A camera model started from a camera checkpoint and a ground-truth one: each tensor comes
+// from the last checkpoint with that name and shape; none that the camera one lacks stays new.
+TEST(InvDriverInitFromParts, EachTensorComesFromTheLastCheckpointThatFits) {
+  const std::string dir = tempDir("initparts");
+  InvDriverConfig cam = tinyConfig(), gt = tinyConfig();
+  gt.perception = "ground_truth";
+  torch::manual_seed(1);
+  InvDriverModel a(cam);
+  torch::manual_seed(2);
+  InvDriverModel b(gt);
+  saveCheckpoint(dir + "/cam.pt", a);
+  saveCheckpoint(dir + "/gt.pt", b);
+  torch::manual_seed(3);
+  InvDriverModel c(cam);
+  const PartsTaken taken = initFromParts(*c, {dir + "/cam.pt", dir + "/gt.pt"});
+  ASSERT_EQ(taken.counts.size(), 2u);
+  EXPECT_TRUE(taken.fresh.empty());
+  const auto pa = a->named_parameters(), pb = b->named_parameters();
+  size_t from_b = 0;
+  for (const auto& kv : c->named_parameters()) {
+    const torch::Tensor* in_b = pb.find(kv.key());
+    const bool b_fits = in_b && in_b->sizes() == kv.value().sizes();
+    from_b += b_fits;
+    EXPECT_TRUE(torch::equal(kv.value(), b_fits ? *in_b : pa[kv.key()])) << kv.key();
+  }
+  EXPECT_GT(from_b, 0u);  // motion and planning
+  EXPECT_GT(taken.counts[1], 0u);
+  EXPECT_GE(taken.counts[0], c->named_parameters().size());
+  // What no checkpoint has stays as the seed made it, and is named.
+  InvDriverConfig wider = cam;
+  wider.bev_heads = true;
+  InvDriverModel d(wider);
+  const PartsTaken partial = initFromParts(*d, {dir + "/cam.pt"});
+  ASSERT_FALSE(partial.fresh.empty());
+  for (const auto& name : partial.fresh) EXPECT_EQ(name.rfind("bev_heads.", 0), 0u) << name;
+  EXPECT_THROW(initFromParts(*d, {dir + "/missing.pt"}), std::exception);
+  std::filesystem::remove_all(dir);
 }
 
 TEST(InvDriverTrainSchedule, WarmupThenCosine) {

@@ -5,6 +5,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "planner/baselines.h"
 #include "planner/invdriver/ego_mlp.h"
@@ -14,6 +15,7 @@
 #include "planner/invdriver/runtime.h"
 #include "planner/invdriver/train/batch.h"
 #include "planner/invdriver/train/dataset_index.h"
+#include "planner/invdriver/train/dense_metrics.h"
 
 namespace invd {
 namespace fs = std::filesystem;
@@ -68,6 +70,33 @@ std::vector<OpenLoopPrediction> egoMlpPredictions(EgoMlp& mlp, const std::vector
   return out;
 }
 
+// The dense heads' agents, one prediction per sample: the centre heatmap's peaks
+// (decodeCentres), every class as car, for the class-agnostic detection AP.
+std::vector<OpenLoopPrediction> heatmapPredictions(const BevHeadsOutput& dense,
+                                                   const InvDriverConfig& cfg) {
+  const BevGrid g = modelBevGrid(cfg);
+  const auto heat = torch::sigmoid(dense.heatmap).cpu().contiguous();       // (B, 1, H, W)
+  const auto boxes = dense.boxes.cpu().permute({0, 2, 3, 1}).contiguous();  // (B, H, W, code)
+  const size_t cells = size_t(g.width) * size_t(g.height);
+  std::vector<OpenLoopPrediction> out(size_t(heat.size(0)));
+  for (size_t b = 0; b < out.size(); ++b) {
+    const float* h = heat[int64_t(b)].data_ptr<float>();
+    const float* bx = boxes[int64_t(b)].data_ptr<float>();
+    OpenLoopPrediction& p = out[b];
+    p.perception = true;
+    for (const BevCentre& c : decodeCentres(std::vector<float>(h, h + cells),
+                                            std::vector<float>(bx, bx + cells * kBevBoxCode), g)) {
+      Agent a;
+      a.box = c.box;
+      a.velocity = c.velocity;
+      a.speed = c.velocity.norm();
+      p.agents.push_back(a);
+      p.agent_scores.push_back(c.score);
+    }
+  }
+  return out;
+}
+
 // The samples drawn: `count` spread evenly, each in the middle of its slice.
 std::vector<size_t> drawnSamples(size_t samples, int count) {
   std::vector<size_t> at;
@@ -117,6 +146,10 @@ int evaluate(const EvalOptions& o) {
   ImageSwapProbe probe;       // camera perception: does the plan read the images?
   AgentRemovalProbe removal;  // ground-truth perception: does it read the lead vehicle?
   const bool gt = model && groundTruthPerception(cfg);
+  // The dense heads (a trunk: no decoders, no plan): raster IoU, depth and heatmap detections.
+  const bool dense = model && cfg.bev_heads, planned = model && !cfg.trunk_only;
+  std::map<std::string, double> dense_counts;
+  OpenLoopEvaluator ev_heatmap(o.metrics);
   const size_t bs = size_t(std::max(1, o.batch_size));
   const auto t_start = std::chrono::steady_clock::now();
   try {
@@ -127,15 +160,19 @@ int evaluate(const EvalOptions& o) {
         handles.push_back(data.get(idx[j]));
         refs.push_back(handles.back().ref());
       }
-      std::vector<OpenLoopPrediction> inv(refs.size()), mlp_p(refs.size());
+      std::vector<OpenLoopPrediction> inv(refs.size()), mlp_p(refs.size()), heat(refs.size());
       torch::NoGradGuard no_grad;
       if (model) {
         const Batch batch = makeBatch(refs, cfg, !gt);
         const auto t0 = std::chrono::steady_clock::now();
         const ModelOutput out = model->forward(batch.input);
         model_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        inv = decodePredictions(out, batch.input.command, cfg);
-        if (refs.size() > 1 && !gt) probe.add(out, model, batch.input, cfg);
+        if (planned) inv = decodePredictions(out, batch.input.command, cfg);
+        if (refs.size() > 1 && !gt && planned) probe.add(out, model, batch.input, cfg);
+        if (dense) {
+          addCounts(denseCounts(out, batch.targets, cfg), &dense_counts);
+          heat = heatmapPredictions(out.dense, cfg);
+        }
         for (const SampleRef& ref : refs) {
           if (!gt) break;
           const uint64_t key = noiseKey(ref.first->scenario, ref.first->seed, ref.second->time);
@@ -153,11 +190,12 @@ int evaluate(const EvalOptions& o) {
         const DatasetSample& s = *refs[j].second;
         const OpenLoopPrediction cvp = constantVelocity(cv_planner, s);
         ev_cv.add(s, cvp);
-        if (model) ev_model.add(s, inv[j]);
+        if (planned) ev_model.add(s, inv[j]);
+        if (dense) ev_heatmap.add(s, heat[j]);
         if (mlp) ev_mlp.add(s, mlp_p[j]);
         const auto drawn = std::find(draw_at.begin(), draw_at.end(), i + j);
         if (drawn == draw_at.end()) continue;
-        const OpenLoopPrediction& shown = model ? inv[j] : mlp ? mlp_p[j] : cvp;
+        const OpenLoopPrediction& shown = planned ? inv[j] : dense ? heat[j] : mlp ? mlp_p[j] : cvp;
         char name[64];
         std::snprintf(name, sizeof name, "bev_%02zu.png", size_t(drawn - draw_at.begin()));
         char title[160];
@@ -181,12 +219,12 @@ int evaluate(const EvalOptions& o) {
   r.samples = idx.size();
   r.weights = o.weights;
   r.ego_mlp_weights = o.ego_mlp_weights;
-  if (model) r.planners.emplace_back("invdriver", ev_model.all.result());
+  if (planned) r.planners.emplace_back("invdriver", ev_model.all.result());
   r.planners.emplace_back("constant-velocity", ev_cv.all.result());
   if (mlp) r.planners.emplace_back("ego-mlp", ev_mlp.all.result());
   for (const Command c : {Command::left, Command::right, Command::straight}) {
     const std::string tag = std::string(", ") + toString(c);
-    if (model)
+    if (planned)
       r.by_command.emplace_back("invdriver" + tag, ev_model.by_command[size_t(c)].result());
     r.by_command.emplace_back("constant-velocity" + tag, ev_cv.by_command[size_t(c)].result());
     if (mlp) r.by_command.emplace_back("ego-mlp" + tag, ev_mlp.by_command[size_t(c)].result());
@@ -194,11 +232,16 @@ int evaluate(const EvalOptions& o) {
   for (const bool slows : {true, false}) {
     const std::string tag = slows ? ", lead, expert slows" : ", lead, expert does not slow";
     auto pick = [&](PlannerFigures& f) { return (slows ? f.lead_slows : f.lead_keeps).result(); };
-    if (model) r.by_situation.emplace_back("invdriver" + tag, pick(ev_model));
+    if (planned) r.by_situation.emplace_back("invdriver" + tag, pick(ev_model));
     r.by_situation.emplace_back("constant-velocity" + tag, pick(ev_cv));
     if (mlp) r.by_situation.emplace_back("ego-mlp" + tag, pick(ev_mlp));
   }
   r.invdriver = bool(model);
+  if (dense) {
+    r.dense = nlohmann::json(denseMetrics(dense_counts));
+    r.dense["samples"] = idx.size();
+    r.dense["heatmap_det_ap_agnostic"] = ev_heatmap.result()["det_ap_agnostic"];
+  }
   r.model_seconds = model_secs;
   r.image_swap = probe.result();
   r.agent_removal = removal.result();

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "planner/bev_raster.h"
+
 namespace invd {
 namespace fs = std::filesystem;
 using nlohmann::json;
@@ -47,6 +49,30 @@ std::string openLoopMarkdown(const OpenLoopRows& rows) {
   return s.str();
 }
 
+std::string denseMarkdown(const json& d) {
+  std::ostringstream s;
+  s << "## Dense BEV heads\n\nIoU of each raster (a cell predicted where its sigmoid reaches "
+       "0.5), the depth head's absolute relative error and the centre heatmap's peaks as "
+       "class-agnostic detections (nuScenes AP over 0.5, 1, 2 and 4 m), on "
+    << d.value("samples", 0) << " samples.\n\n|";
+  std::vector<std::string> keys;
+  for (const char* n : kBevRasterNames) keys.push_back(std::string("iou_") + n);
+  keys.push_back("depth_abs_rel");
+  keys.push_back("heatmap_det_ap_agnostic");
+  for (const auto& k : keys) s << " " << k << " |";
+  s << "\n|";
+  for (size_t i = 0; i < keys.size(); ++i) s << "---:|";
+  s << "\n|";
+  for (const auto& k : keys) {
+    const json v = d.value(k, json(nullptr));
+    char buf[32] = "–";
+    if (v.is_number()) std::snprintf(buf, sizeof buf, "%.3f", v.get<double>());
+    s << " " << buf << " |";
+  }
+  s << "\n";
+  return s.str();
+}
+
 void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
   json j;
   j["split"] = r.split;
@@ -63,6 +89,7 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
     j["invdriver_ms_per_sample"] = 1000 * r.model_seconds / double(r.samples);
   if (r.invdriver) j["invdriver_image_swap"] = r.image_swap;
   if (r.invdriver) j["invdriver_agent_removal"] = r.agent_removal;
+  if (!r.dense.is_null()) j["dense"] = r.dense;
   j["seconds"] = r.seconds;
   std::ofstream(fs::path(dir) / "open_loop.json") << j.dump(2) << "\n";
   std::ofstream md(fs::path(dir) / "open_loop.md");
@@ -79,6 +106,7 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
      << "## With a lead vehicle (0-30 m ahead on the ego's lane)\n\n"
      << "The expert slows: its 3 s path is at least 3 m shorter than the current speed's.\n\n"
      << openLoopMarkdown(r.by_situation) << "\n";
+  if (!r.dense.is_null()) md << denseMarkdown(r.dense);
   if (r.invdriver && !r.agent_removal.is_null()) {
     const json& ar = r.agent_removal;
     char line[320];

@@ -17,6 +17,8 @@ const std::vector<std::string>& openLoopFigureNames();
 // One Markdown table: a row per planner, a column per figure (– where null; smoothness with
 // the ground truth's in brackets).
 std::string openLoopMarkdown(const OpenLoopRows& rows);
+// The dense heads' table of OpenLoopReport::dense.
+std::string denseMarkdown(const nlohmann::json& dense);
 
 struct OpenLoopReport {
   std::string split, weights, ego_mlp_weights;
@@ -27,7 +29,10 @@ struct OpenLoopReport {
   double model_seconds = 0;      // InVDriver forward passes in all
   nlohmann::json image_swap;     // ImageSwapProbe::result() (camera perception)
   nlohmann::json agent_removal;  // AgentRemovalProbe::result() (ground-truth perception)
-  double seconds = 0;            // the whole evaluation
+  // With dense BEV heads: denseMetrics (iou_NAME, depth_abs_rel), samples and
+  // heatmap_det_ap_agnostic (the centre heatmap's peaks as detections); null without.
+  nlohmann::json dense;
+  double seconds = 0;  // the whole evaluation
 };
 
 // Writes DIR/open_loop.json and DIR/open_loop.md.

@@ -30,6 +30,33 @@ InvDriverModelImpl::InvDriverModelImpl(const InvDriverConfig& config) : config_(
 InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const ModelInput& in,
                                                                      ModelOutput& out) {
   const auto& c = config_;
+  if (in.bev.defined()) {
+    TORCH_CHECK(in.bev.dim() == 4 && in.bev.size(1) == c.embed_dim &&
+                    in.bev.size(2) == c.bev_size_y && in.bev.size(3) == c.bev_size_x,
+                "InvDriverModel: bev must be (B, ", c.embed_dim, ", ", c.bev_size_y, ", ",
+                c.bev_size_x, ")");
+    out.bev = in.bev;
+  } else {
+    encodeBev(in, out);
+  }
+  if (c.trunk_only) return {};
+  out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(out.bev); });
+  out.agents = profiledStage("invd::agent_decoder", [&] { return agent_decoder(out.bev); });
+  out.map_points = out.map.points;
+  out.map_logits = out.map.logits;
+  out.agent_logits = out.agents.logits;
+  out.agent_boxes = out.agents.boxes;
+  // Instance positions for positional encodings come from the predictions (no gradient).
+  return {out.agents.features,
+          out.agents.centres01.detach(),
+          out.map.instance_features,
+          out.map.points.mean(2).detach(),
+          {},
+          {}};
+}
+
+void InvDriverModelImpl::encodeBev(const ModelInput& in, ModelOutput& out) {
+  const auto& c = config_;
   TORCH_CHECK(in.images.dim() == 5 && in.images.size(1) == c.num_cameras && in.images.size(2) == 3,
               "InvDriverModel: images must be (B, ", c.num_cameras, ", 3, H, W)");
   torch::Tensor stride8, depth_probs;
@@ -46,20 +73,6 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
     return bev_encoder(feats, in.intrinsics, in.extrinsics, depth_probs);
   });
   if (bev_heads) out.dense = profiledStage("invd::bev_heads", [&] { return bev_heads(out.bev); });
-  if (c.trunk_only) return {};
-  out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(out.bev); });
-  out.agents = profiledStage("invd::agent_decoder", [&] { return agent_decoder(out.bev); });
-  out.map_points = out.map.points;
-  out.map_logits = out.map.logits;
-  out.agent_logits = out.agents.logits;
-  out.agent_boxes = out.agents.boxes;
-  // Instance positions for positional encodings come from the predictions (no gradient).
-  return {out.agents.features,
-          out.agents.centres01.detach(),
-          out.map.instance_features,
-          out.map.points.mean(2).detach(),
-          {},
-          {}};
 }
 
 InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveGroundTruth(const ModelInput& in,

@@ -30,6 +30,9 @@ struct ModelInput {
   torch::Tensor route;       // (B, 6, 2): the route ahead, ego frame, metres (route_points)
   // perception: ground_truth reads this instead of the images (which it leaves undefined).
   GroundTruthScene gt;
+  // (B, d, Hb, Wb): the trunk's BEV features (a BevCache's): given, camera perception starts
+  // from them and reads no images (backbone, depth head, BEV encoder and dense heads are skipped).
+  torch::Tensor bev;
 };
 
 struct ModelOutput {
@@ -77,6 +80,8 @@ class InvDriverModelImpl : public torch::nn::Module {
     torch::Tensor agent_mask, map_mask;  // undefined for camera perception
   };
   SceneQueries perceiveCameras(const ModelInput& in, ModelOutput& out);
+  // Images -> out.bev, with the depth head's logits and the dense heads' outputs.
+  void encodeBev(const ModelInput& in, ModelOutput& out);
   SceneQueries perceiveGroundTruth(const ModelInput& in, ModelOutput& out);
 
   InvDriverConfig config_;

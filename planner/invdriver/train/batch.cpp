@@ -337,7 +337,7 @@ torch::Tensor depthTargets(const Shard& shard, const DatasetSample& s, const Inv
   return out;
 }
 
-void addBevTargets(const DatasetSample& s, const InvDriverConfig& cfg, SampleTargets* t) {
+BevGrid modelBevGrid(const InvDriverConfig& cfg) {
   BevGrid g;
   g.width = cfg.bev_size_x;
   g.height = cfg.bev_size_y;
@@ -345,6 +345,11 @@ void addBevTargets(const DatasetSample& s, const InvDriverConfig& cfg, SampleTar
   g.x_max = cfg.range_x_max;
   g.y_min = cfg.range_y_min;
   g.y_max = cfg.range_y_max;
+  return g;
+}
+
+void addBevTargets(const DatasetSample& s, const InvDriverConfig& cfg, SampleTargets* t) {
+  const BevGrid g = modelBevGrid(cfg);
   const BevRaster r = rasterize(s, g);
   const int64_t h = g.height, w = g.width;
   t->bev_rasters = torch::empty({kBevRasterChannels, h, w});

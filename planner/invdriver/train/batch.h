@@ -7,6 +7,7 @@
 #include <utility>
 #include <vector>
 
+#include "planner/bev_raster.h"
 #include "planner/dataset.h"
 #include "planner/invdriver/model/config.h"
 #include "planner/invdriver/model/model.h"
@@ -58,6 +59,9 @@ torch::Tensor depthTargets(const Shard& shard, const DatasetSample& sample,
 
 // The BevRaster of a sample on the config's BEV grid as the targets' bev_* tensors.
 void addBevTargets(const DatasetSample& sample, const InvDriverConfig& cfg, SampleTargets* t);
+
+// The model's BEV grid: bev_size_x x bev_size_y cells over the config's range.
+BevGrid modelBevGrid(const InvDriverConfig& cfg);
 
 // A route ahead (sim/world/route_ahead.h) as (6, 2) float; throws ShardError naming `where` if it
 // does not hold six points (samples of shard versions before 4).

@@ -14,6 +14,7 @@
 
 #include "planner/invdriver/runtime.h"
 #include "planner/invdriver/train/batch.h"
+#include "planner/invdriver/train/bev_cache.h"
 #include "planner/invdriver/train/dataset_index.h"
 #include "planner/invdriver/train/dense_metrics.h"
 #include "planner/invdriver/train/distributed.h"
@@ -125,6 +126,19 @@ int train(const TrainOptions& o, TrainSummary* summary) {
               << o.oversampling.braking << ", " << pool.stopping_samples << " stopping samples x"
               << o.oversampling.stopping << ": " << epoch_size << " draws per epoch from "
               << data.size() << " samples\n";
+  std::unique_ptr<BevCache> cache;
+  if (!o.bev_cache.empty()) {
+    if (o.ego_mlp || groundTruthPerception(o.model))
+      return fail("a BEV cache needs a camera-perception InVDriver");
+    try {
+      cache = std::make_unique<BevCache>(o.bev_cache, data, o.model);
+    } catch (const std::exception& e) {
+      return fail(e.what());
+    }
+    if (!quiet)
+      std::cerr << "train: the BEV features come from " << o.bev_cache
+                << ": the backbone, depth head, BEV encoder and dense heads stay as loaded\n";
+  }
   std::vector<std::shared_ptr<Shard>> val;
   try {
     val = validationSamples(o.eval_dir, size_t(std::max(0, o.eval_samples)));
@@ -154,7 +168,8 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     std::cerr << "train: no resume state at " << sidecar << "; starting from step 0\n";
   }
   if (step == 0) {
-    const std::string why = loadStartingWeights(*trainee, o.init_from, o.prior_from, quiet);
+    const std::string why =
+        loadStartingWeights(*trainee, o.init_from, o.init_parts, o.prior_from, quiet);
     if (!why.empty()) return fail(why);
   }
   if (o.group) {  // every rank starts from rank 0's weights (and buffers)
@@ -213,7 +228,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
 
   // The epoch orders in use (a batch may straddle two epochs).
   std::unordered_map<uint64_t, std::vector<size_t>> orders;
-  auto sampleAt = [&](uint64_t k) {
+  auto indexAt = [&](uint64_t k) {
     const uint64_t epoch = k / epoch_size;
     auto it = orders.find(epoch);
     if (it == orders.end()) {
@@ -223,7 +238,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
                                                        : data.epochOrder(o.seed, epoch))
                .first;
     }
-    return data.get(it->second[size_t(k % epoch_size)]);
+    return it->second[size_t(k % epoch_size)];
   };
 
   const auto loop_start = Clock::now();
@@ -250,14 +265,18 @@ int train(const TrainOptions& o, TrainSummary* summary) {
       static_cast<torch::optim::AdamWOptions&>(g.options()).lr(lr);
     std::vector<SampleHandle> handles;
     std::vector<SampleRef> refs;
+    std::vector<size_t> indices;
     for (int j = 0; j < o.batch_size; ++j) {
-      handles.push_back(sampleAt(globalSampleIndex(step, j, o.batch_size, rank, world)));
+      indices.push_back(indexAt(globalSampleIndex(step, j, o.batch_size, rank, world)));
+      handles.push_back(data.get(indices.back()));
       refs.push_back(handles.back().ref());
     }
     const bool plan_losses = step >= o.stage1_steps;
     LossTerms terms;
     try {
-      terms = trainee->losses(makeBatch(refs, batch_cfg, trainee->needsImages()), plan_losses);
+      Batch batch = makeBatch(refs, batch_cfg, trainee->needsImages() && !cache);
+      if (cache) batch.input.bev = cache->read(indices);
+      terms = trainee->losses(batch, plan_losses);
     } catch (const std::exception& e) {
       return fail("step " + std::to_string(step + 1) + ": " + e.what());
     }

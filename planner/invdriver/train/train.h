@@ -6,6 +6,7 @@
 #include <functional>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "planner/invdriver/ego_mlp.h"
 #include "planner/invdriver/model/config.h"
@@ -33,10 +34,17 @@ struct TrainOptions {
   // A fresh run starts from this checkpoint's weights (same architecture), not from the seed's
   // initialisation: DAgger's fine-tuning. The optimizer and schedule start afresh.
   std::string init_from;
+  // Or it starts from the tensors of these checkpoints that fit the model by name and shape,
+  // whatever their configs (initFromParts in trainee.h), later ones over earlier ones.
+  std::vector<std::string> init_parts;
   // A fresh run of a plan_prior model loads this ego-MLP checkpoint into the prior (after
   // init_from) and zeroes the decoder head's output layer (initPlanPrior).
   std::string prior_from;
 
+  // A BevCache of data_dir (bev_cache.h): training batches read the trunk's BEV features from
+  // it instead of the images, so backbone, depth head, BEV encoder and dense heads keep the
+  // weights they start with; validation still runs the whole model on the images. Empty: none.
+  std::string bev_cache;
   Oversampling oversampling;  // rare cases repeated per epoch (needs preload)
 
   int batch_size = 2;

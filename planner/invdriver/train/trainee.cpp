@@ -1,6 +1,8 @@
 #include "planner/invdriver/train/trainee.h"
 
 #include <iostream>
+#include <list>
+#include <set>
 
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/train/batch.h"
@@ -107,8 +109,71 @@ std::unique_ptr<Trainee> makeEgoMlpTrainee(const EgoMlpConfig& config) {
   return std::make_unique<EgoMlpTrainee>(config);
 }
 
+namespace {
+
+// The archive's tensor at a dotted name (through its nested archives); undefined if absent.
+torch::Tensor readNested(torch::serialize::InputArchive& root, const std::string& name,
+                         bool buffer) {
+  std::list<torch::serialize::InputArchive> chain;  // stable addresses as it grows
+  torch::serialize::InputArchive* at = &root;
+  size_t start = 0;
+  for (size_t dot = name.find('.'); dot != std::string::npos; dot = name.find('.', start)) {
+    chain.emplace_back();
+    if (!at->try_read(name.substr(start, dot - start), chain.back())) return {};
+    at = &chain.back();
+    start = dot + 1;
+  }
+  torch::Tensor t;
+  if (!at->try_read(name.substr(start), t, buffer)) return {};
+  return t;
+}
+
+}  // namespace
+
+PartsTaken initFromParts(torch::nn::Module& module, const std::vector<std::string>& paths) {
+  torch::NoGradGuard no_grad;
+  PartsTaken taken;
+  std::set<std::string> loaded;
+  for (const std::string& path : paths) {
+    torch::serialize::InputArchive archive;
+    archive.load_from(path);
+    size_t n = 0;
+    auto take = [&](const std::string& name, torch::Tensor& dst, bool buffer) {
+      const torch::Tensor src = readNested(archive, name, buffer);
+      if (!src.defined() || src.sizes() != dst.sizes()) return;
+      dst.copy_(src);
+      loaded.insert(name);
+      ++n;
+    };
+    for (auto& p : module.named_parameters(true)) take(p.key(), p.value(), false);
+    for (auto& b : module.named_buffers(true)) take(b.key(), b.value(), true);
+    taken.counts.push_back(n);
+  }
+  for (auto& p : module.named_parameters(true))
+    if (!loaded.count(p.key())) taken.fresh.push_back(p.key());
+  return taken;
+}
+
 std::string loadStartingWeights(Trainee& trainee, const std::string& init_from,
+                                const std::vector<std::string>& init_parts,
                                 const std::string& prior_from, bool quiet) {
+  if (!init_from.empty() && !init_parts.empty())
+    return "start from one checkpoint (init_from) or from parts (init_parts), not both";
+  if (!init_parts.empty()) {
+    PartsTaken taken;
+    try {
+      taken = initFromParts(trainee.module(), init_parts);
+    } catch (const std::exception& e) {
+      return std::string("cannot start from the parts: ") + e.what();
+    }
+    if (!quiet) {
+      for (size_t i = 0; i < init_parts.size(); ++i)
+        std::cerr << "train: " << taken.counts[i] << " tensors from " << init_parts[i] << "\n";
+      std::cerr << "train: " << taken.fresh.size() << " parameters are new (in none):";
+      for (const auto& name : taken.fresh) std::cerr << " " << name;
+      std::cerr << "\n";
+    }
+  }
   if (!init_from.empty()) {
     std::vector<std::string> fresh;
     try {

@@ -55,10 +55,23 @@ std::unique_ptr<Trainee> makeInvDriverTrainee(const InvDriverConfig& config);
 // The ego-status MLP ("ego-mlp"): L1 on the valid future steps. Checkpoints as saveEgoMlp.
 std::unique_ptr<Trainee> makeEgoMlpTrainee(const EgoMlpConfig& config);
 
-// A fresh run's starting weights: those of the checkpoint `init_from` (Trainee::initFrom), then
-// the ego-MLP `prior_from` in the plan prior; empty paths are skipped. Returns why it failed
-// (empty: done); unless `quiet`, tells stderr what it loaded.
+// Copies into `module` every parameter and buffer whose name and shape one of the checkpoints
+// has, whatever its config, later checkpoints over earlier ones (the camera InVDriver from the
+// trunk's perception and the ground-truth model's prediction and planning). Returns how many
+// tensors came from each checkpoint and the names that none had; throws naming a checkpoint that
+// does not read.
+struct PartsTaken {
+  std::vector<size_t> counts;      // per checkpoint, in order
+  std::vector<std::string> fresh;  // as the seed initialised them
+};
+PartsTaken initFromParts(torch::nn::Module& module, const std::vector<std::string>& paths);
+
+// A fresh run's starting weights: those of the checkpoint `init_from` (Trainee::initFrom) or
+// the tensors of `init_parts` (initFromParts), then the ego-MLP `prior_from` in the plan prior;
+// empty paths are skipped. Returns why it failed (empty: done); unless `quiet`, tells stderr
+// what it loaded.
 std::string loadStartingWeights(Trainee& trainee, const std::string& init_from,
+                                const std::vector<std::string>& init_parts,
                                 const std::string& prior_from, bool quiet);
 
 }  // namespace invd

@@ -233,15 +233,18 @@ void registerPlanner(const InvDriverConfig& config, const InvDriverConfig& gt_co
 
 // Training throughput on a real split: the trunk, the camera model's heads on cached BEV
 // features, and the whole camera model, one after the other in one run.
-void registerTrain(const std::string& data, int threads) {
+void registerTrain(const std::string& data, int batch, int threads) {
   const InvDriverConfig trunk = loadInvDriverConfig(sourceDir() + "/planner/configs/trunk.yaml");
   const InvDriverConfig camera = loadInvDriverConfig(sourceDir() + "/planner/configs/camera.yaml");
   auto add = [&](const char* name, const InvDriverConfig& config, bool cached_bev) {
-    registerPlannerCase(name, [config, data, threads, cached_bev] {
-      const TrainBenchResult r = benchTrainingSteps(config, data, cached_bev, 4, threads, 10, 2);
-      return std::vector<std::pair<const char*, double>>{{"samples_per_s", r.samples_per_s},
-                                                         {"step_ms_mean", r.step_ms_mean},
-                                                         {"step_ms_p95", r.step_ms_p95}};
+    registerPlannerCase(name, [config, data, batch, threads, cached_bev] {
+      const TrainBenchResult r =
+          benchTrainingSteps(config, data, cached_bev, batch, threads, 10, 2);
+      return std::vector<std::pair<const char*, double>>{
+          {"samples_per_s", r.samples_per_s}, {"step_ms_mean", r.step_ms_mean},
+          {"step_ms_p95", r.step_ms_p95},     {"batch_ms", r.batch_ms},
+          {"forward_ms", r.forward_ms},       {"loss_ms", r.loss_ms},
+          {"backward_ms", r.backward_ms},     {"optimizer_ms", r.optimizer_ms}};
     });
   };
   add("train/trunk", trunk, false);
@@ -284,7 +287,7 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       std::fprintf(stderr, "bench train: --data must name a split recorded with images\n");
       return 2;
     }
-    registerTrain(a.data, a.threads);
+    registerTrain(a.data, a.batch, a.threads);
   }
   InvDriverConfig cpu;
   if (area == "planner") {
@@ -310,6 +313,15 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
                   kernelIsa(), blasCore().c_str());
   }
   if (area == "loop" && !json) std::printf("\n%s", loopBenchMarkdown(*loop_result).c_str());
+  if (area == "train" && a.profile && !json) {
+    const InvDriverConfig camera =
+        loadInvDriverConfig(sourceDir() + "/planner/configs/camera.yaml");
+    std::printf(
+        "\nOne training step of the camera model's heads on cached BEV features "
+        "(batch %d):\n\n%s",
+        a.batch,
+        profileMarkdown(profileTrainingSteps(camera, a.data, true, a.batch, a.threads)).c_str());
+  }
   if (json) {
     nlohmann::json out;
     if (area == "loop") {
@@ -361,7 +373,8 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
     }
     if (area == "train") {
       for (const char* c : {"trunk", "heads_on_cached_bev", "camera_model"})
-        for (const char* k : {"samples_per_s", "step_ms_mean", "step_ms_p95"})
+        for (const char* k : {"samples_per_s", "step_ms_mean", "step_ms_p95", "batch_ms",
+                              "forward_ms", "loss_ms", "backward_ms", "optimizer_ms"})
           out[std::string(c) + "_" + k] = get(std::string("train/") + c + "/" + k);
       out["kernel_isa"] = kernelIsa();
       out["blas_core"] = blasCore();

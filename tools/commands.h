@@ -169,6 +169,7 @@ struct BenchArgs {
   bool profile = false;  // planner: also the operator-by-operator profile and multiply-adds
   std::string weights;   // loop: InVDriver checkpoint (default: the shipped one)
   std::string data;      // train: a split with images (a camera dataset)
+  int batch = 4;         // train: samples per step
   int threads = 2;       // planner, loop: torch threads
   std::vector<std::string> benchmark_args;  // passed to Google Benchmark
 };

@@ -306,10 +306,13 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"sim", "render", "planner", "loop", "train"}));
   bench_cmd->add_option("--data", bench.data, "train: a split recorded with images")
       ->check(CLI::ExistingDirectory);
+  bench_cmd->add_option("--batch", bench.batch, "train: samples per step")
+      ->check(CLI::Range(1, 256));
   bench_cmd->add_flag("--json", bench.json, "print one JSON object of named figures");
   bench_cmd->add_flag("--profile", bench.profile,
                       "planner: also where a call's time goes, operator by operator, and its "
-                      "multiply-adds");
+                      "multiply-adds; train: the same for a step of the heads on cached "
+                      "features");
   bench_cmd->add_option("--weights", bench.weights, "loop: InVDriver checkpoint")
       ->check(CLI::ExistingFile);
   bench_cmd->add_option("--threads", bench.threads, "planner, loop: torch threads")

@@ -187,15 +187,9 @@ ComputeCeiling measureComputeCeiling(int threads) {
   return c;
 }
 
-InferenceProfile profileInference(const InvDriverConfig& config, int threads, int iterations,
-                                  int warmup, bool reference_kernels) {
-  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
-  InvDriverPlannerOptions opts;
-  opts.threads = threads;
-  opts.reference_kernels = reference_kernels;
-  InvDriverPlanner planner(config, rig, opts);
-  const Observation obs = syntheticObservation(rig);
-  for (int i = 0; i < warmup; ++i) planner.plan(obs);
+InferenceProfile profileCalls(const std::function<void()>& call, int threads, int iterations,
+                              int warmup) {
+  for (int i = 0; i < warmup; ++i) call();
   InferenceProfile p;
   p.threads = threads;
   p.iterations = std::max(1, iterations);
@@ -203,7 +197,7 @@ InferenceProfile profileInference(const InvDriverConfig& config, int threads, in
   {
     StageTimer timer(stage_ms);
     const auto t0 = Clock::now();
-    for (int i = 0; i < p.iterations; ++i) planner.plan(obs);
+    for (int i = 0; i < p.iterations; ++i) call();
     p.unprofiled_call_ms =
         std::chrono::duration<double, std::milli>(Clock::now() - t0).count() / p.iterations;
   }
@@ -214,7 +208,7 @@ InferenceProfile profileInference(const InvDriverConfig& config, int threads, in
         torch::profiler::impl::ProfilerState::CPU, /*report_input_shapes=*/shapes,
         /*profile_memory=*/false, /*with_stack=*/false, /*with_flops=*/shapes));
     const auto t0 = Clock::now();
-    for (int i = 0; i < p.iterations; ++i) planner.plan(obs);
+    for (int i = 0; i < p.iterations; ++i) call();
     const double ms = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
     return std::make_pair(prof::disableProfilerLegacy(), ms);
   };
@@ -244,6 +238,17 @@ InferenceProfile profileInference(const InvDriverConfig& config, int threads, in
             [](const OpProfileRow& a, const OpProfileRow& b) { return a.self_ms > b.self_ms; });
   p.ceiling = measureComputeCeiling(threads);
   return p;
+}
+
+InferenceProfile profileInference(const InvDriverConfig& config, int threads, int iterations,
+                                  int warmup, bool reference_kernels) {
+  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
+  InvDriverPlannerOptions opts;
+  opts.threads = threads;
+  opts.reference_kernels = reference_kernels;
+  InvDriverPlanner planner(config, rig, opts);
+  const Observation obs = syntheticObservation(rig);
+  return profileCalls([&] { planner.plan(obs); }, threads, iterations, warmup);
 }
 
 std::string profileMarkdown(const InferenceProfile& p, size_t top) {

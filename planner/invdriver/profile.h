@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct InferenceProfile {
 };
 
 ComputeCeiling measureComputeCeiling(int threads);
+
+// Profiles `call` (after `warmup` unprofiled calls), run on `threads` threads.
+InferenceProfile profileCalls(const std::function<void()>& call, int threads, int iterations,
+                              int warmup);
 
 // Profiles InvDriverPlanner::plan on the synthetic frames of benchInference (bench.h), after
 // `warmup` unprofiled calls. The profiler's own overhead inflates the times a little.

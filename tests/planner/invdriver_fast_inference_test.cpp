@@ -62,6 +62,27 @@ TEST(SmallMatmul, LeavesEverythingElseToTorch) {
   EXPECT_TRUE(w.grad().defined());
 }
 
+// In training the grouped attention's products and their gradients take the own loop too; the
+// gradients agree with LibTorch's, where the shapes fit and where they do not.
+TEST(SmallMatmul, GradientsAgreeWithTorchMatmul) {
+  torch::manual_seed(3);
+  for (const auto& [m, k, n] : {std::tuple{20, 16, 20}, {20, 20, 16}, {100, 16, 100}}) {
+    const auto a0 = torch::randn({4, 6, m, k}), b0 = torch::randn({4, 6, k, n});
+    const auto w = torch::randn({4, 6, m, n});
+    auto grads = [&](bool own) {
+      auto a = a0.clone().requires_grad_(), b = b0.clone().requires_grad_();
+      auto y = own ? batchedMatmul(a, b) : torch::matmul(a, b);
+      (y * w).sum().backward();
+      return std::tuple{y.detach(), a.grad(), b.grad()};
+    };
+    const auto [y1, ga1, gb1] = grads(true);
+    const auto [y2, ga2, gb2] = grads(false);
+    EXPECT_LT(maxDiff(y1, y2), 1e-4) << m << "x" << k << "x" << n;
+    EXPECT_LT(maxDiff(ga1, ga2), 1e-4) << m << "x" << k << "x" << n;
+    EXPECT_LT(maxDiff(gb1, gb2), 1e-4) << m << "x" << k << "x" << n;
+  }
+}
+
 TEST(SoftmaxLastDim, MatchesTorchSoftmaxAtEveryLength) {
   torch::manual_seed(6);
   torch::NoGradGuard no_grad;

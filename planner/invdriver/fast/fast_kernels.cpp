@@ -2,6 +2,7 @@
 
 #include <ATen/Parallel.h>
 #include <ATen/record_function.h>
+#include <torch/csrc/autograd/custom_function.h>
 
 #include <algorithm>
 #include <cmath>
@@ -217,7 +218,7 @@ int parallelForThreads(int64_t tasks) {
 
 bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b) {
   if (a.dim() < 3 || a.dim() != b.dim()) return false;
-  if (torch::GradMode::is_enabled()) return false;  // training keeps LibTorch's exact kernels
+  if (torch::GradMode::is_enabled()) return false;  // batchedMatmul's custom function then
   if (a.scalar_type() != torch::kFloat || b.scalar_type() != torch::kFloat) return false;
   if (!a.device().is_cpu() || !b.device().is_cpu()) return false;
   for (int64_t d = 0; d + 2 < a.dim(); ++d)
@@ -228,7 +229,36 @@ bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b) {
   return count >= kMinMatrices && m * k * n <= kMaxMacs && k <= kMaxInner && n <= kMaxCols;
 }
 
+namespace {
+
+// The product for training: the forward and both gradients (dA = dC b^T, dB = a^T dC) through
+// batchedMatmul, which runs with autograd off inside a custom function and so takes its own
+// loop wherever each product's shapes fit it.
+struct SmallMatmulFunction : public torch::autograd::Function<SmallMatmulFunction> {
+  static torch::Tensor forward(torch::autograd::AutogradContext* ctx, const torch::Tensor& a,
+                               const torch::Tensor& b) {
+    ctx->save_for_backward({a, b});
+    return batchedMatmul(a, b);
+  }
+  static torch::autograd::variable_list backward(torch::autograd::AutogradContext* ctx,
+                                                 torch::autograd::variable_list grads) {
+    const auto saved = ctx->get_saved_variables();
+    const torch::Tensor g = grads[0].contiguous();
+    return {batchedMatmul(g, saved[1].transpose(-2, -1)),
+            batchedMatmul(saved[0].transpose(-2, -1), g)};
+  }
+};
+
+}  // namespace
+
 torch::Tensor batchedMatmul(const torch::Tensor& a, const torch::Tensor& b) {
+  if (torch::GradMode::is_enabled()) {
+    const bool fits = [&] {
+      torch::NoGradGuard shapes_only;
+      return usesSmallMatmul(a, b);
+    }();
+    return fits ? SmallMatmulFunction::apply(a, b) : torch::matmul(a, b);
+  }
   if (!usesSmallMatmul(a, b)) return torch::matmul(a, b);
   RECORD_FUNCTION(kSmallMatmulProfileName, std::vector<c10::IValue>({a, b}));  // for the profiler
   const int64_t m = a.size(-2), k = a.size(-1), n = b.size(-1);

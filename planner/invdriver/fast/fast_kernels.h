@@ -2,8 +2,8 @@
 // call per matrix through the dispatcher (three tensor views each), which dominates for the
 // grouped intra-instance attention's hundreds of 20x16 matrices; its softmax over the last
 // dimension is 3-4x slower than max, exp and sum when that dimension is short (sampling weights,
-// 4-6) or long (inter-instance scores, 100). All of them only with autograd off (inference,
-// evaluation), so that training runs LibTorch's kernels exactly as before.
+// 4-6) or long (inter-instance scores, 100). All of them with autograd off (inference,
+// evaluation); batchedMatmul also in training, its gradients through the same loop.
 #pragma once
 
 #include <torch/torch.h>
@@ -11,15 +11,18 @@
 namespace invd {
 
 // a (..., m, k) @ b (..., k, n), equal leading dimensions. Takes its own register-blocked loop
-// (compiled for AVX-512, AVX2 and SSE2, chosen at load time) when autograd is off, both are
-// float32 on the CPU, there are at least 8 matrices, k <= 128, n <= 32 and each product is at
-// most 64^3 multiply-adds; otherwise torch::matmul. Results agree to float rounding.
+// (compiled for AVX-512, AVX2 and SSE2, chosen at load time) when both are float32 on the CPU,
+// there are at least 8 matrices, k <= 128, n <= 32 and each product is at most 64^3
+// multiply-adds; otherwise torch::matmul. With autograd on, such a product is a custom autograd
+// function whose two gradient products take the same loop where they fit. Results and
+// gradients agree with torch::matmul's to float rounding.
 torch::Tensor batchedMatmul(const torch::Tensor& a, const torch::Tensor& b);
 
 // The profiler's name of that path (profile.cpp counts its multiply-adds from the shapes).
 inline constexpr const char* kSmallMatmulProfileName = "invd.batched_matmul";
 
-// Whether batchedMatmul takes its own path for these operands (tests, benchmarks).
+// Whether batchedMatmul takes its own path for these operands with autograd off (tests,
+// benchmarks); false with autograd on.
 bool usesSmallMatmul(const torch::Tensor& a, const torch::Tensor& b);
 
 // Multi-head scaled dot-product attention in one pass, for inference: per matrix n and head h,

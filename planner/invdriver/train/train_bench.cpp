@@ -6,56 +6,118 @@
 #include <chrono>
 #include <stdexcept>
 
+#include "planner/invdriver/model/model.h"
 #include "planner/invdriver/runtime.h"
 #include "planner/invdriver/train/batch.h"
 #include "planner/invdriver/train/dataset_index.h"
-#include "planner/invdriver/train/trainee.h"
+#include "planner/invdriver/train/losses.h"
 
 namespace invd {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+InvDriverModel seededModel(const InvDriverConfig& config) {
+  torch::manual_seed(0);
+  return InvDriverModel(config);
+}
+
+// Optimizer steps of a fresh model on the split's samples in turn, as train() takes them.
+class TrainStepper {
+ public:
+  TrainStepper(const InvDriverConfig& config, const std::string& data_dir, bool cached_bev,
+               int batch, int threads)
+      : config_(config),
+        data_(data_dir, /*preload=*/false),
+        cached_bev_(cached_bev),
+        batch_(batch),
+        model_(seededModel(config)),
+        params_(model_->parameters()),
+        optimizer_(params_, torch::optim::AdamWOptions(1e-4).weight_decay(0.01)) {
+    torch::set_num_threads(std::max(1, threads));
+    retainFreedMemory();
+    if (data_.size() == 0) throw std::runtime_error(data_dir + ": no samples under shards/");
+    model_->train();
+  }
+
+  // parts (nullable) += the milliseconds of: the batch, forward, losses, backward, optimizer.
+  void step(double* parts) {
+    auto t = Clock::now();
+    auto lap = [&](int part) {
+      const auto now = Clock::now();
+      if (parts) parts[part] += std::chrono::duration<double, std::milli>(now - t).count();
+      t = now;
+    };
+    std::vector<SampleHandle> handles;
+    std::vector<SampleRef> refs;
+    for (int j = 0; j < batch_; ++j) {
+      handles.push_back(data_.get(next_++ % data_.size()));
+      refs.push_back(handles.back().ref());
+    }
+    Batch b = makeBatch(refs, config_, !cached_bev_);
+    if (cached_bev_)
+      b.input.bev =
+          torch::randn({batch_, config_.embed_dim, config_.bev_size_y, config_.bev_size_x});
+    lap(0);
+    const ModelOutput out = model_->forward(b.input);
+    lap(1);
+    const LossTerms terms = computeLosses(out, b.targets, config_, true);
+    lap(2);
+    optimizer_.zero_grad();
+    terms.at("total").backward();
+    lap(3);
+    torch::nn::utils::clip_grad_norm_(params_, 35.0);
+    optimizer_.step();
+    lap(4);
+  }
+
+ private:
+  InvDriverConfig config_;
+  ShardDataset data_;
+  bool cached_bev_;
+  int batch_;
+  size_t next_ = 0;
+  InvDriverModel model_;
+  std::vector<torch::Tensor> params_;
+  torch::optim::AdamW optimizer_;
+};
+
+}  // namespace
 
 TrainBenchResult benchTrainingSteps(const InvDriverConfig& config, const std::string& data_dir,
                                     bool cached_bev, int batch, int threads, int iterations,
                                     int warmup) {
-  torch::set_num_threads(std::max(1, threads));
-  retainFreedMemory();
-  const ShardDataset data(data_dir, /*preload=*/false);
-  if (data.size() == 0) throw std::runtime_error(data_dir + ": no samples under shards/");
-  torch::manual_seed(0);
-  auto trainee = makeInvDriverTrainee(config);
-  auto params = trainee->module().parameters();
-  torch::optim::AdamW optimizer(params, torch::optim::AdamWOptions(1e-4).weight_decay(0.01));
-  trainee->module().train();
+  TrainStepper stepper(config, data_dir, cached_bev, batch, threads);
+  for (int i = 0; i < warmup; ++i) stepper.step(nullptr);
   std::vector<double> ms;
-  size_t next = 0;
-  for (int it = 0; it < warmup + iterations; ++it) {
-    const auto t0 = std::chrono::steady_clock::now();
-    std::vector<SampleHandle> handles;
-    std::vector<SampleRef> refs;
-    for (int j = 0; j < batch; ++j) {
-      handles.push_back(data.get(next++ % data.size()));
-      refs.push_back(handles.back().ref());
-    }
-    Batch b = makeBatch(refs, config, !cached_bev);
-    if (cached_bev)
-      b.input.bev = torch::randn({batch, config.embed_dim, config.bev_size_y, config.bev_size_x});
-    const LossTerms terms = trainee->losses(b, true);
-    optimizer.zero_grad();
-    terms.at("total").backward();
-    torch::nn::utils::clip_grad_norm_(params, 35.0);
-    optimizer.step();
-    const double dt =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    if (it >= warmup) ms.push_back(dt);
+  double parts[5] = {0, 0, 0, 0, 0};
+  for (int i = 0; i < std::max(1, iterations); ++i) {
+    const auto t0 = Clock::now();
+    stepper.step(parts);
+    ms.push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
   }
   TrainBenchResult r;
   r.batch = batch;
   r.threads = threads;
-  r.iterations = iterations;
+  r.iterations = int(ms.size());
   for (double v : ms) r.step_ms_mean += v / double(ms.size());
   std::sort(ms.begin(), ms.end());
   r.step_ms_p95 = ms[std::min(ms.size() - 1, size_t(0.95 * double(ms.size())))];
   r.samples_per_s = 1000.0 * batch / std::max(r.step_ms_mean, 1e-9);
+  const double n = double(ms.size());
+  r.batch_ms = parts[0] / n;
+  r.forward_ms = parts[1] / n;
+  r.loss_ms = parts[2] / n;
+  r.backward_ms = parts[3] / n;
+  r.optimizer_ms = parts[4] / n;
   return r;
+}
+
+InferenceProfile profileTrainingSteps(const InvDriverConfig& config, const std::string& data_dir,
+                                      bool cached_bev, int batch, int threads, int iterations,
+                                      int warmup) {
+  TrainStepper stepper(config, data_dir, cached_bev, batch, threads);
+  return profileCalls([&] { stepper.step(nullptr); }, threads, iterations, warmup);
 }
 
 }  // namespace invd

@@ -191,6 +191,7 @@ TEST(InvDriverInitFromParts, EachTensorComesFromTheLastCheckpointThatFits) {
   const PartsTaken taken = initFromParts(*c, {dir + "/cam.pt", dir + "/gt.pt"});
   ASSERT_EQ(taken.counts.size(), 2u);
   EXPECT_TRUE(taken.fresh.empty());
+  EXPECT_TRUE(taken.reshaped.empty());
   const auto pa = a->named_parameters(), pb = b->named_parameters();
   size_t from_b = 0;
   for (const auto& kv : c->named_parameters()) {
@@ -209,6 +210,14 @@ TEST(InvDriverInitFromParts, EachTensorComesFromTheLastCheckpointThatFits) {
   const PartsTaken partial = initFromParts(*d, {dir + "/cam.pt"});
   ASSERT_FALSE(partial.fresh.empty());
   for (const auto& name : partial.fresh) EXPECT_EQ(name.rfind("bev_heads.", 0), 0u) << name;
+  EXPECT_TRUE(partial.reshaped.empty());
+  // A tensor of another shape is not taken, and is named.
+  InvDriverConfig wide_ffn = cam;
+  wide_ffn.ffn_dim = cam.ffn_dim * 2;
+  InvDriverModel e(wide_ffn);
+  const PartsTaken reshaped = initFromParts(*e, {dir + "/cam.pt"});
+  ASSERT_FALSE(reshaped.reshaped.empty());
+  EXPECT_EQ(reshaped.reshaped[0].rfind(dir + "/cam.pt: ", 0), 0u) << reshaped.reshaped[0];
   EXPECT_THROW(initFromParts(*d, {dir + "/missing.pt"}), std::exception);
   std::filesystem::remove_all(dir);
 }

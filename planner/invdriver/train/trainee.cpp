@@ -140,7 +140,11 @@ PartsTaken initFromParts(torch::nn::Module& module, const std::vector<std::strin
     size_t n = 0;
     auto take = [&](const std::string& name, torch::Tensor& dst, bool buffer) {
       const torch::Tensor src = readNested(archive, name, buffer);
-      if (!src.defined() || src.sizes() != dst.sizes()) return;
+      if (!src.defined()) return;
+      if (src.sizes() != dst.sizes()) {
+        taken.reshaped.push_back(path + ": " + name);
+        return;
+      }
       dst.copy_(src);
       loaded.insert(name);
       ++n;
@@ -172,6 +176,8 @@ std::string loadStartingWeights(Trainee& trainee, const std::string& init_from,
       std::cerr << "train: " << taken.fresh.size() << " parameters are new (in none):";
       for (const auto& name : taken.fresh) std::cerr << " " << name;
       std::cerr << "\n";
+      for (const auto& name : taken.reshaped)
+        std::cerr << "train: not taken, another shape: " << name << "\n";
     }
   }
   if (!init_from.empty()) {

@@ -63,6 +63,8 @@ std::unique_ptr<Trainee> makeEgoMlpTrainee(const EgoMlpConfig& config);
 struct PartsTaken {
   std::vector<size_t> counts;      // per checkpoint, in order
   std::vector<std::string> fresh;  // as the seed initialised them
+  // "checkpoint: name" for each tensor a checkpoint has under the name in another shape.
+  std::vector<std::string> reshaped;
 };
 PartsTaken initFromParts(torch::nn::Module& module, const std::vector<std::string>& paths);
 

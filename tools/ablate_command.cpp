@@ -114,6 +114,12 @@ class Steps {
     if (!t.validation.empty()) train.insert(train.end(), {"--eval", t.validation});
     if (!t.init.empty()) train.insert(train.end(), {"--init", t.init});
     if (!t.prior_from.empty()) train.insert(train.end(), {"--prior-from", t.prior_from});
+    if (!t.init_parts.empty()) {
+      std::string parts;
+      for (const std::string& p : t.init_parts) parts += (parts.empty() ? "" : ",") + p;
+      train.insert(train.end(), {"--init-parts", parts});
+    }
+    if (!t.bev_cache.empty()) train.insert(train.end(), {"--bev-cache", t.bev_cache});
     if (!step(row.name, seed, "train", p.train_done, train, p.train_log, false, p.weights))
       return false;
     const AblationOpenLoop& o = c_.open_loop;

@@ -56,7 +56,16 @@ class Map {
   // A path relative to the file's folder; "" stays "". Data folders (`must_exist` false) may
   // be made after the file is written; cmdAblate checks them before it runs.
   std::string path(const std::string& k, bool required, bool directory, bool must_exist = true) {
-    const std::string v = value<std::string>(k, "", required);
+    return resolve(k, value<std::string>(k, "", required), directory, must_exist);
+  }
+  // A list of existing files, each relative to the file's folder.
+  std::vector<std::string> files(const std::string& k) {
+    std::vector<std::string> out;
+    for (const std::string& v : value<std::vector<std::string>>(k, {}))
+      out.push_back(resolve(k, v, false, true));
+    return out;
+  }
+  std::string resolve(const std::string& k, const std::string& v, bool directory, bool must_exist) {
     if (v.empty()) return v;
     const std::string p =
         fs::absolute(fs::path(file_).parent_path() / v).lexically_normal().string();
@@ -152,6 +161,10 @@ AblationConfig loadAblation(const std::string& path) {
   t.validation = rec.path("validation", false, true, false);
   t.init = rec.path("init", false, false);
   t.prior_from = rec.path("prior_from", false, false);
+  t.init_parts = rec.files("init_parts");
+  if (!t.init.empty() && !t.init_parts.empty())
+    fail(path, rec.get("init_parts"), "recipe.init_parts", "give init or init_parts, not both");
+  t.bev_cache = rec.path("bev_cache", false, false, false);  // may be written after the file
   t.steps = int(rec.number("steps", t.steps, 1, 1e7));
   t.batch = int(rec.number("batch", t.batch, 1, 256));
   t.warmup = int(rec.number("warmup", t.warmup, 0, 1e7));
@@ -210,6 +223,8 @@ nlohmann::json toJson(const AblationConfig& c) {
             {"validation", t.validation},
             {"init", t.init},
             {"prior_from", t.prior_from},
+            {"init_parts", t.init_parts},
+            {"bev_cache", t.bev_cache},
             {"steps", t.steps},
             {"batch", t.batch},
             {"warmup", t.warmup},

@@ -22,6 +22,10 @@ struct AblationRow {
 struct AblationRecipe {
   std::string data, validation;  // training and validation split folders (validation optional)
   std::string init, prior_from;  // optional checkpoints (fine-tuning, an ego-MLP plan prior)
+  // Optional: every row starts from the fitting tensors of these checkpoints (train
+  // --init-parts; the shared camera trunk) and trains on a BEV cache of `data` (--bev-cache).
+  std::vector<std::string> init_parts;
+  std::string bev_cache;
   int steps = 3000, batch = 2, warmup = 100, stage1_steps = 600, eval_every = 500, threads = 2;
   int oversample_turns = 1, oversample_braking = 1;  // passed to train when not 1
   double lr = 4e-4, checkpoint_minutes = 5;

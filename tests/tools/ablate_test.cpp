@@ -107,6 +107,39 @@ TEST(Ablate, BadFileNamesTheKey) {
   fs::remove_all(t.dir);
 }
 
+// Rows on the shared trunk: every row starts from the trunk's tensors and reads its BEV cache.
+TEST(Ablate, ARecipeOnTheTrunkNamesItsPartsAndItsCache) {
+  const Tiny t = makeTiny("ablate_trunk");
+  write(t.dir / "trunk.pt", "x");
+  write(t.dir / "gt.pt", "x");
+  const std::string recipe = "recipe: {data: train, ";
+  const std::string text = read(t.file);
+  ASSERT_NE(text.find(recipe), std::string::npos);
+  auto with = [&](const std::string& keys) {
+    std::string changed = text;
+    changed.replace(changed.find(recipe), recipe.size(), recipe + keys + ", ");
+    write(t.dir / "trunk.yaml", changed);
+    return (t.dir / "trunk.yaml").string();
+  };
+  const AblationConfig c = loadAblation(with("init_parts: [trunk.pt, gt.pt], bev_cache: c.bev"));
+  ASSERT_EQ(c.recipe.init_parts.size(), 2u);
+  EXPECT_EQ(c.recipe.init_parts[1], (t.dir / "gt.pt").lexically_normal().string());
+  EXPECT_EQ(c.recipe.bev_cache, (t.dir / "c.bev").lexically_normal().string());  // not yet there
+  EXPECT_EQ(toJson(c)["recipe"]["init_parts"].size(), 2u);
+  auto refusal = [&](const std::string& keys) {
+    try {
+      loadAblation(with(keys));
+    } catch (const std::exception& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_NE(refusal("init_parts: [missing.pt]").find("recipe.init_parts: no such file"),
+            std::string::npos);
+  EXPECT_NE(refusal("init: trunk.pt, init_parts: [gt.pt]").find("not both"), std::string::npos);
+  fs::remove_all(t.dir);
+}
+
 TEST(Ablate, AMissingSplitIsRefusedBeforeAnythingRuns) {
   const Tiny t = makeTiny("ablate_nodata");
   fs::remove_all(t.dir / "train");

@@ -104,10 +104,6 @@ double mean(const std::vector<double>& v) {
   return v.empty() ? 0.0 : s / double(v.size());
 }
 
-std::pair<double, double> meanAndP95(const std::vector<double>& v) {
-  return {mean(v), percentile(v, 0.95)};
-}
-
 // Wall times (ms) of `iterations` runs of `a` and `b`, alternating, each first on every other
 // round, so that neither gains from the other's warm caches. `after_a` runs after each `a`.
 std::pair<std::vector<double>, std::vector<double>> timeAlternately(
@@ -263,6 +259,10 @@ GroundTruthPlanningBenchResult benchGroundTruthPlanning(const InvDriverConfig& c
   r.parameters = planner.parameterCount();
   std::tie(r.ms_mean, r.ms_p95) = meanAndP95(ms);
   return r;
+}
+
+std::pair<double, double> meanAndP95(const std::vector<double>& v) {
+  return {mean(v), percentile(v, 0.95)};
 }
 
 }  // namespace invd

@@ -4,6 +4,8 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "planner/invdriver/model/config.h"
 #include "planner/planner.h"
@@ -33,6 +35,9 @@ struct InferenceBenchResult {
   double reference_ms_mean = 0, reference_ms_p95 = 0;
   double plan_max_abs_diff = 0;
 };
+
+// The mean and the 95th percentile (nearest rank) of timings, milliseconds or any unit.
+std::pair<double, double> meanAndP95(const std::vector<double>& v);
 
 // Six random uint8 camera images in the rig's names and sizes (seeded), speed 8 m/s.
 Observation syntheticObservation(const CameraRig& rig);

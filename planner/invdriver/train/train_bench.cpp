@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <chrono>
 #include <stdexcept>
+#include <tuple>
 
+#include "planner/invdriver/bench.h"
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/runtime.h"
 #include "planner/invdriver/train/batch.h"
@@ -100,9 +102,7 @@ TrainBenchResult benchTrainingSteps(const InvDriverConfig& config, const std::st
   r.batch = batch;
   r.threads = threads;
   r.iterations = int(ms.size());
-  for (double v : ms) r.step_ms_mean += v / double(ms.size());
-  std::sort(ms.begin(), ms.end());
-  r.step_ms_p95 = ms[std::min(ms.size() - 1, size_t(0.95 * double(ms.size())))];
+  std::tie(r.step_ms_mean, r.step_ms_p95) = meanAndP95(ms);
   r.samples_per_s = 1000.0 * batch / std::max(r.step_ms_mean, 1e-9);
   const double n = double(ms.size());
   r.batch_ms = parts[0] / n;

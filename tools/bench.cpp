@@ -364,6 +364,10 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
         out["profiled_call_ms"] = profile.call_ms;
         out["profiled_gflops"] = profile.gflops();
         out["sgemm_gflops"] = profile.ceiling.sgemm_gflops;
+        out["path_sgemm_gflops"] = profile.ceiling.path_sgemm_gflops;
+        out["path_blas_core"] = profile.ceiling.path_blas_core;
+        out["ceiling_share"] =
+            profile.gflops() / std::max(profile.ceiling.path_sgemm_gflops, 1e-9);
         out["nominal_peak_gflops"] = profile.ceiling.nominal_gflops;
         for (size_t i = 0; i < profile.ops.size() && i < 10; ++i)
           out["top_ops_self_ms"][profile.ops[i].op] = profile.ops[i].self_ms;

@@ -14,7 +14,9 @@
 #include "planner/invdriver/bench.h"
 #include "planner/invdriver/fast/fast_kernels.h"
 #include "planner/invdriver/fast/fast_linear.h"
+#include "planner/invdriver/fast/per_isa.h"
 #include "planner/invdriver/inference.h"
+#include "planner/invdriver/runtime.h"
 
 namespace invd {
 namespace {
@@ -165,10 +167,7 @@ int fp32VectorLanes() {
 #endif
 }
 
-}  // namespace
-
-ComputeCeiling measureComputeCeiling(int threads) {
-  ComputeCeiling c;
+double sgemmGflops(int threads) {
   torch::NoGradGuard no_grad;
   const int previous = at::get_num_threads();
   at::set_num_threads(std::max(1, threads));
@@ -180,7 +179,34 @@ ComputeCeiling measureComputeCeiling(int threads) {
   for (int i = 0; i < reps; ++i) torch::mm_out(out, a, b);
   const double s = std::chrono::duration<double>(Clock::now() - t0).count();
   at::set_num_threads(previous);
-  c.sgemm_gflops = 2.0 * double(n * n * n) * reps / std::max(s, 1e-9) / 1e9;
+  return 2.0 * double(n * n * n) * reps / std::max(s, 1e-9) / 1e9;
+}
+
+// OpenBLAS's core of the same vector width as the planner's own kernels; "" where none applies.
+std::string kernelPathBlasCore() {
+  switch (kernelIsaLevel()) {
+    case 4:
+      return avx512BlasCore();
+    case 3:
+      return "Haswell";
+    default:
+      return "";
+  }
+}
+
+}  // namespace
+
+ComputeCeiling measureComputeCeiling(int threads) {
+  ComputeCeiling c;
+  c.sgemm_gflops = sgemmGflops(threads);
+  c.path_sgemm_gflops = c.sgemm_gflops;
+  c.path_blas_core = blasCore();
+  const std::string path_core = kernelPathBlasCore(), current = c.path_blas_core;
+  if (!path_core.empty() && path_core != current && selectBlasCore(path_core)) {
+    c.path_sgemm_gflops = sgemmGflops(threads);
+    c.path_blas_core = path_core;
+    selectBlasCore(current);  // leave the process as it was
+  }
   c.clock_ghz = firstCpuMhz() / 1000.0;
   c.vector_lanes = fp32VectorLanes();
   c.nominal_gflops = std::max(1, threads) * c.clock_ghz * c.vector_lanes * 2 /*pipes*/ * 2;
@@ -262,17 +288,23 @@ std::string profileMarkdown(const InferenceProfile& p, size_t top) {
   const double gflops = p.gflops();
   const auto& c = p.ceiling;
   std::snprintf(buf, sizeof buf,
-                "That is %.1f GFLOP/s: %.0f %% of a 1024^3 sgemm on the same %d threads "
-                "(%.1f GFLOP/s)",
-                gflops, 100.0 * gflops / std::max(c.sgemm_gflops, 1e-9), p.threads, c.sgemm_gflops);
+                "That is %.1f GFLOP/s: %.0f %% of a 1024^3 sgemm on the same %d threads with "
+                "OpenBLAS's %s kernels, the planner's kernel width (%.1f GFLOP/s",
+                gflops, 100.0 * gflops / std::max(c.path_sgemm_gflops, 1e-9), p.threads,
+                c.path_blas_core.c_str(), c.path_sgemm_gflops);
   s += buf;
+  if (c.path_sgemm_gflops != c.sgemm_gflops) {
+    std::snprintf(buf, sizeof buf, "; %.1f with the process's own core", c.sgemm_gflops);
+    s += buf;
+  }
+  s += ")";
   if (c.nominal_gflops > 0)
     std::snprintf(buf, sizeof buf,
                   " and %.0f %% of the nominal peak (%.1f GFLOP/s: %d threads x %.2f GHz x %d "
                   "fp32 lanes x 2 FMA pipes x 2)%s.\n\n",
                   100.0 * gflops / c.nominal_gflops, c.nominal_gflops, p.threads, c.clock_ghz,
                   c.vector_lanes,
-                  c.sgemm_gflops > c.nominal_gflops
+                  std::max(c.sgemm_gflops, c.path_sgemm_gflops) > c.nominal_gflops
                       ? "; the sgemm beats that peak, so the cores run faster than the clock "
                         "/proc/cpuinfo reports"
                       : "");

@@ -14,6 +14,7 @@
 #include "planner/invdriver/model/config.h"
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/profile.h"
+#include "planner/invdriver/runtime.h"
 
 namespace invd {
 namespace {
@@ -280,6 +281,7 @@ TEST(FastInference, TheCachedRigVisibilityFollowsTheExtrinsics) {
 }
 
 TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
+  const std::string before_core = blasCore();
   const InferenceProfile p = profileInference(cpuConfig(), 1, 1, 1);
   std::vector<std::string> top;
   double stage_macs = 0;
@@ -300,6 +302,16 @@ TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
   EXPECT_NE(profileMarkdown(p).find("invd::backbone"), std::string::npos);
   // The ceiling the GFLOP/s are read against: a product that ran.
   EXPECT_GT(p.ceiling.sgemm_gflops, 0.1);
+  // ... and the ceiling of the kernels' own width: measured with OpenBLAS's core of that width,
+  // after which the process runs the core it ran before.
+  EXPECT_GT(p.ceiling.path_sgemm_gflops, 0.1);
+  if (!blasCore().empty()) {
+    const std::string widest = kernelIsaLevel() == 4 ? avx512BlasCore() : "Haswell";
+    if (kernelIsaLevel() >= 3) {
+      EXPECT_EQ(p.ceiling.path_blas_core, widest) << kernelIsa();
+    }
+    EXPECT_EQ(blasCore(), before_core);
+  }
   EXPECT_NE(profileMarkdown(p).find("GFLOP/s"), std::string::npos);
   // The own kernels' products are counted too: LibTorch's kernels do the same multiply-adds, plus
   // what the fast path caches. That is the map decoder's query initialisation (its q, k, v and

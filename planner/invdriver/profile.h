@@ -29,15 +29,15 @@ struct OpProfileRow {
 // the reported clock is the running one: this VM reports its 2.1 GHz time-stamp clock, and with
 // OpenBLAS's AVX-512 kernels a 1024^3 sgemm ran above that "peak" (333 against 268 GFLOP/s).
 struct ComputeCeiling {
-  double sgemm_gflops = 0;    // measured, at the profile's thread count
+  double sgemm_gflops = 0;  // measured, at the profile's thread count
   // The same product with OpenBLAS's kernels of the planner's own kernels' vector width (its
   // AVX-512 core on the avx512 path, Haswell on the avx2 one), so that each path is read against
   // a ceiling of its own width; equal to sgemm_gflops where the process already runs that core.
   double path_sgemm_gflops = 0;
   std::string path_blas_core;  // the core that measured path_sgemm_gflops
-  double nominal_gflops = 0;  // 0 where the clock or the vector width is unknown
-  double clock_ghz = 0;       // first "cpu MHz" of /proc/cpuinfo (the current clock)
-  int vector_lanes = 0;       // fp32 lanes: 16 (AVX-512), 8 (AVX2 with FMA), 4 otherwise
+  double nominal_gflops = 0;   // 0 where the clock or the vector width is unknown
+  double clock_ghz = 0;        // first "cpu MHz" of /proc/cpuinfo (the current clock)
+  int vector_lanes = 0;        // fp32 lanes: 16 (AVX-512), 8 (AVX2 with FMA), 4 otherwise
 };
 
 struct InferenceProfile {

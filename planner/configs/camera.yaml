@@ -4,13 +4,15 @@
 # committed stops). It starts from both checkpoints (`invdrive train --init-parts
 # planner/weights/trunk/trunk.pt,planner/weights/gt/invdriver-gt.pt`), trains its decoders,
 # motion and plan on the trunk's cached BEV features (`--bev-cache`, `invdrive cache-features`;
-# the trunk's losses are off, its weights stay), then fine-tunes the whole model briefly.
+# the trunk's losses are off, its weights stay), then fine-tunes the whole model briefly. Its
+# agent queries start at the peaks of the trunk's centre heatmap (agent_queries_from_heatmap).
 profile: cpu
 depth_bins: 40
 depth_min: 1.0
 depth_max: 41.0
 depth_lift: true
 bev_heads: true
+agent_queries_from_heatmap: true
 map_layers: 2
 plan_layers: 2
 navigation: both

@@ -24,6 +24,7 @@ if(TARGET invd_invdriver)
   invd_test(test_invdriver_open_loop invdriver_open_loop_test.cpp invd_invdriver)
   invd_test(test_invdriver_bev_cache invdriver_bev_cache_test.cpp invd_invdriver)
   invd_test(test_invdriver_motion_decoder invdriver_motion_decoder_test.cpp invd_invdriver)
+  invd_test(test_invdriver_agent_decoder invdriver_agent_decoder_test.cpp invd_invdriver)
   invd_test(test_invdriver_fast_inference invdriver_fast_inference_test.cpp invd_invdriver)
   # The kernels' AVX2 and SSE2 copies, forced on any host that runs them (planner/invdriver/fast/per_isa.h).
   foreach(isa avx2 sse2)
@@ -39,7 +40,7 @@ if(TARGET invd_invdriver)
   invd_test(test_table2_configs table2_configs_test.cpp invd_invdriver invd_loop)
   foreach(unit intra_attention model losses plan_constraints batch preprocess train open_loop
                motion_decoder fast_inference runtime fast_norm fast_linear gt_perception route_frame
-               depth_head bev_heads bev_cache)
+               depth_head bev_heads bev_cache agent_decoder)
     invd_torch_pch(test_invdriver_${unit} invdriver_${unit}_test.cpp)
   endforeach()
 endif()

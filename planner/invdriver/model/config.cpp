@@ -19,7 +19,8 @@ namespace {
   X(det_layers) X(motion_modes) X(motion_points) X(motion_layers) X(plan_modes)               \
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
   X(navigation) X(route_points) X(route_frame) X(ego_status) X(ego_accel) X(plan_prior)        \
-  X(plan_prior_anchor) X(perception) X(depth_bins) X(depth_min) X(depth_max) X(bev_heads)
+  X(plan_prior_anchor) X(perception) X(depth_bins) X(depth_min) X(depth_max) X(bev_heads)         \
+  X(agent_queries_from_heatmap)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \
@@ -230,6 +231,8 @@ void validate(const InvDriverConfig& c) {
     fail(
         "loss.bev_raster, loss.bev_centre, loss.bev_box and trunk_only need bev_heads: true "
         "and perception camera");
+  if (c.agent_queries_from_heatmap && (!c.bev_heads || groundTruthPerception(c)))
+    fail("agent_queries_from_heatmap needs bev_heads: true and perception camera");
   if (c.route_frame && (!c.route_points || c.plan_prior))
     fail("route_frame needs route_points: true and no plan_prior (it plans in the ego frame)");
   if ((c.plan_prior_anchor || c.plan_prior_frozen) && !c.plan_prior)

@@ -149,6 +149,11 @@ struct InvDriverConfig {
   int agent_queries = 50;
   int agent_classes = 6;  // car, truck, bus, bicycle, motorcycle, pedestrian
   int det_layers = 2;
+  // With bev_heads: the agent queries start at the N_O strongest peaks of the centre heatmap
+  // (TransFusion's query initialisation: 3x3 local maxima, the cell's box offset added), their
+  // content the BEV feature and score there, their positional embedding from that point; else
+  // they are learned (DETR's).
+  bool agent_queries_from_heatmap = false;
   int motion_modes = 5;
   int motion_points = 6;
   int motion_layers = 1;

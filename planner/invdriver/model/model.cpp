@@ -41,7 +41,16 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
   }
   if (c.trunk_only) return {};
   out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(out.bev); });
-  out.agents = profiledStage("invd::agent_decoder", [&] { return agent_decoder(out.bev); });
+  out.agents = profiledStage("invd::agent_decoder", [&] {
+    if (!c.agent_queries_from_heatmap) return agent_decoder(out.bev);
+    BevHeadsOutput dense = out.dense;
+    if (!dense.heatmap.defined()) {  // cached BEV features: the trunk's heads, as they are
+      torch::NoGradGuard no_grad;
+      dense = bev_heads(out.bev);
+    }
+    const AgentSeeds seeds = heatmapSeeds(dense.heatmap, dense.boxes, c.agent_queries);
+    return agent_decoder(out.bev, &seeds);
+  });
   out.map_points = out.map.points;
   out.map_logits = out.map.logits;
   out.agent_logits = out.agents.logits;

@@ -125,6 +125,41 @@ TEST(AgentDecoder, TheModelSeedsTheSameQueriesFromImagesAndFromCachedFeatures) {
   EXPECT_TRUE(torch::allclose(from_cache.plan, from_images.plan, 1e-5, 1e-5));
 }
 
+TEST(AgentDecoder, QueriesBelowTheMaskScoreAreHiddenFromMotionAndPlan) {
+  AgentSeeds seeds;
+  seeds.scores = torch::tensor({0.5f, 0.05f, 0.1f, 0.0f}).view({1, 4, 1});
+  const auto mask = seedKeyMask(seeds, 0.1).view({4});
+  EXPECT_EQ(mask[0].item<float>(), 0.0f);
+  EXPECT_LT(mask[1].item<float>(), -1e8);
+  EXPECT_EQ(mask[2].item<float>(), 0.0f);
+  EXPECT_LT(mask[3].item<float>(), -1e8);
+  // In the model: the same weights (the same seed) plan otherwise once some queries are hidden,
+  // and as before with a threshold that hides none.
+  InvDriverConfig c = heatmapConfig();
+  auto build = [&c] {
+    torch::manual_seed(2);
+    InvDriverModel m(c);
+    m->eval();
+    return m;
+  };
+  InvDriverModel all = build();
+  torch::NoGradGuard no_grad;
+  const ModelInput in = randomInput(c, 2);
+  const ModelOutput a = all(in);
+  const auto seeds_in = heatmapSeeds(a.dense.heatmap, a.dense.boxes, c.agent_queries);
+  // A threshold between the seeds' scores (the random heatmap's peaks are all near 0.1).
+  c.agent_mask_score = seeds_in.scores[0].flatten().median().item<double>() + 1e-7;
+  const auto shown = (seeds_in.scores[0] >= c.agent_mask_score).sum().item<int64_t>();
+  ASSERT_GT(shown, 0);
+  ASSERT_LT(shown, c.agent_queries);
+  InvDriverModel masked = build();
+  EXPECT_GT((masked(in).plan[0] - a.plan[0]).abs().max().item<float>(), 1e-6);
+  c.agent_mask_score = 1e-9;
+  InvDriverModel none_hidden = build();
+  ASSERT_GT(seeds_in.scores.min().item<float>(), 1e-9) << "every seed a peak";
+  EXPECT_TRUE(torch::allclose(none_hidden(in).plan, a.plan, 1e-5, 1e-5));
+}
+
 TEST(AgentDecoder, HeatmapQueriesNeedTheDenseHeads) {
   InvDriverConfig c = heatmapConfig();
   c.bev_heads = false;

@@ -28,6 +28,11 @@ AgentSeeds heatmapSeeds(const torch::Tensor& heatmap_logits, const torch::Tensor
   return s;
 }
 
+torch::Tensor seedKeyMask(const AgentSeeds& seeds, double min_score) {
+  const auto present = (seeds.scores.squeeze(-1) >= min_score).to(torch::kFloat);
+  return ((1.0 - present) * -1e9).view({present.size(0), 1, 1, present.size(1)});
+}
+
 AgentDecoderLayerImpl::AgentDecoderLayerImpl(const InvDriverConfig& c) {
   const int64_t d = c.embed_dim;
   self_attn = register_module("self_attn", AttentionBlock(d, c.num_heads, c.dropout));

@@ -38,6 +38,10 @@ struct AgentSeeds {
 // heatmap_logits (B, 1, Hb, Wb), boxes (B, kBevBoxCode, Hb, Wb) as BevHeadsOutput has them.
 AgentSeeds heatmapSeeds(const torch::Tensor& heatmap_logits, const torch::Tensor& boxes, int64_t n);
 
+// An additive key mask (B, 1, 1, N) over the seeded queries: 0 where the seed scores at least
+// min_score, -1e9 elsewhere (as keyMaskFromLabels, gt_perception.h).
+torch::Tensor seedKeyMask(const AgentSeeds& seeds, double min_score);
+
 class AgentDecoderLayerImpl : public torch::nn::Module {
  public:
   explicit AgentDecoderLayerImpl(const InvDriverConfig& config);

@@ -20,7 +20,7 @@ namespace {
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
   X(navigation) X(route_points) X(route_frame) X(ego_status) X(ego_accel) X(plan_prior)        \
   X(plan_prior_anchor) X(perception) X(depth_bins) X(depth_min) X(depth_max) X(bev_heads)         \
-  X(agent_queries_from_heatmap)
+  X(agent_queries_from_heatmap) X(agent_mask_score)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \
@@ -233,6 +233,10 @@ void validate(const InvDriverConfig& c) {
         "and perception camera");
   if (c.agent_queries_from_heatmap && (!c.bev_heads || groundTruthPerception(c)))
     fail("agent_queries_from_heatmap needs bev_heads: true and perception camera");
+  if (c.agent_mask_score < 0 || c.agent_mask_score >= 1 ||
+      (c.agent_mask_score > 0 && !c.agent_queries_from_heatmap))
+    fail("agent_mask_score must be in [0, 1) and needs agent_queries_from_heatmap, got " +
+         std::to_string(c.agent_mask_score));
   if (c.route_frame && (!c.route_points || c.plan_prior))
     fail("route_frame needs route_points: true and no plan_prior (it plans in the ego frame)");
   if ((c.plan_prior_anchor || c.plan_prior_frozen) && !c.plan_prior)

@@ -154,6 +154,10 @@ struct InvDriverConfig {
   // content the BEV feature and score there, their positional embedding from that point; else
   // they are learned (DETR's).
   bool agent_queries_from_heatmap = false;
+  // With agent_queries_from_heatmap: motion and plan attend only to the queries whose heatmap
+  // score is at least this (an empty scene attends uniformly, as with ground-truth perception's
+  // masks); 0 attends to all. CenterPoint's score threshold is 0.1.
+  double agent_mask_score = 0;
   int motion_modes = 5;
   int motion_points = 6;
   int motion_layers = 1;

@@ -41,6 +41,8 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
   }
   if (c.trunk_only) return {};
   out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(out.bev); });
+  AgentSeeds seeds;
+  torch::Tensor agent_mask;
   out.agents = profiledStage("invd::agent_decoder", [&] {
     if (!c.agent_queries_from_heatmap) return agent_decoder(out.bev);
     BevHeadsOutput dense = out.dense;
@@ -48,7 +50,9 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
       torch::NoGradGuard no_grad;
       dense = bev_heads(out.bev);
     }
-    const AgentSeeds seeds = heatmapSeeds(dense.heatmap, dense.boxes, c.agent_queries);
+    seeds = heatmapSeeds(dense.heatmap, dense.boxes, c.agent_queries);
+    if (c.agent_mask_score > 0)
+      agent_mask = seedKeyMask(seeds, c.agent_mask_score).to(out.bev.scalar_type());
     return agent_decoder(out.bev, &seeds);
   });
   out.map_points = out.map.points;
@@ -60,7 +64,7 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
           out.agents.centres01.detach(),
           out.map.instance_features,
           out.map.points.mean(2).detach(),
-          {},
+          agent_mask,
           {}};
 }
 

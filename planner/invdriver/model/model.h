@@ -77,7 +77,7 @@ class InvDriverModelImpl : public torch::nn::Module {
   // What prediction and planning read of the scene, from either perception.
   struct SceneQueries {
     torch::Tensor agent_features, agent_centres01, map_features, map_centres01;
-    torch::Tensor agent_mask, map_mask;  // undefined for camera perception
+    torch::Tensor agent_mask, map_mask;  // camera perception: agent_mask_score's, or undefined
   };
   SceneQueries perceiveCameras(const ModelInput& in, ModelOutput& out);
   // Images -> out.bev, with the depth head's logits and the dense heads' outputs.

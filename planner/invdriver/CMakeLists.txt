@@ -1,7 +1,7 @@
 # InVDriver: the model core (LibTorch). The public inference header is torch-free (pimpl).
 find_package(Torch REQUIRED GLOBAL)  # GLOBAL: tests link the imported targets too
 invd_library(invd_invdriver
-  SOURCES model/config.cpp model/intra_attention.cpp fast/fast_kernels.cpp fast/per_isa.cpp fast/fast_norm.cpp fast/fast_sampling.cpp fast/fast_linear.cpp fast/kernel_switch.cpp model/layers.cpp model/backbone.cpp model/depth_head.cpp model/bev_encoder.cpp model/bev_heads.cpp model/map_decoder.cpp
+  SOURCES model/config.cpp model/intra_attention.cpp fast/fast_kernels.cpp fast/attention_grad.cpp fast/per_isa.cpp fast/fast_norm.cpp fast/fast_sampling.cpp fast/fast_linear.cpp fast/kernel_switch.cpp model/layers.cpp model/backbone.cpp model/depth_head.cpp model/bev_encoder.cpp model/bev_heads.cpp model/map_decoder.cpp
     model/agent_decoder.cpp model/motion_decoder.cpp model/planning_head.cpp model/route_frame.cpp model/model.cpp
     train/hungarian.cpp train/losses.cpp train/plan_constraints.cpp inference.cpp learned_planners.cpp bench.cpp profile.cpp runtime.cpp
     train/batch.cpp train/dataset_index.cpp train/oversampling.cpp ego_mlp.cpp ego_mlp_planner.cpp train/train.cpp train/trainee.cpp
@@ -16,7 +16,7 @@ invd_library(invd_invdriver
 # runs on LibTorch's own OpenMP threads (the same libgomp). Only the files of the planner's own
 # kernels take the flag, and so they skip the precompiled header, which is built without it.
 find_package(OpenMP REQUIRED COMPONENTS CXX)
-set_source_files_properties(fast/fast_kernels.cpp fast/fast_norm.cpp fast/fast_sampling.cpp fast/fast_linear.cpp
+set_source_files_properties(fast/fast_kernels.cpp fast/attention_grad.cpp fast/fast_norm.cpp fast/fast_sampling.cpp fast/fast_linear.cpp
                             TARGET_DIRECTORY invd_invdriver
                             PROPERTIES COMPILE_OPTIONS "${OpenMP_CXX_FLAGS}")
 target_link_libraries(invd_invdriver PUBLIC ${OpenMP_CXX_LIBRARIES})

@@ -1,7 +1,14 @@
-// Process-wide run-time settings: OpenBLAS's kernel family can be read and switched, and the
-// planner's own kernels run on LibTorch's threads.
+// Process-wide run-time settings: freed memory stays in the heap, OpenBLAS's kernel family can be
+// read and switched, and the planner's own kernels run on LibTorch's threads.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
+
+#include <cstdlib>
+#include <cstring>
+
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "planner/invdriver/fast/fast_kernels.h"
 #include "planner/invdriver/runtime.h"
@@ -17,6 +24,24 @@ double productError() {
   const auto exact = torch::mm(a.to(torch::kDouble), b.to(torch::kDouble));
   return (c.to(torch::kDouble) - exact).abs().max().item<double>();
 }
+
+#if defined(__GLIBC__)
+// Large blocks come from the heap and stay there when freed: no mapping of their own (which
+// glibc would unmap on free), and the freed bytes are still the process's afterwards.
+TEST(RetainFreedMemory, LargeBlocksStayInTheHeap) {
+  ASSERT_TRUE(retainFreedMemory());
+  const size_t bytes = size_t(96) << 20;  // above glibc's largest mmap threshold (32 MB)
+  const size_t mapped_before = mallinfo2().hblkhd;
+  void* block = std::malloc(bytes);
+  ASSERT_NE(block, nullptr);
+  std::memset(block, 1, bytes);
+  EXPECT_EQ(mallinfo2().hblkhd, mapped_before) << "the block was mmapped";
+  std::free(block);
+  EXPECT_GE(mallinfo2().fordblks, bytes) << "the freed block left the heap";
+  const auto t = torch::ones({int64_t(bytes / 4)});  // a tensor of that size takes it again
+  EXPECT_EQ(mallinfo2().hblkhd, mapped_before);
+}
+#endif
 
 TEST(BlasCore, SwitchesToTheAvx512KernelsAndBack) {
   const std::string start = blasCore();

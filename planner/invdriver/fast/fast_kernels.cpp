@@ -13,87 +13,18 @@
 #include <vector>
 
 #include "planner/invdriver/fast/per_isa.h"
+#include "planner/invdriver/fast/small_gemm.h"
 
 namespace invd {
 namespace {
 
 constexpr int64_t kMinMatrices = 8;
 constexpr int64_t kMaxMacs = 64 * 64 * 64;
-constexpr int64_t kMaxInner = 128;
+constexpr int64_t kMaxInner = kGemmMaxInner;
 // Measured one thread against LibTorch's OpenBLAS (AVX-512), 80 or 400 matrices: this loop wins
 // by 1.5x for (100x100)@(100x16), 2.5x for (20x16)@(16x20) and 5x for (20x20)@(20x16), and
 // loses by 1.3x for (100x16)@(16x100): wide outputs go to torch.
 constexpr int64_t kMaxCols = 32;
-
-// c (m x n) = a (m x k) b (k x n), all row-major and dense, k <= kMaxInner. Blocks of 4 rows x
-// 16 columns sit in registers while p runs over k, so that each load of b feeds four
-// multiply-adds. The last columns (n not a multiple of 16) go through a zero-padded copy of b,
-// and missing rows read zeros, so that every block runs the same vectorised loop. Each output
-// sums its k products in order of p.
-INVD_ISA_BODY void gemmRowMajorBody(const float* __restrict a, const float* __restrict b,
-                                    float* __restrict c, int64_t m, int64_t k, int64_t n) {
-  constexpr int64_t kRows = 4, kCols = 16;
-  static const float zeros[kMaxInner] = {};
-  float panel[kMaxInner * kCols];
-  for (int64_t j0 = 0; j0 < n; j0 += kCols) {
-    const int64_t cols = std::min(kCols, n - j0);
-    const float* panel_b = b + j0;
-    int64_t stride = n;
-    if (cols < kCols) {
-      for (int64_t p = 0; p < k; ++p) {
-        std::copy(b + p * n + j0, b + p * n + j0 + cols, panel + p * kCols);
-        std::fill(panel + p * kCols + cols, panel + (p + 1) * kCols, 0.0f);
-      }
-      panel_b = panel;
-      stride = kCols;
-    }
-    for (int64_t i = 0; i < m; i += kRows) {
-      const int64_t rows = std::min(kRows, m - i);
-      const float* a0 = a + i * k;
-      const float* a1 = rows > 1 ? a0 + k : zeros;
-      const float* a2 = rows > 2 ? a0 + 2 * k : zeros;
-      const float* a3 = rows > 3 ? a0 + 3 * k : zeros;
-      float acc[kRows][kCols] = {};
-      for (int64_t p = 0; p < k; ++p) {
-        const float* bp = panel_b + p * stride;
-        const float x0 = a0[p], x1 = a1[p], x2 = a2[p], x3 = a3[p];
-        for (int64_t j = 0; j < kCols; ++j) {
-          acc[0][j] += x0 * bp[j];
-          acc[1][j] += x1 * bp[j];
-          acc[2][j] += x2 * bp[j];
-          acc[3][j] += x3 * bp[j];
-        }
-      }
-      for (int64_t r = 0; r < rows; ++r) std::copy(acc[r], acc[r] + cols, c + (i + r) * n + j0);
-    }
-  }
-}
-INVD_PER_ISA_DISPATCH(gemmRowMajor,
-                      (const float* __restrict a, const float* __restrict b, float* __restrict c,
-                       int64_t m, int64_t k, int64_t n),
-                      (a, b, c, m, k, n))
-
-// e^x for x <= 0 (softmax after its maximum is taken off), in plain arithmetic that the
-// compiler vectorises: x = n ln2 + r with |r| <= ln2 / 2, e^r by its degree-6 Taylor polynomial
-// (relative error below 2e-7, float rounding), 2^n from the exponent bits. Below -87 (e^-87 is
-// 1.6e-38, near the smallest normal float) it is 0, so that no weight is denormal: products of
-// denormals are slow, and a softmax sum (>= 1) cannot tell.
-inline float expNonPositive(float x) {
-  const float y = std::max(x, -87.0f);
-  const float n = std::nearbyint(y * 1.44269504f);
-  const float r = (y - n * 0.693145751953125f) - n * 1.428606765330187e-6f;
-  float p = 1.0f / 720.0f;
-  p = p * r + 1.0f / 120.0f;
-  p = p * r + 1.0f / 24.0f;
-  p = p * r + 1.0f / 6.0f;
-  p = p * r + 0.5f;
-  p = p * r + 1.0f;
-  p = p * r + 1.0f;
-  const int32_t bits = (int32_t(n) + 127) << 23;
-  float two_n;
-  std::memcpy(&two_n, &bits, sizeof two_n);
-  return x < -87.0f ? 0.0f : p * two_n;
-}
 
 constexpr int64_t kLanes = 16;
 // gemmRowMajor's inner dimension bounds both the head width and the number of keys; longer key
@@ -162,6 +93,54 @@ INVD_PER_ISA_DISPATCH(attendHead,
                       (q, k, v, out, lq, lk, dh, sq, sk, sv, so, scale, scratch))
 
 }  // namespace
+
+// c (m x n) = a (m x k) b (k x n), all row-major and dense, k <= kGemmMaxInner. Blocks of 4 rows x
+// 16 columns sit in registers while p runs over k, so that each load of b feeds four
+// multiply-adds. The last columns (n not a multiple of 16) go through a zero-padded copy of b,
+// and missing rows read zeros, so that every block runs the same vectorised loop. Each output
+// sums its k products in order of p.
+INVD_ISA_BODY void gemmRowMajorBody(const float* __restrict a, const float* __restrict b,
+                                    float* __restrict c, int64_t m, int64_t k, int64_t n) {
+  constexpr int64_t kRows = 4, kCols = 16;
+  static const float zeros[kGemmMaxInner] = {};
+  float panel[kGemmMaxInner * kCols];
+  for (int64_t j0 = 0; j0 < n; j0 += kCols) {
+    const int64_t cols = std::min(kCols, n - j0);
+    const float* panel_b = b + j0;
+    int64_t stride = n;
+    if (cols < kCols) {
+      for (int64_t p = 0; p < k; ++p) {
+        std::copy(b + p * n + j0, b + p * n + j0 + cols, panel + p * kCols);
+        std::fill(panel + p * kCols + cols, panel + (p + 1) * kCols, 0.0f);
+      }
+      panel_b = panel;
+      stride = kCols;
+    }
+    for (int64_t i = 0; i < m; i += kRows) {
+      const int64_t rows = std::min(kRows, m - i);
+      const float* a0 = a + i * k;
+      const float* a1 = rows > 1 ? a0 + k : zeros;
+      const float* a2 = rows > 2 ? a0 + 2 * k : zeros;
+      const float* a3 = rows > 3 ? a0 + 3 * k : zeros;
+      float acc[kRows][kCols] = {};
+      for (int64_t p = 0; p < k; ++p) {
+        const float* bp = panel_b + p * stride;
+        const float x0 = a0[p], x1 = a1[p], x2 = a2[p], x3 = a3[p];
+        for (int64_t j = 0; j < kCols; ++j) {
+          acc[0][j] += x0 * bp[j];
+          acc[1][j] += x1 * bp[j];
+          acc[2][j] += x2 * bp[j];
+          acc[3][j] += x3 * bp[j];
+        }
+      }
+      for (int64_t r = 0; r < rows; ++r) std::copy(acc[r], acc[r] + cols, c + (i + r) * n + j0);
+    }
+  }
+}
+INVD_PER_ISA_DISPATCH(gemmRowMajor,
+                      (const float* __restrict a, const float* __restrict b, float* __restrict c,
+                       int64_t m, int64_t k, int64_t n),
+                      (a, b, c, m, k, n))
 
 bool usesFusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v) {
   if (torch::GradMode::is_enabled()) return false;

@@ -4,6 +4,7 @@
 #include <limits>
 #include <stdexcept>
 
+#include "planner/invdriver/fast/attention_grad.h"
 #include "planner/invdriver/fast/fast_kernels.h"
 #include "planner/invdriver/fast/fast_linear.h"
 
@@ -17,6 +18,14 @@ torch::Tensor randomBlocks(int64_t b, int64_t g, int64_t p, double prob, torch::
   auto blocked = torch::rand({b, g, p, p}, torch::TensorOptions().device(device)) < prob;
   auto eye = torch::eye(p, torch::TensorOptions().dtype(torch::kBool).device(device));
   return blocked.logical_and(eye.logical_not());
+}
+
+// A key mask (B or 1, 1, 1, Lk) as (B, Lk) rows; undefined for any other mask (or none).
+torch::Tensor keyMaskRows(const torch::Tensor& mask, int64_t b, int64_t lk) {
+  if (!mask.defined() || mask.dim() != 4 || mask.size(1) != 1 || mask.size(2) != 1 ||
+      mask.size(3) != lk || (mask.size(0) != b && mask.size(0) != 1))
+    return {};
+  return mask.reshape({mask.size(0), lk}).expand({b, lk}).to(torch::kFloat).contiguous();
 }
 
 }  // namespace
@@ -60,6 +69,17 @@ torch::Tensor MultiHeadAttentionImpl::forward(const torch::Tensor& query, const 
                .contiguous();
   auto k = linear(k_proj, key).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
   auto v = linear(v_proj, value).view({b, nk, heads_, dh}).transpose(1, 2).contiguous();
+  if (fastKernels() && torch::GradMode::is_enabled() && !(dropout_ > 0 && is_training())) {
+    // Training: one pass per matrix and head that keeps no scores (attention_grad.h).
+    const auto rows = keyMaskRows(mask, b, nk);
+    const auto qg = q.view({b * heads_, nq, dh}), kg = k.view({b * heads_, nk, dh}),
+               vg = v.view({b * heads_, nk, dh});
+    if ((rows.defined() || !mask.defined()) && usesAttentionWithGradients(qg, kg, vg, rows))
+      return linear(out_proj, attentionWithGradients(qg, kg, vg, rows)
+                                  .view({b, heads_, nq, dh})
+                                  .transpose(1, 2)
+                                  .reshape({b, nq, dim_}));
+  }
   auto product = [this](const torch::Tensor& a, const torch::Tensor& b) {
     return fastKernels() ? batchedMatmul(a, b) : torch::matmul(a, b);
   };

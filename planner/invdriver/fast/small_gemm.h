@@ -1,0 +1,43 @@
+// The small dense kernels that the planner's attention kernels share (fast_kernels.cpp,
+// attention_grad.cpp): a register-blocked row-major product and e^x for x <= 0.
+#pragma once
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace invd {
+
+// gemmRowMajor's largest inner dimension.
+inline constexpr int64_t kGemmMaxInner = 128;
+
+// c (m x n) = a (m x k) b (k x n), all row-major and dense, k <= kGemmMaxInner; compiled for
+// AVX-512, AVX2 and SSE2 and run on kernelIsa()'s (per_isa.h). Each output sums its k products
+// in order.
+void gemmRowMajor(const float* __restrict a, const float* __restrict b, float* __restrict c,
+                  int64_t m, int64_t k, int64_t n);
+
+// e^x for x <= 0 (softmax after its maximum is taken off), in plain arithmetic that the
+// compiler vectorises: x = n ln2 + r with |r| <= ln2 / 2, e^r by its degree-6 Taylor polynomial
+// (relative error below 2e-7, float rounding), 2^n from the exponent bits. Below -87 (e^-87 is
+// 1.6e-38, near the smallest normal float) it is 0, so that no weight is denormal: products of
+// denormals are slow, and a softmax sum (>= 1) cannot tell.
+inline float expNonPositive(float x) {
+  const float y = std::max(x, -87.0f);
+  const float n = std::nearbyint(y * 1.44269504f);
+  const float r = (y - n * 0.693145751953125f) - n * 1.428606765330187e-6f;
+  float p = 1.0f / 720.0f;
+  p = p * r + 1.0f / 120.0f;
+  p = p * r + 1.0f / 24.0f;
+  p = p * r + 1.0f / 6.0f;
+  p = p * r + 0.5f;
+  p = p * r + 1.0f;
+  p = p * r + 1.0f;
+  const int32_t bits = (int32_t(n) + 127) << 23;
+  float two_n;
+  std::memcpy(&two_n, &bits, sizeof two_n);
+  return x < -87.0f ? 0.0f : p * two_n;
+}
+
+}  // namespace invd

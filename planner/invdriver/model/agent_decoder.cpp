@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "planner/invdriver/model/gt_perception.h"
+
 namespace invd {
 
 AgentSeeds heatmapSeeds(const torch::Tensor& heatmap_logits, const torch::Tensor& boxes,
@@ -29,8 +31,7 @@ AgentSeeds heatmapSeeds(const torch::Tensor& heatmap_logits, const torch::Tensor
 }
 
 torch::Tensor seedKeyMask(const AgentSeeds& seeds, double min_score) {
-  const auto present = (seeds.scores.squeeze(-1) >= min_score).to(torch::kFloat);
-  return ((1.0 - present) * -1e9).view({present.size(0), 1, 1, present.size(1)});
+  return keyMaskFromLabels((seeds.scores.squeeze(-1) >= min_score).to(torch::kLong) - 1);
 }
 
 AgentDecoderLayerImpl::AgentDecoderLayerImpl(const InvDriverConfig& c) {

@@ -149,6 +149,7 @@ TrainOptions fineTuning(const DaggerConfig& c, const InvDriverConfig& model, con
   o.oversampling.turns = c.oversample_turns;
   o.oversampling.braking = c.oversample_braking;
   o.oversampling.stopping = c.oversample_stopping;
+  if (c.bev_cache) o.bev_cache = (roundDir(out, round) / "train.bevcache").string();
   o.stop_signal = [] { return takeStopSignal(); };
   return o;
 }
@@ -219,6 +220,16 @@ int runRounds(const DaggerConfig& c, const InvDriverConfig& model, int rounds, c
     if (!fs::exists(dir / "trained.json")) {
       aggregate(c, out, r, dir / "train");
       TrainOptions o = fineTuning(c, model, out, r);
+      if (c.bev_cache && !fs::exists(o.bev_cache)) {  // written atomically: there means whole
+        CacheFeaturesArgs a;
+        a.weights = weights;
+        a.data = o.data_dir;
+        a.out = o.bev_cache;
+        a.threads = o.threads;
+        a.batch = 8;
+        spdlog::info("dagger round {}: caching the aggregate's BEV features with {}", r, weights);
+        if (const int rc = cmdCacheFeatures(a); rc != 0) return rc;
+      }
       if (ranks) {
         ranks->control->sum(DaggerRanks::kTrainRound + r);
         o.group = ranks->training.get();
@@ -241,6 +252,7 @@ int runRounds(const DaggerConfig& c, const InvDriverConfig& model, int rounds, c
                                          {"init_from", weights}}
                                   .dump(2) +
                               "\n");
+      if (c.bev_cache) fs::remove(o.bev_cache);  // gigabytes; the next round caches its own
     }
     if (const int rc = score(c, next.string(), dir / "closed-eval", program); rc != 0) return rc;
     rows.push_back(roundRow(std::to_string(r), beta, dir));

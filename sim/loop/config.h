@@ -70,6 +70,10 @@ struct DaggerConfig {
   int oversample_turns = 1;
   int oversample_braking = 1;
   int oversample_stopping = 1;
+  // Camera models: fine-tune the decoders, motion and planning on the aggregate's cached BEV
+  // features (invdrive cache-features with the round's starting weights, then train
+  // --bev-cache), the trunk frozen, so that every round's cache comes from the same trunk.
+  bool bev_cache = false;
 };
 
 ScenarioSpec loadScenario(const std::string& path);

@@ -41,6 +41,7 @@ DaggerConfig loadDaggerConfig(const std::string& path) {
   c.oversample_turns = int(r.number("oversample_turns", c.oversample_turns, 1, 100));
   c.oversample_braking = int(r.number("oversample_braking", c.oversample_braking, 1, 100));
   c.oversample_stopping = int(r.number("oversample_stopping", c.oversample_stopping, 1, 100));
+  c.bev_cache = r.value<bool>("bev_cache", c.bev_cache);
   r.finish();
   return c;
 }

@@ -225,6 +225,10 @@ TEST(Config, DaggerRecipesSayHowOftenTheRareCasesRepeat) {
   EXPECT_EQ(stops.oversample_stopping, 4);
   EXPECT_EQ(rare.steps, plain.steps);  // otherwise the same recipe
   EXPECT_EQ(rare.lr, plain.lr);
+  EXPECT_FALSE(plain.bev_cache);
+  const DaggerConfig camera = loadDaggerConfig(recipeInScratchTree("dagger-camera.yaml"));
+  EXPECT_TRUE(camera.bev_cache);
+  EXPECT_EQ(camera.oversample_stopping, 4);
 }
 
 TEST(Config, EveryCommittedScenarioLoads) {

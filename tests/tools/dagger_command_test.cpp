@@ -1,5 +1,6 @@
-// invdrive dagger --dist end to end on a tiny recipe: two ranks on this machine meet through a
-// FileStore; rank 0 collects, aggregates and scores, both fine-tune the round.
+// invdrive dagger end to end on tiny recipes: with --dist two ranks on this machine meet through
+// a FileStore, rank 0 collects, aggregates and scores, both fine-tune the round; a camera model
+// fine-tunes on the aggregate's cached BEV features.
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
@@ -29,14 +30,20 @@ std::string readText(const fs::path& p) {
   return s.str();
 }
 
-TEST(DaggerCommand, TwoRanksFineTuneWhatRankZeroCollected) {
-  const fs::path dir = fs::path(testing::TempDir()) / "invd_dagger_dist";
+// DIR with a one-scenario suite of 4 s on the arterial map.
+fs::path tinySuite(const std::string& name) {
+  const fs::path dir = fs::path(testing::TempDir()) / name;
   fs::remove_all(dir);
   fs::create_directories(dir);
   std::ofstream(dir / "fine.yaml")
       << "name: fine\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 4\n"
       << "ego: {route: [eb1], depart_pos: 20}\n";
   std::ofstream(dir / "suite.yaml") << "name: tiny\nscenarios: [fine.yaml]\nseeds: [0]\n";
+  return dir;
+}
+
+TEST(DaggerCommand, TwoRanksFineTuneWhatRankZeroCollected) {
+  const fs::path dir = tinySuite("invd_dagger_dist");
   ASSERT_EQ(sh(kInvdrive + " dataset " + (dir / "suite.yaml").string() + " --no-images --out " +
                (dir / "expert").string() + " > " + (dir / "expert.log").string() + " 2>&1"),
             0)
@@ -73,6 +80,35 @@ TEST(DaggerCommand, TwoRanksFineTuneWhatRankZeroCollected) {
             0);
   EXPECT_NE(readText(dir / "alone.log").find("rank 1 of 2"), std::string::npos)
       << readText(dir / "alone.log");
+}
+
+// bev_cache: the round caches its aggregate's features with the weights it starts from, trains
+// on them, and deletes the cache once the round is trained.
+TEST(DaggerCommand, CameraRoundsTrainOnTheAggregatesCachedFeatures) {
+  const fs::path dir = tinySuite("invd_dagger_camera");
+  ASSERT_EQ(sh(kInvdrive + " dataset " + (dir / "suite.yaml").string() + " --out " +
+               (dir / "expert").string() + " > " + (dir / "expert.log").string() + " 2>&1"),
+            0)
+      << readText(dir / "expert.log");
+  std::ofstream(dir / "dagger.yaml")
+      << "model_config: " << kSource << "/planner/configs/camera.yaml\n"
+      << "initial_weights: " << kSource << "/planner/weights/camera/decoders.pt\n"
+      << "expert_data: expert\ncollect_suite: suite.yaml\neval_suite: suite.yaml\n"
+      << "steps: 2\nbatch: 2\nwarmup: 0\nworkers: 1\nthreads: 1\nbev_cache: true\n";
+  const std::string log = (dir / "dagger.log").string();
+  ASSERT_EQ(sh("timeout 600 " + kInvdrive + " dagger --config " + (dir / "dagger.yaml").string() +
+               " --rounds 1 --out " + (dir / "out").string() + " > " + log + " 2>&1"),
+            0)
+      << readText(log);
+  const std::string text = readText(log);
+  EXPECT_NE(text.find("caching the aggregate's BEV features"), std::string::npos) << text;
+  EXPECT_NE(text.find("the BEV features come from"), std::string::npos) << text;
+  const fs::path round = dir / "out/round-0";
+  EXPECT_FALSE(fs::exists(round / "train.bevcache"));
+  EXPECT_EQ(nlohmann::json::parse(readText(round / "trained.json"))["steps"], 2);
+  const auto rows = nlohmann::json::parse(readText(dir / "out/dagger.json"));
+  ASSERT_EQ(rows.size(), 2u);
+  EXPECT_TRUE(rows[1]["driving_score"].is_number());
 }
 
 }  // namespace

@@ -459,6 +459,22 @@ TEST(ImageSwap, AKnownAnswerPerModel) {
   ImageSwapProbe all;
   all.add(model->forward(in), model, in, c);
   const auto a = all.result();
+  EXPECT_EQ(a["braking_lead_samples"], 0);
+  EXPECT_TRUE(a["braking_lead_plan_m_median"].is_null());
+  // The median over the marked samples is one of the marked samples' own displacements.
+  ImageSwapProbe marked;
+  const ModelOutput out = model->forward(in);
+  marked.add(out, model, in, c, {true, false, false});
+  const auto mk = marked.result();
+  EXPECT_EQ(mk["braking_lead_samples"], 1);
+  {
+    ModelInput swapped = in;
+    swapped.images = in.images.roll(1, 0);
+    swapped.intrinsics = in.intrinsics.roll(1, 0);
+    swapped.extrinsics = in.extrinsics.roll(1, 0);
+    const auto first = (out.plan - model->forward(swapped).plan)[0].norm(2, -1).mean();
+    EXPECT_NEAR(mk["braking_lead_plan_m_median"].get<double>(), first.item<double>(), 1e-5);
+  }
   EXPECT_GT(a["plan_m"].get<double>(), 1e-4);
   EXPECT_NEAR(a["plan_share"].get<double>(), 1.0, 1e-4);
   EXPECT_GT(a["map_m"].get<double>(), 1e-4);

@@ -1,11 +1,13 @@
 #include "planner/invdriver/eval/image_swap_probe.h"
 
+#include <algorithm>
+
 #include "planner/invdriver/model/layers.h"
 
 namespace invd {
 
 void ImageSwapProbe::add(const ModelOutput& out, InvDriverModel& model, const ModelInput& in,
-                         const InvDriverConfig& cfg) {
+                         const InvDriverConfig& cfg, const std::vector<bool>& braking_lead) {
   ModelInput swapped = in;
   swapped.images = in.images.roll(1, 0);
   swapped.intrinsics = in.intrinsics.roll(1, 0);
@@ -16,6 +18,9 @@ void ImageSwapProbe::add(const ModelOutput& out, InvDriverModel& model, const Mo
     return (a - b).norm(2, -1).mean().item<double>();
   };
   plan_ += dist(out.plan, s.plan);
+  const auto per_sample = (out.plan - s.plan).norm(2, -1).flatten(1).mean(1).to(torch::kDouble);
+  for (size_t i = 0; i < braking_lead.size() && int64_t(i) < per_sample.size(0); ++i)
+    if (braking_lead[i]) braking_lead_plan_m_.push_back(per_sample[int64_t(i)].item<double>());
   plan_other_ += dist(out.plan, out.plan.roll(1, 0));
   map_ += dist(range.denormalize(out.map_points), range.denormalize(s.map_points));
   agent_ += dist(out.agent_boxes.narrow(-1, 0, 2), s.agent_boxes.narrow(-1, 0, 2));
@@ -32,7 +37,18 @@ void ImageSwapProbe::add(const ModelOutput& out, InvDriverModel& model, const Mo
 nlohmann::json ImageSwapProbe::result() const {
   if (batches_ == 0) return nullptr;
   const double n = double(batches_);
-  return {{"plan_m", plan_ / n},
+  nlohmann::json median;
+  if (!braking_lead_plan_m_.empty()) {
+    std::vector<double> v = braking_lead_plan_m_;
+    const size_t h = v.size() / 2;
+    std::nth_element(v.begin(), v.begin() + long(h), v.end());
+    double m = v[h];
+    if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + long(h)));
+    median = m;
+  }
+  return {{"braking_lead_samples", braking_lead_plan_m_.size()},
+          {"braking_lead_plan_m_median", median},
+          {"plan_m", plan_ / n},
           {"plan_share", plan_other_ > 0 ? plan_ / plan_other_ : 0.0},
           {"map_m", map_ / n},
           {"agent_m", agent_ / n},

@@ -168,7 +168,11 @@ int evaluate(const EvalOptions& o) {
         const ModelOutput out = model->forward(batch.input);
         model_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         if (planned) inv = decodePredictions(out, batch.input.command, cfg);
-        if (refs.size() > 1 && !gt && planned) probe.add(out, model, batch.input, cfg);
+        if (refs.size() > 1 && !gt && planned) {
+          std::vector<bool> braking_lead;
+          for (const SampleRef& ref : refs) braking_lead.push_back(expertSlowsForLead(*ref.second));
+          probe.add(out, model, batch.input, cfg, braking_lead);
+        }
         if (dense) {
           addCounts(denseCounts(out, batch.targets, cfg), &dense_counts);
           heat = heatmapPredictions(out.dense, cfg);

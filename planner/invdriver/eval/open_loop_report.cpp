@@ -131,6 +131,14 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
                   sw["plan_m"].get<double>(), sw["plan_share"].get<double>(),
                   sw["map_m"].get<double>(), sw["agent_m"].get<double>());
     md << line;
+    if (sw.value("braking_lead_plan_m_median", json()).is_number()) {
+      std::snprintf(line, sizeof line,
+                    "On the %d samples whose expert slows for a lead vehicle the planned points "
+                    "move %.3f m (median).\n",
+                    sw["braking_lead_samples"].get<int>(),
+                    sw["braking_lead_plan_m_median"].get<double>());
+      md << line;
+    }
     if (sw.value("correction_m", json()).is_number()) {
       std::snprintf(line, sizeof line,
                     "The decoder's correction moves the planned points %.4f m from the plan "

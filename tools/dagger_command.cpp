@@ -276,6 +276,9 @@ int cmdDagger(const std::string& config_path, int rounds, const std::string& out
     model = loadInvDriverConfig(c.model_config);
     if (!c.expert_data.empty() && listShards(c.expert_data).empty())
       throw ConfigError(config_path + ": expert_data: no shards in " + c.expert_data);
+    if (c.bev_cache && groundTruthPerception(model))
+      throw ConfigError(config_path + ": bev_cache: " + c.model_config +
+                        " is a ground-truth-perception model; BEV features need cameras");
     if (dist) {  // two groups: the fine-tuning's, and rank 0's messages (port + 1, store.control)
       DistributedOptions d = distributedFromEnvironment();
       d.file_store = dist_store;

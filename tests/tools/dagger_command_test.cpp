@@ -109,6 +109,17 @@ TEST(DaggerCommand, CameraRoundsTrainOnTheAggregatesCachedFeatures) {
   const auto rows = nlohmann::json::parse(readText(dir / "out/dagger.json"));
   ASSERT_EQ(rows.size(), 2u);
   EXPECT_TRUE(rows[1]["driving_score"].is_number());
+  // A ground-truth model has no BEV features to cache: refused before anything runs.
+  std::ofstream(dir / "gt.yaml") << "model_config: " << kSource << "/planner/configs/cpu-gt.yaml\n"
+                                 << "initial_weights: " << kSource
+                                 << "/planner/weights/gt/invdriver-gt-bc.pt\n"
+                                 << "expert_data: expert\ncollect_suite: suite.yaml\n"
+                                 << "eval_suite: suite.yaml\nbev_cache: true\n";
+  EXPECT_EQ(sh(kInvdrive + " dagger --config " + (dir / "gt.yaml").string() + " --rounds 1 --out " +
+               (dir / "gt-out").string() + " > " + log + " 2>&1"),
+            2);
+  EXPECT_NE(readText(log).find("bev_cache"), std::string::npos) << readText(log);
+  EXPECT_FALSE(fs::exists(dir / "gt-out/initial"));
 }
 
 }  // namespace

@@ -4,14 +4,10 @@
 #include <cmath>
 #include <numeric>
 
+#include "planner/invdriver/eval/median.h"
+
 namespace invd {
 namespace {
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 double pathLength(const std::vector<Vec2>& pts) {
   double len = 0;

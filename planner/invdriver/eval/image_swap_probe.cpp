@@ -1,7 +1,6 @@
 #include "planner/invdriver/eval/image_swap_probe.h"
 
-#include <algorithm>
-
+#include "planner/invdriver/eval/median.h"
 #include "planner/invdriver/model/layers.h"
 
 namespace invd {
@@ -37,17 +36,10 @@ void ImageSwapProbe::add(const ModelOutput& out, InvDriverModel& model, const Mo
 nlohmann::json ImageSwapProbe::result() const {
   if (batches_ == 0) return nullptr;
   const double n = double(batches_);
-  nlohmann::json median;
-  if (!braking_lead_plan_m_.empty()) {
-    std::vector<double> v = braking_lead_plan_m_;
-    const size_t h = v.size() / 2;
-    std::nth_element(v.begin(), v.begin() + long(h), v.end());
-    double m = v[h];
-    if (v.size() % 2 == 0) m = 0.5 * (m + *std::max_element(v.begin(), v.begin() + long(h)));
-    median = m;
-  }
   return {{"braking_lead_samples", braking_lead_plan_m_.size()},
-          {"braking_lead_plan_m_median", median},
+          {"braking_lead_plan_m_median", braking_lead_plan_m_.empty()
+                                             ? nlohmann::json()
+                                             : nlohmann::json(median(braking_lead_plan_m_))},
           {"plan_m", plan_ / n},
           {"plan_share", plan_other_ > 0 ? plan_ / plan_other_ : 0.0},
           {"map_m", map_ / n},

@@ -8,7 +8,7 @@ invd_library(invd_invdriver
     train/train_state.cpp train/loss_log.cpp eval/open_loop.cpp
     eval/open_loop_geometry.cpp eval/open_loop_ap.cpp eval/open_loop_eval.cpp eval/open_loop_report.cpp
     eval/open_loop_draw.cpp eval/image_swap_probe.cpp eval/decode.cpp model/perception_noise.cpp model/gt_perception.cpp
-    gt_planner.cpp eval/agent_removal_probe.cpp train/distributed.cpp train/dense_metrics.cpp train/bev_cache.cpp train/train_bench.cpp
+    gt_planner.cpp eval/agent_removal_probe.cpp eval/lead_detection.cpp train/distributed.cpp train/dense_metrics.cpp train/bev_cache.cpp train/train_bench.cpp
   DEPS invd_planner invd_world nlohmann_json::nlohmann_json Boost::headers Eigen3::Eigen
     ${TORCH_LIBRARIES} ${CMAKE_DL_LIBS})
 # at::parallel_for is a header template that uses OpenMP only where the including file is

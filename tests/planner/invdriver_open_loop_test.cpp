@@ -311,6 +311,9 @@ TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
   EXPECT_NEAR(j["by_command"]["constant-velocity, straight"]["l2_3s"].get<double>(), 0.0, 1e-3);
   EXPECT_GT(j["by_command"]["constant-velocity, left"]["l2_3s"].get<double>(), 0.05);
   EXPECT_TRUE(j["by_situation"].is_object());
+  // The lead-vehicle table has a row for the decoder's agents (its figures: LeadDetection).
+  ASSERT_TRUE(j["lead_detection"].is_object());
+  EXPECT_TRUE(j["lead_detection"].contains("invdriver"));
   // The image-swap probe: the synthetic samples' images differ, so even an untrained model's
   // map points move when it is given its neighbour's images (its figures: ImageSwap tests).
   const auto& swap = j["invdriver_image_swap"];

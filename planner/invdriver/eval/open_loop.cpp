@@ -11,6 +11,7 @@
 #include "planner/invdriver/ego_mlp.h"
 #include "planner/invdriver/eval/agent_removal_probe.h"
 #include "planner/invdriver/eval/image_swap_probe.h"
+#include "planner/invdriver/eval/lead_detection.h"
 #include "planner/invdriver/model/perception_noise.h"
 #include "planner/invdriver/runtime.h"
 #include "planner/invdriver/train/batch.h"
@@ -150,6 +151,7 @@ int evaluate(const EvalOptions& o) {
   const bool dense = model && cfg.bev_heads, planned = model && !cfg.trunk_only;
   std::map<std::string, double> dense_counts;
   OpenLoopEvaluator ev_heatmap(o.metrics);
+  LeadDetection lead_model, lead_heatmap;  // camera perception: is the lead vehicle seen?
   const size_t bs = size_t(std::max(1, o.batch_size));
   const auto t_start = std::chrono::steady_clock::now();
   try {
@@ -195,7 +197,9 @@ int evaluate(const EvalOptions& o) {
         const OpenLoopPrediction cvp = constantVelocity(cv_planner, s);
         ev_cv.add(s, cvp);
         if (planned) ev_model.add(s, inv[j]);
+        if (planned && !gt) lead_model.add(s, inv[j]);
         if (dense) ev_heatmap.add(s, heat[j]);
+        if (dense) lead_heatmap.add(s, heat[j]);
         if (mlp) ev_mlp.add(s, mlp_p[j]);
         const auto drawn = std::find(draw_at.begin(), draw_at.end(), i + j);
         if (drawn == draw_at.end()) continue;
@@ -249,6 +253,7 @@ int evaluate(const EvalOptions& o) {
   r.model_seconds = model_secs;
   r.image_swap = probe.result();
   r.agent_removal = removal.result();
+  r.lead_detection = {{"invdriver", lead_model.result()}, {"heatmap", lead_heatmap.result()}};
   r.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   writeOpenLoopReport(r, o.out_dir);
   std::cerr << "evaluate: wrote " << (fs::path(o.out_dir) / "open_loop.json").string() << " and "

@@ -73,6 +73,52 @@ std::string denseMarkdown(const json& d) {
   return s.str();
 }
 
+namespace {
+
+// The lead-vehicle table (LeadDetection), a row per source of agents; empty without rows.
+std::string leadDetectionMarkdown(const json& lead) {
+  std::ostringstream md;
+  bool header = false;
+  for (const char* source : {"invdriver", "heatmap"}) {
+    if (!lead.is_object() || !lead.contains(source) || lead[source].is_null()) continue;
+    const json& r = lead[source];
+    if (!header) {
+      md << "\n## Is the lead vehicle seen?\n\nSamples with a lead vehicle in the ego's lane, by "
+            "its distance ahead: the share with a predicted agent (score >= "
+         << r["score_threshold"].get<double>() << ") within " << r["match_distance_m"].get<double>()
+         << " m of its centre (samples); the median longitudinal error of the prediction in the "
+            "lane nearest to it; the median speed error of the matched prediction (both predicted "
+            "minus true).\n\n| agents |";
+      for (const json& b : r["bins"])
+        md << " " << b["from_m"].get<double>() << "-" << b["to_m"].get<double>() << " m |";
+      md << "\n|---|";
+      for (size_t k = 0; k < r["bins"].size(); ++k) md << "---:|";
+      md << "\n";
+      header = true;
+    }
+    md << "| " << source << " |";
+    for (const json& b : r["bins"]) {
+      char cell[128];
+      auto fig = [&](const char* key, const char* fmt) {
+        char f[32] = "–";
+        if (b[key].is_number()) std::snprintf(f, sizeof f, fmt, b[key].get<double>());
+        return std::string(f);
+      };
+      if (b["found"].is_null())
+        std::snprintf(cell, sizeof cell, " – (0) |");
+      else
+        std::snprintf(cell, sizeof cell, " %.2f (%d), %s, %s |", b["found"].get<double>(),
+                      b["samples"].get<int>(), fig("x_error_m_median", "%+.1f m").c_str(),
+                      fig("speed_error_m_s_median", "%+.1f m/s").c_str());
+      md << cell;
+    }
+    md << "\n";
+  }
+  return md.str();
+}
+
+}  // namespace
+
 void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
   json j;
   j["split"] = r.split;
@@ -89,6 +135,7 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
     j["invdriver_ms_per_sample"] = 1000 * r.model_seconds / double(r.samples);
   if (r.invdriver) j["invdriver_image_swap"] = r.image_swap;
   if (r.invdriver) j["invdriver_agent_removal"] = r.agent_removal;
+  if (r.invdriver) j["lead_detection"] = r.lead_detection;
   if (!r.dense.is_null()) j["dense"] = r.dense;
   j["seconds"] = r.seconds;
   std::ofstream(fs::path(dir) / "open_loop.json") << j.dump(2) << "\n";
@@ -107,6 +154,7 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
      << "The expert slows: its 3 s path is at least 3 m shorter than the current speed's.\n\n"
      << openLoopMarkdown(r.by_situation) << "\n";
   if (!r.dense.is_null()) md << denseMarkdown(r.dense);
+  if (r.invdriver) md << leadDetectionMarkdown(r.lead_detection);
   if (r.invdriver && !r.agent_removal.is_null()) {
     const json& ar = r.agent_removal;
     char line[320];

@@ -29,6 +29,9 @@ struct OpenLoopReport {
   double model_seconds = 0;      // InVDriver forward passes in all
   nlohmann::json image_swap;     // ImageSwapProbe::result() (camera perception)
   nlohmann::json agent_removal;  // AgentRemovalProbe::result() (ground-truth perception)
+  // LeadDetection::result() of the decoder's agents ("invdriver") and of the centre heatmap's
+  // peaks ("heatmap"), each null where not computed.
+  nlohmann::json lead_detection;
   // With dense BEV heads: denseMetrics (iou_NAME, depth_abs_rel), samples and
   // heatmap_det_ap_agnostic (the centre heatmap's peaks as detections); null without.
   nlohmann::json dense;

@@ -26,7 +26,7 @@ int leadVehicle(const DatasetSample& s) {
   for (size_t i = 0; i < s.agents.size(); ++i) {
     const SampleAgent& a = s.agents[i];
     if (a.cls == AgentClass::pedestrian || a.cls == AgentClass::bicycle) continue;
-    if (a.box.x <= 0 || a.box.x > 30 || std::abs(a.box.y) > 1.75) continue;
+    if (a.box.x <= 0 || a.box.x > 30 || std::abs(a.box.y) > kLeadLaneHalfWidth) continue;
     if (best < 0 || a.box.x < s.agents[size_t(best)].box.x) best = int(i);
   }
   return best;

@@ -12,8 +12,11 @@
 
 namespace invd {
 
+// Half the width of the ego's lane as the lead-vehicle figures read it (m either side of its axis).
+constexpr double kLeadLaneHalfWidth = 1.75;
+
 // The nearest vehicle (car, truck, bus, motorcycle) whose centre is 0-30 m ahead of the rear
-// axle and at most 1.75 m to either side; -1 if none.
+// axle and at most kLeadLaneHalfWidth to either side; -1 if none.
 int leadVehicle(const DatasetSample& sample);
 
 // A lead vehicle (above) and an expert future that covers at least 3 m less in its 3 s than the

@@ -36,7 +36,8 @@ void LeadDetection::add(const DatasetSample& gt, const OpenLoopPrediction& p) {
       matched_speed = p.agents[i].velocity.norm();
     }
     // In the ego's lane, as leadVehicle reads it, and ahead of the rear axle.
-    if (q.x > 0 && std::abs(q.y) <= 1.75 && std::abs(q.x - truth.x) < std::abs(nearest_x - truth.x))
+    if (q.x > 0 && std::abs(q.y) <= kLeadLaneHalfWidth &&
+        std::abs(q.x - truth.x) < std::abs(nearest_x - truth.x))
       nearest_x = q.x;
   }
   if (found) {

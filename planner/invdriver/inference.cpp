@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "planner/invdriver/eval/decode.h"
+#include "planner/invdriver/model/ego_motion.h"
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/profiled_stage.h"
 #include "planner/invdriver/runtime.h"
@@ -28,6 +29,9 @@ struct InvDriverPlanner::Impl {
   CameraRig rig;
   InvDriverModel model{nullptr};
   Timing timing;
+  // temporal_bev: the last planning call's trunk BEV features and odometry.
+  torch::Tensor last_bev;
+  OdometryReading last_odometry;
 
   Impl(const InvDriverConfig& c, const CameraRig& r, const InvDriverPlannerOptions& o)
       : config(c), options(o), rig(r) {
@@ -45,15 +49,27 @@ struct InvDriverPlanner::Impl {
     model->setReferenceKernels(options.reference_kernels);
   }
 
-  // One planning call, each stage timed: the model input, the model, the decoding.
+  // One planning call, each stage timed: the model input, the model, the decoding. `odometry`
+  // is the observation's (temporal_bev: the last call's features are fused when it was the
+  // previous tick, temporalPredecessor).
   template <typename MakeInput>
-  Plan timedPlan(MakeInput&& make_input) {
+  Plan timedPlan(MakeInput&& make_input, const OdometryReading& odometry = {}) {
     torch::InferenceMode guard;
     auto t0 = Clock::now();
-    const ModelInput in = profiledStage("invd::preprocess", make_input);
+    ModelInput in = profiledStage("invd::preprocess", make_input);
+    if (config.temporal_bev && last_bev.defined() && temporalPredecessor(last_odometry, odometry)) {
+      const EgoMotion m = deadReckoning(last_odometry, odometry);
+      in.bev_prev = last_bev;
+      in.prev_motion = torch::tensor({m.dx, m.dy, m.dyaw}, torch::kFloat).view({1, 3});
+      in.prev_valid = torch::ones({1});
+    }
     timing.preprocess_ms = msSince(t0);
     auto t1 = Clock::now();
     ModelOutput out = model(in);
+    if (config.temporal_bev) {
+      last_bev = out.bev;
+      last_odometry = odometry;
+    }
     timing.model_ms = msSince(t1);
     auto t2 = Clock::now();
     Plan plan = profiledStage("invd::postprocess", [&] { return postprocess(out, in.command); });
@@ -95,9 +111,11 @@ Plan InvDriverPlanner::plan(const Observation& obs) {
     throw std::logic_error(
         "InvDriverPlanner: perception ground_truth is privileged: it plans "
         "from the scene (InvDriverGtPlanner)");
-  return m.timedPlan([&] {
-    return observationInput(obs, m.rig, m.config);  // the training preprocessing
-  });
+  return m.timedPlan(
+      [&] {
+        return observationInput(obs, m.rig, m.config);  // the training preprocessing
+      },
+      {obs.time, obs.speed, obs.yaw_rate});
 }
 
 const InvDriverConfig& InvDriverPlanner::config() const { return impl_->config; }

@@ -41,10 +41,11 @@ if(TARGET invd_invdriver)
   invd_test(test_invdriver_gt_perception invdriver_gt_perception_test.cpp invd_invdriver)
   invd_test(test_invdriver_agent_removal_probe invdriver_agent_removal_probe_test.cpp invd_invdriver)
   invd_test(test_invdriver_lead_detection invdriver_lead_detection_test.cpp invd_invdriver)
+  invd_test(test_invdriver_temporal_fusion invdriver_temporal_fusion_test.cpp invd_invdriver)
   invd_test(test_table2_configs table2_configs_test.cpp invd_invdriver invd_loop)
   foreach(unit intra_attention model losses plan_constraints batch preprocess train open_loop
                motion_decoder fast_inference runtime fast_norm fast_linear gt_perception route_frame
-               depth_head bev_heads bev_cache agent_decoder attention_grad)
+               depth_head bev_heads bev_cache agent_decoder attention_grad temporal_fusion)
     invd_torch_pch(test_invdriver_${unit} invdriver_${unit}_test.cpp)
   endforeach()
 endif()

@@ -6,6 +6,7 @@
 #endif
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 #include "invdriver_synthetic.h"
@@ -113,6 +114,46 @@ TEST(InvDriverPlanner, LoadsCheckpointsWithTheirConfig) {
   InvDriverPlannerOptions wrong;
   wrong.checkpoint = path;
   EXPECT_THROW(InvDriverPlanner(other, rig, wrong), std::runtime_error);
+  std::remove(path.c_str());
+}
+
+double planDistance(const Plan& a, const Plan& b) {
+  double d = 0;
+  for (size_t m = 0; m < a.modes.size(); ++m)
+    for (size_t p = 0; p < a.modes[m].points.size(); ++p)
+      d = std::max(d, (a.modes[m].points[p] - b.modes[m].points[p]).norm());
+  return d;
+}
+
+// temporal_bev: the planner keeps the last call's BEV and fuses it only when that call was the
+// previous tick (kMaxTemporalGap); a fresh planner, or a gap, plans from the current images alone.
+TEST(InvDriverPlanner, ATemporalModelFusesTheLastTickOnly) {
+  InvDriverConfig c = tiny();
+  c.temporal_bev = true;
+  torch::manual_seed(8);
+  InvDriverModel model(c);
+  {
+    torch::NoGradGuard no_grad;
+    model->temporal_fusion->out->weight.normal_(0, 0.2);  // as if trained: not the identity
+  }
+  const std::string path = std::string(INVD_BINARY_DIR) + "/invdriver_temporal_planner.ckpt";
+  saveCheckpoint(path, model);
+  const CameraRig rig = CameraRig::nuscenes(64, 36);
+  Observation first = observation(rig, Command::straight), now = first;
+  for (auto& img : first.images)
+    for (auto& v : img.rgb) v = uint8_t(255 - v);  // another scene a tick before
+  now.time = 0.5;
+  auto alone = InvDriverPlanner::fromCheckpoint(path, rig, {});
+  const Plan without = alone->plan(now);
+  auto fused = InvDriverPlanner::fromCheckpoint(path, rig, {});
+  fused->plan(first);
+  EXPECT_GT(planDistance(fused->plan(now), without), 1e-4);
+  Observation later = now;
+  later.time = 5.0;  // 4.5 s after the last call: not fused
+  auto gap = InvDriverPlanner::fromCheckpoint(path, rig, {});
+  gap->plan(first);
+  gap->plan(now);
+  EXPECT_LT(planDistance(gap->plan(later), alone->plan(later)), 1e-5);
   std::remove(path.c_str());
 }
 

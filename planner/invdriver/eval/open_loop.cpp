@@ -17,6 +17,7 @@
 #include "planner/invdriver/train/batch.h"
 #include "planner/invdriver/train/dataset_index.h"
 #include "planner/invdriver/train/dense_metrics.h"
+#include "planner/invdriver/train/previous_keyframe.h"
 
 namespace invd {
 namespace fs = std::filesystem;
@@ -165,7 +166,9 @@ int evaluate(const EvalOptions& o) {
       std::vector<OpenLoopPrediction> inv(refs.size()), mlp_p(refs.size()), heat(refs.size());
       torch::NoGradGuard no_grad;
       if (model) {
-        const Batch batch = makeBatch(refs, cfg, !gt);
+        Batch batch = makeBatch(refs, cfg, !gt);
+        // The previous keyframe's features (closed loop keeps them from the last tick: untimed).
+        if (cfg.temporal_bev) addComputedPreviousBev(model, previousKeyframes(refs), &batch.input);
         const auto t0 = std::chrono::steady_clock::now();
         const ModelOutput out = model->forward(batch.input);
         model_secs += std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

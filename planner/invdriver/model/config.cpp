@@ -20,7 +20,7 @@ namespace {
   X(plan_points) X(plan_layers) X(perception_intra) X(prediction_intra) X(planning_intra)      \
   X(navigation) X(route_points) X(route_frame) X(ego_status) X(ego_accel) X(plan_prior)        \
   X(plan_prior_anchor) X(perception) X(depth_bins) X(depth_min) X(depth_max) X(bev_heads)         \
-  X(agent_queries_from_heatmap) X(agent_mask_score)
+  X(agent_queries_from_heatmap) X(agent_mask_score) X(temporal_bev)
 
 // Everything else of InvDriverConfig (attention_mode, profile and loss are handled apart).
 #define INVD_OTHER_FIELDS(X) \
@@ -231,6 +231,7 @@ void validate(const InvDriverConfig& c) {
     fail(
         "loss.bev_raster, loss.bev_centre, loss.bev_box and trunk_only need bev_heads: true "
         "and perception camera");
+  if (c.temporal_bev && groundTruthPerception(c)) fail("temporal_bev needs perception camera");
   if (c.agent_queries_from_heatmap && (!c.bev_heads || groundTruthPerception(c)))
     fail("agent_queries_from_heatmap needs bev_heads: true and perception camera");
   if (c.agent_mask_score < 0 || c.agent_mask_score >= 1 ||

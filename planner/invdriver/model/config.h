@@ -137,6 +137,11 @@ struct InvDriverConfig {
   bool trunk_only = false;
   int bev_layers = 1;
   int bev_conv_blocks = 2;  // residual 3x3 conv blocks of BEV refinement per layer
+  // The previous planning tick's BEV features (ModelInput::bev_prev, within kMaxTemporalGap),
+  // moved into the current ego frame by dead reckoning (model/ego_motion.h), are fused with the
+  // current ones before the map and agent decoders (model/temporal_fusion.h): one frame shows
+  // where the lead is, not whether it stops. Camera perception only.
+  bool temporal_bev = false;
 
   // Map decoder: M_I instances x M_P points.
   int map_instances = 100;

@@ -20,6 +20,8 @@ InvDriverModelImpl::InvDriverModelImpl(const InvDriverConfig& config) : config_(
     if (config.depth_bins > 0) depth_head = register_module("depth_head", DepthHead(config));
     bev_encoder = register_module("bev_encoder", BevEncoder(config));
     if (config.bev_heads) bev_heads = register_module("bev_heads", BevHeads(config));
+    if (config.temporal_bev)
+      temporal_fusion = register_module("temporal_fusion", TemporalFusion(config));
     map_decoder = register_module("map_decoder", MapDecoder(config));
     agent_decoder = register_module("agent_decoder", AgentDecoder(config));
   }
@@ -40,11 +42,16 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
     encodeBev(in, out);
   }
   if (c.trunk_only) return {};
-  out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(out.bev); });
+  torch::Tensor bev = out.bev;  // what the decoders read
+  if (temporal_fusion)
+    bev = profiledStage("invd::temporal_fusion", [&] {
+      return temporal_fusion(out.bev, in.bev_prev, in.prev_motion, in.prev_valid);
+    });
+  out.map = profiledStage("invd::map_decoder", [&] { return map_decoder(bev); });
   AgentSeeds seeds;
   torch::Tensor agent_mask;
   out.agents = profiledStage("invd::agent_decoder", [&] {
-    if (!c.agent_queries_from_heatmap) return agent_decoder(out.bev);
+    if (!c.agent_queries_from_heatmap) return agent_decoder(bev);
     BevHeadsOutput dense = out.dense;
     if (!dense.heatmap.defined()) {  // cached BEV features: the trunk's heads, as they are
       torch::NoGradGuard no_grad;
@@ -52,8 +59,8 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
     }
     seeds = heatmapSeeds(dense.heatmap, dense.boxes, c.agent_queries);
     if (c.agent_mask_score > 0)
-      agent_mask = seedKeyMask(seeds, c.agent_mask_score).to(out.bev.scalar_type());
-    return agent_decoder(out.bev, &seeds);
+      agent_mask = seedKeyMask(seeds, c.agent_mask_score).to(bev.scalar_type());
+    return agent_decoder(bev, &seeds);
   });
   out.map_points = out.map.points;
   out.map_logits = out.map.logits;
@@ -66,6 +73,13 @@ InvDriverModelImpl::SceneQueries InvDriverModelImpl::perceiveCameras(const Model
           out.map.points.mean(2).detach(),
           agent_mask,
           {}};
+}
+
+torch::Tensor InvDriverModelImpl::trunkBev(const ModelInput& in) {
+  TORCH_CHECK(!groundTruthPerception(config_), "InvDriverModel: trunkBev needs camera perception");
+  ModelOutput out;
+  encodeBev(in, out);
+  return out.bev;
 }
 
 void InvDriverModelImpl::encodeBev(const ModelInput& in, ModelOutput& out) {
@@ -306,6 +320,7 @@ std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverMo
   trained.route_points = model->config().route_points;
   trained.route_frame = model->config().route_frame;  // fine-tuning learns the new frame
   trained.plan_prior = model->config().plan_prior;
+  trained.temporal_bev = model->config().temporal_bev;  // the fusion starts as the identity
   const auto diff = architectureMismatches(trained, model->config());
   if (!diff.empty()) {
     std::ostringstream msg;

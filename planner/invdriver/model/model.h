@@ -17,6 +17,7 @@
 #include "planner/invdriver/model/map_decoder.h"
 #include "planner/invdriver/model/motion_decoder.h"
 #include "planner/invdriver/model/planning_head.h"
+#include "planner/invdriver/model/temporal_fusion.h"
 
 namespace invd {
 
@@ -33,10 +34,15 @@ struct ModelInput {
   // (B, d, Hb, Wb): the trunk's BEV features (a BevCache's): given, camera perception starts
   // from them and reads no images (backbone, depth head, BEV encoder and dense heads are skipped).
   torch::Tensor bev;
+  // temporal_bev: the previous tick's trunk BEV features (B, d, Hb, Wb) (an earlier output's
+  // `bev`), the current ego pose in that tick's ego frame (B, 3: EgoMotion) and whether sample b
+  // has one (B, 1 or 0). Undefined: no sample has a previous tick.
+  torch::Tensor bev_prev, prev_motion, prev_valid;
 };
 
 struct ModelOutput {
-  torch::Tensor bev;           // (B, d, Hb, Wb); undefined on ground-truth perception
+  // (B, d, Hb, Wb), the trunk's (before temporal fusion); undefined on ground-truth perception
+  torch::Tensor bev;
   torch::Tensor depth_logits;  // (B, C, depth_bins, H8, W8) with a depth head
   BevHeadsOutput dense;        // with bev_heads
   // With trunk_only everything below stays undefined.
@@ -57,6 +63,9 @@ class InvDriverModelImpl : public torch::nn::Module {
   explicit InvDriverModelImpl(const InvDriverConfig& config);
   ModelOutput forward(const ModelInput& input);
   const InvDriverConfig& config() const { return config_; }
+  // Camera perception: the trunk's BEV features of the images alone (ModelOutput::bev), as the
+  // previous tick's input of a temporal_bev model.
+  torch::Tensor trunkBev(const ModelInput& input);
   // True: inference through LibTorch's own kernels only, as before the speed work (no own
   // batched products, no cached constant queries); the A/B baseline of `invdrive bench planner`.
   // Outputs agree to float rounding either way.
@@ -66,7 +75,8 @@ class InvDriverModelImpl : public torch::nn::Module {
   Backbone backbone{nullptr};
   DepthHead depth_head{nullptr};  // depth_bins > 0 only
   BevEncoder bev_encoder{nullptr};
-  BevHeads bev_heads{nullptr};  // bev_heads only
+  BevHeads bev_heads{nullptr};              // bev_heads only
+  TemporalFusion temporal_fusion{nullptr};  // temporal_bev only
   MapDecoder map_decoder{nullptr};
   AgentDecoder agent_decoder{nullptr};
   GtPerception gt_perception{nullptr};  // ground-truth perception only
@@ -108,7 +118,8 @@ void rewriteCheckpointConfig(const std::string& in, const InvDriverConfig& confi
 // the checkpoint's architecture differs.
 void loadCheckpoint(const std::string& path, InvDriverModel& model);
 // Starts a model from a checkpoint whose architecture differs only in its inputs (navigation,
-// route_points, ego_status) or plan prior (plan_prior): every parameter and buffer the checkpoint
+// route_points, ego_status), plan prior (plan_prior) or temporal input (temporal_bev, whose fusion
+// starts as the identity): every parameter and buffer the checkpoint
 // holds is loaded, the model's others keep their initial values (a new target input starts at zero
 // output). Returns the names left at their initial values; throws std::runtime_error for any other
 // difference or a shape mismatch.

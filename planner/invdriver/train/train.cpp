@@ -20,6 +20,7 @@
 #include "planner/invdriver/train/distributed.h"
 #include "planner/invdriver/train/loss_log.h"
 #include "planner/invdriver/train/oversampling.h"
+#include "planner/invdriver/train/previous_keyframe.h"
 #include "planner/invdriver/train/train_state.h"
 #include "planner/invdriver/train/trainee.h"
 #include "sim/world/atomic_file.h"
@@ -126,6 +127,11 @@ int train(const TrainOptions& o, TrainSummary* summary) {
               << o.oversampling.braking << ", " << pool.stopping_samples << " stopping samples x"
               << o.oversampling.stopping << ": " << epoch_size << " draws per epoch from "
               << data.size() << " samples\n";
+  const bool temporal = !o.ego_mlp && o.model.temporal_bev;
+  if (temporal && o.bev_cache.empty())
+    return fail(
+        "temporal_bev trains on a BEV cache (bev_cache), which holds every previous "
+        "keyframe's features");
   std::unique_ptr<BevCache> cache;
   if (!o.bev_cache.empty()) {
     if (o.ego_mlp || groundTruthPerception(o.model))
@@ -276,6 +282,7 @@ int train(const TrainOptions& o, TrainSummary* summary) {
     try {
       Batch batch = makeBatch(refs, batch_cfg, trainee->needsImages() && !cache);
       if (cache) batch.input.bev = cache->read(indices);
+      if (temporal) addCachedPreviousBev(*cache, indices, previousKeyframes(refs), &batch.input);
       terms = trainee->losses(batch, plan_losses);
     } catch (const std::exception& e) {
       return fail("step " + std::to_string(step + 1) + ": " + e.what());

@@ -3,6 +3,8 @@
 # with the current ones before the map and agent decoders, so that the decoders can see whether
 # the lead moves. It starts from a camera.yaml checkpoint (the fusion starts as the identity) and
 # trains on the trunk's cached BEV features only (the cache holds every previous keyframe's).
+# The boxes' velocity is what the temporal input adds, so its L1 weighs as much as the position's
+# (VAD's code weight is 0.2).
 profile: cpu
 depth_bins: 40
 depth_min: 1.0
@@ -22,3 +24,4 @@ plan_stop_speed: 0.4
 temporal_bev: true
 loss:
   plan_clearance: 1.0
+  velocity_code_weight: 1.0

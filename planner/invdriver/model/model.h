@@ -119,10 +119,10 @@ void rewriteCheckpointConfig(const std::string& in, const InvDriverConfig& confi
 void loadCheckpoint(const std::string& path, InvDriverModel& model);
 // Starts a model from a checkpoint whose architecture differs only in its inputs (navigation,
 // route_points, ego_status), plan prior (plan_prior) or temporal input (temporal_bev, whose fusion
-// starts as the identity): every parameter and buffer the checkpoint
-// holds is loaded, the model's others keep their initial values (a new target input starts at zero
-// output). Returns the names left at their initial values; throws std::runtime_error for any other
-// difference or a shape mismatch.
+// starts as the identity): every parameter and buffer the checkpoint holds is loaded, the model's
+// others keep their initial values (a new target input starts at zero output). Returns the names
+// left at their initial values; throws std::runtime_error for any other difference or a shape
+// mismatch.
 std::vector<std::string> initFromCheckpoint(const std::string& path, InvDriverModel& model);
 // Loads a trained ego-MLP checkpoint (of planPriorConfig's architecture) into the plan prior of
 // a plan_prior model and zeroes the decoder head's output layer, so that the model's plan starts

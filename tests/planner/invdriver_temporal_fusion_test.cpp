@@ -9,6 +9,7 @@
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/model/ego_motion.h"
 #include "planner/invdriver/model/model.h"
+#include "planner/invdriver/train/batch.h"
 #include "planner/invdriver/train/previous_keyframe.h"
 
 namespace invd {
@@ -128,6 +129,28 @@ TEST(PreviousKeyframes, TheSampleBeforeInTheShardWhenItWasTheLastTick) {
   EXPECT_NEAR(p.motion[3][0].item<double>(), m.dx, 1e-5);
   EXPECT_NEAR(p.motion[3][2].item<double>(), m.dyaw, 1e-6);
   EXPECT_EQ(p.motion[0].abs().sum().item<double>(), 0.0);
+}
+
+TEST(PreviousKeyframes, TheComputedPreviousBevIsTheTrunkOnThePredecessorsImages) {
+  torch::set_num_threads(1);
+  Shard sh;
+  sh.rig = syntheticRig(64, 36);
+  for (int k = 0; k < 3; ++k) sh.samples.push_back(syntheticSample(k, 64, 36));
+  InvDriverConfig c = tinyConfig();
+  c.temporal_bev = true;
+  torch::manual_seed(4);
+  InvDriverModel model(c);
+  model->eval();
+  const PreviousKeyframes p = previousKeyframes({{&sh, &sh.samples[2]}, {&sh, &sh.samples[1]}});
+  ModelInput in;
+  addComputedPreviousBev(model, p, &in);
+  torch::NoGradGuard no_grad;
+  const auto want =
+      model->trunkBev(makeBatch({{&sh, &sh.samples[1]}, {&sh, &sh.samples[0]}}, c).input);
+  ASSERT_EQ(in.bev_prev.sizes(), want.sizes());
+  EXPECT_TRUE(torch::allclose(in.bev_prev, want, 1e-5, 1e-5));
+  EXPECT_FALSE(torch::allclose(in.bev_prev[0], in.bev_prev[1], 1e-3, 1e-3));  // one per sample
+  EXPECT_TRUE(torch::equal(in.prev_valid, p.valid));
 }
 
 }  // namespace

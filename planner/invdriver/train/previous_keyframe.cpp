@@ -45,7 +45,18 @@ void addCachedPreviousBev(const BevCache& cache, const std::vector<size_t>& indi
 void addComputedPreviousBev(InvDriverModel& model, const PreviousKeyframes& prev,
                             ModelInput* input) {
   torch::NoGradGuard no_grad;
-  input->bev_prev = model->trunkBev(makeBatch(prev.refs, model->config()).input);
+  ModelInput images;  // the images alone: no loss targets are built for the previous keyframes
+  std::vector<torch::Tensor> img, k, t;
+  for (const auto& [shard, sample] : prev.refs) {
+    CameraTensors c = cameraTensors(*shard, *sample, model->config());
+    img.push_back(c.images);
+    k.push_back(c.intrinsics);
+    t.push_back(c.extrinsics);
+  }
+  images.images = torch::stack(img);
+  images.intrinsics = torch::stack(k);
+  images.extrinsics = torch::stack(t);
+  input->bev_prev = model->trunkBev(images);
   input->prev_motion = prev.motion;
   input->prev_valid = prev.valid;
 }

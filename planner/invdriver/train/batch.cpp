@@ -374,7 +374,6 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
                 bool with_images) {
   Batch b;
   const int64_t n = int64_t(samples.size());
-  std::vector<torch::Tensor> images, intr, extr;
   std::vector<SampleTargets> perceived;
   const bool gt = groundTruthPerception(cfg);
   b.input.ego_status = torch::empty({n, 3});
@@ -384,12 +383,6 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
   for (int64_t i = 0; i < n; ++i) {
     const Shard& shard = *samples[size_t(i)].first;
     const DatasetSample& s = *samples[size_t(i)].second;
-    if (with_images) {
-      auto cams = cameraTensors(shard, s, cfg);
-      images.push_back(cams.images);
-      intr.push_back(cams.intrinsics);
-      extr.push_back(cams.extrinsics);
-    }
     b.input.ego_status[i][0] = s.speed;
     b.input.ego_status[i][1] = s.accel;
     b.input.ego_status[i][2] = s.yaw_rate;
@@ -414,12 +407,22 @@ Batch makeBatch(const std::vector<SampleRef>& samples, const InvDriverConfig& cf
     }
   }
   if (gt) b.input.gt = groundTruthScene(perceived, cfg);
-  if (with_images && n > 0) {
-    b.input.images = torch::stack(images);
-    b.input.intrinsics = torch::stack(intr);
-    b.input.extrinsics = torch::stack(extr);
-  }
+  if (with_images && n > 0) addCameraInputs(samples, cfg, &b.input);
   return b;
+}
+
+void addCameraInputs(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,
+                     ModelInput* input) {
+  std::vector<torch::Tensor> images, intr, extr;
+  for (const auto& [shard, sample] : samples) {
+    CameraTensors cams = cameraTensors(*shard, *sample, cfg);
+    images.push_back(cams.images);
+    intr.push_back(cams.intrinsics);
+    extr.push_back(cams.extrinsics);
+  }
+  input->images = torch::stack(images);
+  input->intrinsics = torch::stack(intr);
+  input->extrinsics = torch::stack(extr);
 }
 
 }  // namespace invd

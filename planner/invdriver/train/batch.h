@@ -75,6 +75,10 @@ struct CameraTensors {
 CameraTensors cameraTensors(const Shard& shard, const DatasetSample& sample,
                             const InvDriverConfig& cfg);
 
+// The samples' camera tensors stacked into input's images, intrinsics and extrinsics (B, C, ...).
+void addCameraInputs(const std::vector<SampleRef>& samples, const InvDriverConfig& cfg,
+                     ModelInput* input);
+
 // ImageNet RGB statistics (0..1 scale).
 constexpr float kImageMean[3] = {0.485f, 0.456f, 0.406f};
 constexpr float kImageStd[3] = {0.229f, 0.224f, 0.225f};

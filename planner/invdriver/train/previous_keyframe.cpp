@@ -46,16 +46,7 @@ void addComputedPreviousBev(InvDriverModel& model, const PreviousKeyframes& prev
                             ModelInput* input) {
   torch::NoGradGuard no_grad;
   ModelInput images;  // the images alone: no loss targets are built for the previous keyframes
-  std::vector<torch::Tensor> img, k, t;
-  for (const auto& [shard, sample] : prev.refs) {
-    CameraTensors c = cameraTensors(*shard, *sample, model->config());
-    img.push_back(c.images);
-    k.push_back(c.intrinsics);
-    t.push_back(c.extrinsics);
-  }
-  images.images = torch::stack(img);
-  images.intrinsics = torch::stack(k);
-  images.extrinsics = torch::stack(t);
+  addCameraInputs(prev.refs, model->config(), &images);
   input->bev_prev = model->trunkBev(images);
   input->prev_motion = prev.motion;
   input->prev_valid = prev.valid;

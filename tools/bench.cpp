@@ -307,10 +307,13 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
   benchmark::Shutdown();
   InferenceProfile profile;
   if (area == "planner" && a.profile) {
-    profile = profileInference(cpu, a.threads, 5, 3);
+    // --weights: that checkpoint's model (e.g. the shipped camera InVDriver), not the cpu profile.
+    profile = profileInference(cpu, a.threads, 5, 3, false, a.weights);
+    const std::string profiled =
+        a.weights.empty() ? "planner/configs/cpu.yaml, random weights" : a.weights;
     if (!json)
-      std::printf("\n%s\nKernels: %s (INVD_ISA), BLAS core %s.\n", profileMarkdown(profile).c_str(),
-                  kernelIsa(), blasCore().c_str());
+      std::printf("\nProfiled: %s.\n%s\nKernels: %s (INVD_ISA), BLAS core %s.\n", profiled.c_str(),
+                  profileMarkdown(profile).c_str(), kernelIsa(), blasCore().c_str());
   }
   if (area == "loop" && !json) std::printf("\n%s", loopBenchMarkdown(*loop_result).c_str());
   if (area == "train" && a.profile && !json) {
@@ -360,14 +363,14 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       out["speedup_vs_reference"] = out["reference_ms_mean"].get<double>() /
                                     std::max(out["planner_ms_mean"].get<double>(), 1e-9);
       if (a.profile) {
+        out["profiled_weights"] = a.weights;  // empty: cpu.yaml with random weights
         out["macs_per_call"] = profile.macs;
         out["profiled_call_ms"] = profile.call_ms;
         out["profiled_gflops"] = profile.gflops();
         out["sgemm_gflops"] = profile.ceiling.sgemm_gflops;
         out["path_sgemm_gflops"] = profile.ceiling.path_sgemm_gflops;
         out["path_blas_core"] = profile.ceiling.path_blas_core;
-        out["ceiling_share"] =
-            profile.gflops() / std::max(profile.ceiling.path_sgemm_gflops, 1e-9);
+        out["ceiling_share"] = profile.gflops() / std::max(profile.ceiling.path_sgemm_gflops, 1e-9);
         out["nominal_peak_gflops"] = profile.ceiling.nominal_gflops;
         for (size_t i = 0; i < profile.ops.size() && i < 10; ++i)
           out["top_ops_self_ms"][profile.ops[i].op] = profile.ops[i].self_ms;

@@ -313,7 +313,10 @@ int main(int argc, char** argv) {
                       "planner: also where a call's time goes, operator by operator, and its "
                       "multiply-adds; train: the same for a step of the heads on cached "
                       "features");
-  bench_cmd->add_option("--weights", bench.weights, "loop: InVDriver checkpoint")
+  bench_cmd
+      ->add_option("--weights", bench.weights,
+                   "loop: InVDriver checkpoint; planner --profile: profile this "
+                   "checkpoint's model instead of the cpu profile")
       ->check(CLI::ExistingFile);
   bench_cmd->add_option("--threads", bench.threads, "planner, loop: torch threads")
       ->check(CLI::Range(1, 64));

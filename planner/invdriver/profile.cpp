@@ -16,6 +16,7 @@
 #include "planner/invdriver/fast/fast_linear.h"
 #include "planner/invdriver/fast/per_isa.h"
 #include "planner/invdriver/inference.h"
+#include "planner/invdriver/model/model.h"
 #include "planner/invdriver/runtime.h"
 
 namespace invd {
@@ -267,14 +268,23 @@ InferenceProfile profileCalls(const std::function<void()>& call, int threads, in
 }
 
 InferenceProfile profileInference(const InvDriverConfig& config, int threads, int iterations,
-                                  int warmup, bool reference_kernels) {
-  const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
+                                  int warmup, bool reference_kernels,
+                                  const std::string& checkpoint) {
   InvDriverPlannerOptions opts;
   opts.threads = threads;
   opts.reference_kernels = reference_kernels;
-  InvDriverPlanner planner(config, rig, opts);
-  const Observation obs = syntheticObservation(rig);
-  return profileCalls([&] { planner.plan(obs); }, threads, iterations, warmup);
+  opts.checkpoint = checkpoint;
+  const InvDriverConfig model_config =
+      checkpoint.empty() ? config : readCheckpointConfig(checkpoint);
+  const CameraRig rig = CameraRig::nuscenes(model_config.image_width, model_config.image_height);
+  InvDriverPlanner planner(model_config, rig, opts);
+  Observation obs = syntheticObservation(rig);
+  return profileCalls(
+      [&] {
+        planner.plan(obs);
+        obs.time += 0.5;
+      },
+      threads, iterations, warmup);
 }
 
 std::string profileMarkdown(const InferenceProfile& p, size_t top) {

@@ -59,10 +59,14 @@ InferenceProfile profileCalls(const std::function<void()>& call, int threads, in
                               int warmup);
 
 // Profiles InvDriverPlanner::plan on the synthetic frames of benchInference (bench.h), after
-// `warmup` unprofiled calls. The profiler's own overhead inflates the times a little.
+// `warmup` unprofiled calls, each call 0.5 s (one planning tick) after the last, so that a
+// temporal_bev model fuses its previous tick as in closed loop. Random weights of `config`, or,
+// where `checkpoint` is given, that checkpoint with the config stored in it. The profiler's own
+// overhead inflates the times a little.
 InferenceProfile profileInference(const InvDriverConfig& config, int threads = 2,
                                   int iterations = 5, int warmup = 3,
-                                  bool reference_kernels = false);
+                                  bool reference_kernels = false,
+                                  const std::string& checkpoint = "");
 
 // Markdown: the stages with their total time and multiply-adds, then the `top` operators with
 // the largest self time.

@@ -3,6 +3,7 @@
 // names every stage.
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <limits>
@@ -327,6 +328,34 @@ TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
       cells * (32 * d + d * d) + double(c.num_cameras) * points * (4 * 4 + 3 * 3);
   const InferenceProfile ref = profileInference(c, 1, 1, 1, /*reference_kernels=*/true);
   EXPECT_NEAR(ref.macs - p.macs, query_init + bev_constants, 1e-6 * ref.macs);
+}
+
+// --weights of `bench planner --profile`: a checkpoint is profiled with the config stored in it,
+// and its calls are one planning tick apart, so a temporal model warps its previous tick's BEV
+// (one more grid sample per call) as it does in closed loop.
+TEST(PlannerProfile, AProfiledCheckpointRunsItsOwnModelAndFusesItsLastTick) {
+  InvDriverConfig c = cpuConfig();
+  c.temporal_bev = true;
+  torch::manual_seed(4);
+  InvDriverModel model(c);
+  const std::string path = std::string(INVD_BINARY_DIR) + "/profiled_temporal.ckpt";
+  saveCheckpoint(path, model);
+  const InferenceProfile temporal = profileInference(cpuConfig(), 1, 1, 1, false, path);
+  const InferenceProfile single = profileInference(cpuConfig(), 1, 1, 1);
+  std::remove(path.c_str());
+  auto hasStage = [](const InferenceProfile& p, const std::string& name) {
+    for (const auto& s : p.stages)
+      if (s.op == name) return true;
+    return false;
+  };
+  EXPECT_TRUE(hasStage(temporal, "invd::temporal_fusion"));
+  EXPECT_FALSE(hasStage(single, "invd::temporal_fusion"));
+  auto calls = [](const InferenceProfile& p, const std::string& op) {
+    for (const auto& r : p.ops)
+      if (r.op == op) return r.calls;
+    return int64_t(0);
+  };
+  EXPECT_EQ(calls(temporal, "aten::grid_sampler_2d"), calls(single, "aten::grid_sampler_2d") + 1);
 }
 
 }  // namespace

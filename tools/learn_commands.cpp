@@ -198,7 +198,9 @@ int cmdCacheFeatures(const CacheFeaturesArgs& a) {
   o.out = a.out;
   o.threads = a.threads;
   o.batch_size = a.batch;
-  return writeBevCache(o) == 0 ? 0 : 2;
+  o.stop_signal = [] { return takeStopSignal(); };  // seen where main blocked them (dagger)
+  const int rc = writeBevCache(o);
+  return rc == 0 || rc > 128 ? rc : 2;
 }
 
 }  // namespace invd

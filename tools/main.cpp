@@ -331,7 +331,8 @@ int main(int argc, char** argv) {
   // The long commands take SIGINT and SIGTERM themselves (tools/suite/stop_signals.h): they stop
   // their children, keep what finished, and exit 130 / 143. Blocked before any thread starts.
   const bool dataset_run = *ds_cmd && inspect_dir.empty() && preview_dir.empty();
-  if (*run_cmd || dataset_run || *train_cmd || *dagger_cmd || *ablate_cmd) invd::blockStopSignals();
+  if (*run_cmd || dataset_run || *train_cmd || *dagger_cmd || *ablate_cmd || *cf_cmd)
+    invd::blockStopSignals();
   try {
     if (*run_cmd) return invd::cmdRun(run, selfPath());
     if (*one_cmd) return invd::cmdRunOne(one);

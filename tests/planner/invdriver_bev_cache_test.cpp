@@ -1,6 +1,7 @@
 // The BEV feature cache: the cached features are the trunk's output on the same samples (fp16
 // tolerance), a cache of another split or model shape is refused by name, and training on the
-// cache leaves the trunk's weights as loaded while the decoders learn.
+// cache leaves the trunk's weights as loaded while the decoders learn; a stopped run leaves the
+// earlier cache as it was.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
@@ -104,6 +105,35 @@ TEST(BevCache, ACacheOfAnotherSplitOrShapeIsRefusedByName) {
   bad.quiet = true;
   EXPECT_EQ(writeBevCache(bad), 1);
   EXPECT_FALSE(fs::exists(bad.out));
+  fs::remove_all(dir);
+}
+
+// A stop signal between batches ends the run with 128 + signal, and the cache written before
+// is left as it was (no temporary beside it).
+TEST(BevCache, AStoppedRunLeavesTheEarlierCacheAsItWas) {
+  torch::set_num_threads(1);
+  const std::string dir = tempDir("bevcache-stop");
+  writeSyntheticShard(dir + "/data", "a", 0, 4, 64, 36);
+  InvDriverModel model(trunkConfig());
+  const std::string path = writeCache(dir, model);
+  const auto before = fs::file_size(path);
+  const auto written = fs::last_write_time(path);
+  BevCacheOptions o;
+  o.weights = dir + "/trunk.pt";
+  o.data_dir = dir + "/data";
+  o.out = path;
+  o.threads = 1;
+  o.batch_size = 2;
+  o.quiet = true;
+  int polls = 0;
+  o.stop_signal = [&polls] { return ++polls == 2 ? 15 : 0; };  // after the first batch
+  EXPECT_EQ(writeBevCache(o), 143);
+  EXPECT_EQ(polls, 2);
+  EXPECT_EQ(fs::file_size(path), before);
+  EXPECT_EQ(fs::last_write_time(path), written);
+  size_t files = 0;
+  for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
+  EXPECT_EQ(files, 3u) << "data, trunk.pt and bev.cache only";
   fs::remove_all(dir);
 }
 

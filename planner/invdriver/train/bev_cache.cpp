@@ -91,12 +91,16 @@ int writeBevCache(const BevCacheOptions& o) {
   head.split_fingerprint = splitFingerprint(data);
   const size_t bs = size_t(std::max(1, o.batch_size));
   const auto t0 = std::chrono::steady_clock::now();
+  int stopped_by = 0;  // the signal that stopped the run
   try {
     replaceFileAtomically(o.out, [&](const std::string& tmp) {
       std::ofstream f(tmp, std::ios::binary);
       f.write(reinterpret_cast<const char*>(&head), sizeof head);
       torch::NoGradGuard no_grad;
       for (size_t i = 0; i < data.size(); i += bs) {
+        if (o.stop_signal && (stopped_by = o.stop_signal()) != 0)
+          throw std::runtime_error("stopped by signal " + std::to_string(stopped_by) + " after " +
+                                   std::to_string(i) + " samples; nothing written");
         std::vector<SampleHandle> handles;
         std::vector<SampleRef> refs;
         for (size_t j = i; j < std::min(data.size(), i + bs); ++j) {
@@ -117,7 +121,8 @@ int writeBevCache(const BevCacheOptions& o) {
       }
     });
   } catch (const std::exception& e) {
-    return fail(e.what());
+    const int rc = fail(e.what());
+    return stopped_by ? 128 + stopped_by : rc;
   }
   if (!o.quiet) std::cerr << "cache-features: wrote " << o.out << "\n";
   return 0;

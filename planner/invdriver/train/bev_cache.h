@@ -6,6 +6,7 @@
 #include <torch/torch.h>
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -21,11 +22,15 @@ struct BevCacheOptions {
   int threads = 2;
   int batch_size = 4;
   bool quiet = false;  // no progress lines
+  // Polled before every batch: a nonzero value (a signal number) stops the run and leaves any
+  // earlier cache file as it was. Unset: never.
+  std::function<int()> stop_signal;
 };
 
 // Runs the checkpoint's camera perception up to the BEV on every sample of the split and
-// writes the cache atomically (a failed run leaves an earlier file as it was). Returns 0, or 1
-// on bad inputs (message on stderr naming the file).
+// writes the cache atomically (a failed or stopped run leaves an earlier file as it was).
+// Returns 0, 1 on bad inputs (message on stderr naming the file), or 128 + the signal that
+// stop_signal returned.
 int writeBevCache(const BevCacheOptions& options);
 
 // Identifies a split: its shards' file names and sample counts, in index order (FNV-1a).

@@ -19,6 +19,8 @@ namespace invd {
 namespace fs = std::filesystem;
 namespace {
 
+constexpr int kNotStartedExitCode = 127;  // the child's when exec failed
+
 using Clock = std::chrono::steady_clock;
 
 struct Running {
@@ -54,6 +56,8 @@ pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
                                 jobResultPath(o.out_dir, job)};
   args.insert(args.end(), o.child_args.begin(), o.child_args.end());
   const std::string log = logPath(o.out_dir, job);
+  // Written by the child if exec fails (made here: the forked child only writes and exits).
+  const std::string not_started = "could not start " + o.program + "\n";
   std::fflush(stdout);
   std::fflush(stderr);
   const pid_t pid = o.fork_process ? pid_t(o.fork_process()) : fork();
@@ -84,7 +88,8 @@ pid_t spawn(const SuiteJob& job, const SuiteRunOptions& o) {
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     execv(argv[0], argv.data());
-    _exit(127);
+    [[maybe_unused]] const ssize_t n = write(2, not_started.data(), not_started.size());
+    _exit(kNotStartedExitCode);
   }
   setpgid(pid, pid);  // also here: whichever of the two runs first
   return pid;
@@ -112,8 +117,12 @@ nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int sta
                          "unreadable result: " + std::string(e.what()));
     }
   }
+  const int code = WEXITSTATUS(status);
+  // The program could not be exec'd (e.g. rebuilt meanwhile): not the scenario's failure.
+  if (code == kNotStartedExitCode && !o.child_main)
+    return errorResult(job.name, job.seed, "not_started", "exit code 127; log: " + tail(log));
   return errorResult(job.name, job.seed, "crash",
-                     "exit code " + std::to_string(WEXITSTATUS(status)) + "; log: " + tail(log));
+                     "exit code " + std::to_string(code) + "; log: " + tail(log));
 }
 
 // A stop signal: every running child is asked to stop (SIGTERM to its group) and given
@@ -180,6 +189,7 @@ std::string staleReason(const nlohmann::json& r, const SuiteJob& job, const Suit
     return "it is the result of another scenario or seed";
   const std::string status = r["status"];
   if (status != "ok" && status != "error") return "unknown status '" + status + "'";
+  if (status == "error" && r.value("error_kind", "") == "not_started") return "it did not start";
   if (o.child_command == "run-one" && status == "ok" &&
       !(r.contains("metrics") && r["metrics"].is_object() &&
         r["metrics"].contains("driving_score")))

@@ -221,6 +221,30 @@ TEST(SuiteRunner, ACrashedRunScoresZeroIsListedAndPaired) {
   EXPECT_NE(compareMarkdown(cmp).find("b-crash (seed 0): crash:"), std::string::npos);
 }
 
+// A child that could not be started (the binary missing, e.g. rebuilt meanwhile) is recorded as
+// not_started, not as the scenario's crash, and --resume runs it again.
+TEST(SuiteRunner, ARunThatDidNotStartIsRecordedAsSuchAndResumeRunsIt) {
+  const fs::path dir = freshDir("invd_suite_not_started");
+  std::ofstream(dir / "n-one.yaml")
+      << "name: n-one\nmap: " << kSource << "/maps/arterial.net.xml\nduration: 2\n"
+      << "ego: {route: [eb1], depart_pos: 20, depart_speed: 8}\n";
+  const std::vector<SuiteJob> jobs{{(dir / "n-one.yaml").string(), "n-one", 0, 2}};
+  SuiteRunOptions o;
+  o.program = (dir / "no-such-binary").string();
+  o.out_dir = (dir / "out").string();
+  o.quiet = true;
+  const auto missing = runSuiteJobs(jobs, o);
+  ASSERT_EQ(missing.size(), 1u);
+  EXPECT_EQ(missing[0]["status"], "error");
+  EXPECT_EQ(missing[0]["error_kind"], "not_started") << missing[0].dump();
+  EXPECT_NE(missing[0]["error"].get<std::string>().find("could not start"), std::string::npos);
+  EXPECT_EQ(staleReason(missing[0], jobs[0], o), "it did not start");
+  o.program = std::string(INVD_BINARY_DIR) + "/tests/tools/suite/throwing_planner_child";
+  o.resume = true;
+  const auto rerun = runSuiteJobs(jobs, o);
+  EXPECT_EQ(rerun[0]["status"], "ok") << rerun[0].dump();
+}
+
 // --resume reuses a result only when it is well formed and was made by the same planner,
 // weights, loop config, scenario, network and code; anything else reruns.
 TEST(SuiteRunner, ResumeReusesOnlyWhatMatches) {

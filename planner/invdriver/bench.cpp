@@ -74,6 +74,9 @@ AttentionBenchResult benchIntraAttention(int groups, int points, int dim, int he
 Observation syntheticObservation(const CameraRig& rig) {
   Observation obs;
   obs.speed = 8;
+  // A straight route, as routeAhead gives it, for a model that reads the route ahead.
+  for (int i = 1; i <= kRouteAheadPoints; ++i) obs.route.push_back({kRouteAheadSpacing * i, 0.0});
+  obs.target = obs.route.back();
   std::mt19937 rng(1);
   std::uniform_int_distribution<int> byte(0, 255);
   for (const Camera& cam : rig.cameras) {

@@ -39,7 +39,8 @@ struct InferenceBenchResult {
 // The mean and the 95th percentile (nearest rank) of timings, milliseconds or any unit.
 std::pair<double, double> meanAndP95(const std::vector<double>& v);
 
-// Six random uint8 camera images in the rig's names and sizes (seeded), speed 8 m/s.
+// Six random uint8 camera images in the rig's names and sizes (seeded), speed 8 m/s, a straight
+// route ahead ending at the navigation target.
 Observation syntheticObservation(const CameraRig& rig);
 
 // InvDriverPlanner::plan on synthetic six-camera frames (the nuScenes-like rig at the config's

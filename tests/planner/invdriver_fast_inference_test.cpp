@@ -336,6 +336,7 @@ TEST(PlannerProfile, NamesEveryStageAndCountsMultiplyAdds) {
 TEST(PlannerProfile, AProfiledCheckpointRunsItsOwnModelAndFusesItsLastTick) {
   InvDriverConfig c = cpuConfig();
   c.temporal_bev = true;
+  c.route_points = true;  // as the shipped camera model: the synthetic observation has a route
   torch::manual_seed(4);
   InvDriverModel model(c);
   const std::string path = std::string(INVD_BINARY_DIR) + "/profiled_temporal.ckpt";

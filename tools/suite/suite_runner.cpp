@@ -119,9 +119,8 @@ nlohmann::json readResult(const SuiteJob& job, const SuiteRunOptions& o, int sta
   }
   const int code = WEXITSTATUS(status);
   // The program could not be exec'd (e.g. rebuilt meanwhile): not the scenario's failure.
-  if (code == kNotStartedExitCode && !o.child_main)
-    return errorResult(job.name, job.seed, "not_started", "exit code 127; log: " + tail(log));
-  return errorResult(job.name, job.seed, "crash",
+  const bool not_started = code == kNotStartedExitCode && !o.child_main;
+  return errorResult(job.name, job.seed, not_started ? "not_started" : "crash",
                      "exit code " + std::to_string(code) + "; log: " + tail(log));
 }
 

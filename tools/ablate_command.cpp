@@ -10,6 +10,8 @@
 #include <map>
 #include <numeric>
 
+#include "planner/invdriver/bench.h"
+#include "planner/invdriver/fast/per_isa.h"
 #include "sim/loop/config.h"
 #include "sim/world/atomic_file.h"
 #include "tools/ablate.h"
@@ -44,6 +46,24 @@ void checkSuite(const AblationClosedLoop& k) {
     if (n < k.min_seeds)
       throw ConfigError(k.suite + ": scenario " + name + " has " + std::to_string(n) +
                         " seed(s); closed_loop.min_seeds is " + std::to_string(k.min_seeds));
+}
+
+// OUT/speed.json (once): every row's whole planning call, round-robin in one run
+// (benchRowCalls), on the recipe's thread count; the table reads it.
+void writeRowSpeeds(const std::vector<std::pair<std::string, InvDriverConfig>>& rows, int threads,
+                    const std::string& out) {
+  const std::string path = out + "/speed.json";
+  if (fs::exists(path)) return;
+  constexpr int kIterations = 10;
+  spdlog::info("ablate: timing a planning call of each of {} rows ({} threads)", rows.size(),
+               threads);
+  nlohmann::json j{{"threads", threads},
+                   {"iterations", kIterations},
+                   {"kernel_isa", kernelIsa()},
+                   {"rows", nlohmann::json::object()}};
+  for (const RowCallTiming& t : benchRowCalls(rows, threads, kIterations))
+    j["rows"][t.name] = {{"call_ms", t.ms_mean}, {"call_ms_p95", t.ms_p95}};
+  writeFileAtomically(path, j.dump(2) + "\n");
 }
 
 void add(std::vector<std::string>& args, const std::string& flag, double v) {
@@ -91,6 +111,23 @@ class Steps {
     return true;
   }
 
+  // The recipe's BEV cache, written once from its cache_weights when missing (cache-features
+  // writes it atomically: there means whole). True when there is nothing to do or it was written.
+  bool bevCache() {
+    const AblationRecipe& t = c_.recipe;
+    if (t.bev_cache.empty() || fs::exists(t.bev_cache)) return true;
+    if (t.cache_weights.empty()) {
+      note("recipe", 0, "cache", "no such file " + t.bev_cache + " and no recipe.cache_weights");
+      return false;
+    }
+    std::vector<std::string> args{"cache-features", "--weights", t.cache_weights, "--data",
+                                  t.data,           "--out",     t.bev_cache};
+    add(args, "--threads", t.threads);
+    fs::remove(out_ + "/cache.done.json");  // the file it marked is gone
+    return step("recipe", 0, "cache", out_ + "/cache.done.json", args, out_ + "/cache.log", false,
+                t.bev_cache);
+  }
+
   // The stop signal a step was interrupted by (then nothing more runs), or 0.
   int stopped() const { return stopped_; }
 
@@ -111,6 +148,7 @@ class Steps {
     add(train, "--checkpoint-minutes", t.checkpoint_minutes);
     if (t.oversample_turns != 1) add(train, "--oversample-turns", t.oversample_turns);
     if (t.oversample_braking != 1) add(train, "--oversample-braking", t.oversample_braking);
+    if (t.oversample_stopping != 1) add(train, "--oversample-stopping", t.oversample_stopping);
     if (!t.validation.empty()) train.insert(train.end(), {"--eval", t.validation});
     if (!t.init.empty()) train.insert(train.end(), {"--init", t.init});
     if (!t.prior_from.empty()) train.insert(train.end(), {"--prior-from", t.prior_from});
@@ -171,6 +209,7 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
               bool dry_run) {
   AblationConfig c;
   std::vector<std::string> model_files;
+  std::vector<std::pair<std::string, InvDriverConfig>> row_models;  // for the speed step
   try {
     c = loadAblation(file);
     checkSuite(c.closed_loop);
@@ -187,6 +226,7 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
       }
     for (const AblationRow& row : c.rows) {
       const nlohmann::json model = rowModel(row, c.recipe.overrides);
+      row_models.emplace_back(row.name, fromJson(model));
       const fs::path dir = fs::path(out) / "rows" / row.name;
       // What the row was trained with: a changed config or recipe is refused, not mixed in.
       const nlohmann::json spec{{"model", model}, {"recipe", toJson(c)["recipe"]}};
@@ -215,6 +255,9 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
   std::stable_partition(order.begin(), order.end(),
                         [&c](size_t i) { return c.rows[i].name == c.full; });
   if (dry_run) {
+    if (!c.recipe.bev_cache.empty())
+      std::printf("BEV cache %s: %s\n", c.recipe.bev_cache.c_str(),
+                  fs::exists(c.recipe.bev_cache) ? "there" : "to write");
     for (int seed : c.seeds)
       for (size_t i : order) {
         const AblationRow& row = c.rows[i];
@@ -226,6 +269,7 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
     return 0;
   }
   Steps steps(c, out, program);
+  if (!steps.bevCache()) return steps.stopped() ? stoppedExitCode(steps.stopped()) : 1;
   bool ok = true;
   for (int seed : c.seeds)
     for (size_t i : order) {
@@ -233,6 +277,7 @@ int cmdAblate(const std::string& file, const std::string& out, const std::string
       if (!steps.rowSeed(c.rows[i], model_files[i], seed)) ok = false;
       writeAblationOutputs(ablationTable(c, out), out);
     }
+  if (!steps.stopped()) writeRowSpeeds(row_models, c.recipe.threads, out);
   writeAblationOutputs(ablationTable(c, out), out);
   spdlog::info("ablate: table {}/table2.md, chart {}/table2.png, page {}/report.html", out, out,
                out);

@@ -165,6 +165,11 @@ AblationConfig loadAblation(const std::string& path) {
   if (!t.init.empty() && !t.init_parts.empty())
     fail(path, rec.get("init_parts"), "recipe.init_parts", "give init or init_parts, not both");
   t.bev_cache = rec.path("bev_cache", false, false, false);  // may be written after the file
+  t.cache_weights = rec.path("cache_weights", false, false);
+  if (!t.cache_weights.empty() && t.bev_cache.empty())
+    fail(path, rec.get("cache_weights"), "recipe.cache_weights", "needs recipe.bev_cache");
+  if (t.cache_weights.empty() && !t.bev_cache.empty() && !t.init_parts.empty())
+    t.cache_weights = t.init_parts.front();
   t.steps = int(rec.number("steps", t.steps, 1, 1e7));
   t.batch = int(rec.number("batch", t.batch, 1, 256));
   t.warmup = int(rec.number("warmup", t.warmup, 0, 1e7));
@@ -173,6 +178,7 @@ AblationConfig loadAblation(const std::string& path) {
   t.threads = int(rec.number("threads", t.threads, 1, 64));
   t.oversample_turns = int(rec.number("oversample_turns", t.oversample_turns, 1, 100));
   t.oversample_braking = int(rec.number("oversample_braking", t.oversample_braking, 1, 100));
+  t.oversample_stopping = int(rec.number("oversample_stopping", t.oversample_stopping, 1, 100));
   t.lr = rec.number("lr", t.lr, 1e-9, 1);
   t.checkpoint_minutes = rec.number("checkpoint_minutes", t.checkpoint_minutes, 0.01, 1e4);
   const YAML::Node ov = rec.get("overrides");
@@ -225,6 +231,7 @@ nlohmann::json toJson(const AblationConfig& c) {
             {"prior_from", t.prior_from},
             {"init_parts", t.init_parts},
             {"bev_cache", t.bev_cache},
+            {"cache_weights", t.cache_weights},
             {"steps", t.steps},
             {"batch", t.batch},
             {"warmup", t.warmup},
@@ -233,6 +240,7 @@ nlohmann::json toJson(const AblationConfig& c) {
             {"threads", t.threads},
             {"oversample_turns", t.oversample_turns},
             {"oversample_braking", t.oversample_braking},
+            {"oversample_stopping", t.oversample_stopping},
             {"lr", t.lr},
             {"checkpoint_minutes", t.checkpoint_minutes},
             {"overrides", t.overrides}}},

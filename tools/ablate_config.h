@@ -24,10 +24,13 @@ struct AblationRecipe {
   std::string init, prior_from;  // optional checkpoints (fine-tuning, an ego-MLP plan prior)
   // Optional: every row starts from the fitting tensors of these checkpoints (train
   // --init-parts; the shared camera trunk) and trains on a BEV cache of `data` (--bev-cache).
+  // A missing cache is written once, before any row trains, from cache_weights (default: the
+  // first of init_parts) with `invdrive cache-features`.
   std::vector<std::string> init_parts;
-  std::string bev_cache;
+  std::string bev_cache, cache_weights;
   int steps = 3000, batch = 2, warmup = 100, stage1_steps = 600, eval_every = 500, threads = 2;
-  int oversample_turns = 1, oversample_braking = 1;  // passed to train when not 1
+  // Passed to train when not 1.
+  int oversample_turns = 1, oversample_braking = 1, oversample_stopping = 1;
   double lr = 4e-4, checkpoint_minutes = 5;
   nlohmann::json overrides = nlohmann::json::object();
 };

@@ -2,10 +2,13 @@
 // folder from its finished steps.
 #include <spdlog/spdlog.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <limits>
+#include <set>
 
 #include "sim/metrics/hierarchical_bootstrap.h"
 #include "sim/world/atomic_file.h"
@@ -19,9 +22,32 @@ namespace fs = std::filesystem;
 namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-const char* const kOpenLoop[] = {"l2_1s",   "l2_2s",  "l2_3s",       "l2_avg",
-                                 "col_1s",  "col_2s", "col_3s",      "col_avg",
-                                 "map_map", "det_ap", "smooth_plan", "smooth_map"};
+const char* const kOpenLoop[] = {"l2_1s",
+                                 "l2_2s",
+                                 "l2_3s",
+                                 "l2_avg",
+                                 "col_1s",
+                                 "col_2s",
+                                 "col_3s",
+                                 "col_avg",
+                                 "map_map",
+                                 "det_ap",
+                                 "smooth_plan",
+                                 "smooth_map",
+                                 "min_ade",
+                                 "min_fde",
+                                 "map_chamfer",
+                                 "plan_jerk",
+                                 "plan_oscillation",
+                                 "motion_jerk",
+                                 "motion_oscillation"};
+// Per scenario class (results.json "by_class"): these figures of the class's runs.
+const char* const kByClass[] = {"driving_score", "success_rate", "collisions_per_km"};
+// The geometric figures of the paper's claims (map polylines, plan and predicted futures), with
+// their spread over training seeds in the table.
+const char* const kGeometry[] = {"smooth_map",        "map_chamfer",      "smooth_plan",
+                                 "plan_jerk",         "plan_oscillation", "motion_jerk",
+                                 "motion_oscillation"};
 const char* const kClosedLoop[] = {"driving_score",     "success_rate",        "route_completion",
                                    "collisions_per_km", "at_fault_collisions", "off_road"};
 // Per-scenario figure -> the row's figure it is the difference of.
@@ -37,6 +63,18 @@ double val(const nlohmann::json& j, const std::string& k) {
 }
 double seconds(const std::string& marker) {
   return fs::exists(marker) ? val(readJsonFile(marker), "seconds") : kNaN;
+}
+
+// [min, max] of the seeds' values of key in section (those known), or null.
+nlohmann::json rangeOver(const nlohmann::json& seeds, const char* section, const std::string& key) {
+  double lo = kNaN, hi = kNaN;
+  for (const auto& sd : seeds) {
+    const double v = val(sd.value(section, nlohmann::json::object()), key);
+    if (!std::isfinite(v)) continue;
+    lo = std::isfinite(lo) ? std::min(lo, v) : v;
+    hi = std::isfinite(hi) ? std::max(hi, v) : v;
+  }
+  return std::isfinite(lo) ? nlohmann::json::array({lo, hi}) : nlohmann::json();
 }
 
 // Mean of the seeds' values of key in section (those known).
@@ -89,15 +127,40 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
       f["failed"] = agg.value("scenarios_error", nlohmann::json());
       f["planner_ms"] =
           res.value("timing", nlohmann::json::object()).value("planner_ms_mean", nlohmann::json());
+      for (const auto& [cls, a] : res.value("by_class", nlohmann::json::object()).items())
+        for (const char* k : kByClass) f["by_class"][cls][k] = a.value(k, nlohmann::json());
       s["closed_loop"] = f;
       r.runs.push_back(compareEntries(res));
     }
     seeds.push_back(s);
   }
-  nlohmann::json ol, cl;
-  for (const char* k : kOpenLoop) ol[k] = meanOver(seeds, "open_loop", k);
+  nlohmann::json ol, ol_range, cl;
+  for (const char* k : kOpenLoop) {
+    ol[k] = meanOver(seeds, "open_loop", k);
+    ol_range[k] = rangeOver(seeds, "open_loop", k);
+  }
   for (const char* k : kClosedLoop) cl[k] = meanOver(seeds, "closed_loop", k);
   cl["planner_ms"] = meanOver(seeds, "closed_loop", "planner_ms");
+  // Per scenario class: the mean over the seeds that ran the class.
+  auto classOf = [](const nlohmann::json& sd) {
+    return sd.value("closed_loop", nlohmann::json::object())
+        .value("by_class", nlohmann::json::object());
+  };
+  std::set<std::string> classes;
+  for (const auto& sd : seeds)
+    for (const auto& [cls, a] : classOf(sd).items()) classes.insert(cls);
+  nlohmann::json by_class = nlohmann::json::object();
+  for (const std::string& cls : classes)
+    for (const char* k : kByClass) {
+      double sum = 0;
+      int n = 0;
+      for (const auto& sd : seeds) {
+        const double v = val(classOf(sd).value(cls, nlohmann::json::object()), k);
+        if (std::isfinite(v)) sum += v, ++n;
+      }
+      by_class[cls][k] = n ? nlohmann::json(sum / n) : nlohmann::json();
+    }
+  cl["by_class"] = by_class;
   nlohmann::json switches;
   const std::string spec = (fs::path(out) / "rows" / row.name / "spec.json").string();
   if (fs::exists(spec)) {
@@ -113,6 +176,7 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
             {"switches", switches},
             {"seeds_done", {{"train", n_train}, {"open_loop", n_ol}, {"closed_loop", n_cl}}},
             {"open_loop", ol},
+            {"open_loop_range", ol_range},  // [min, max] over the training seeds
             {"closed_loop", cl},
             {"time_s",
              {{"train", t_train},
@@ -148,9 +212,19 @@ nlohmann::json ablationTable(const AblationConfig& c, const std::string& out) {
   o.resamples = c.bootstrap.resamples;
   o.seed = std::uint64_t(c.bootstrap.seed);
   o.confidence = c.bootstrap.confidence;
+  const std::string speed_path = out + "/speed.json";
+  const nlohmann::json speed =
+      fs::exists(speed_path) ? readJsonFile(speed_path).value("rows", nlohmann::json::object())
+                             : nlohmann::json::object();
+  const double full_ms = val(speed.value(c.full, nlohmann::json::object()), "call_ms");
   nlohmann::json out_rows = nlohmann::json::array();
   for (size_t i = 0; i < rows.size(); ++i) {
     nlohmann::json& row = rows[i].json;
+    // A whole planning call, every row round-robin in one run (speed.json; random weights).
+    const auto sp = speed.value(c.rows[i].name, nlohmann::json::object());
+    row["call_ms"] = num(val(sp, "call_ms"));
+    row["call_ms_p95"] = num(val(sp, "call_ms_p95"));
+    row["call_vs_full"] = num(val(sp, "call_ms") / full_ms);
     nlohmann::json diff = nlohmann::json::object(), ol_diff = nlohmann::json::object();
     if (i != full && !rows[i].runs.empty() && !rows[full].runs.empty())
       for (const auto& [figure, name] : kDiffs) {
@@ -189,15 +263,18 @@ std::string ablationMarkdown(const nlohmann::json& t) {
   std::string full_label = t.value("full", std::string());
   for (const auto& r : t["rows"])
     if (r.value("full", false)) full_label = r.value("label", full_label);
-  std::string md = "# " + t.value("name", std::string("table2")) +
-                   "\n\nMeans over training seeds. Open loop on " +
-                   fs::path(t.value("open_loop_data", std::string())).filename().string() +
-                   ", closed loop on " + t.value("suite", std::string()) +
-                   ". Collision rates are fractions; smoothness in rad per segment.\n\n";
+  std::string md =
+      "# " + t.value("name", std::string("table2")) +
+      "\n\nMeans over training seeds. Open loop on " +
+      fs::path(t.value("open_loop_data", std::string())).filename().string() + ", closed loop on " +
+      t.value("suite", std::string()) +
+      ". Collision rates are fractions; smoothness in rad per segment. Planner ms: the closed "
+      "loop's mean; call ms: one planning call of each row's model, every row "
+      "round-robin in one run (speed.json).\n\n";
   md +=
       "| row | seeds (train/OL/CL) | L2 1s | L2 2s | L2 3s | L2 avg | col 1s | col 2s | col 3s | "
-      "col avg | map mAP | smooth plan | DS | success | col/km | planner ms |\n"
-      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
+      "col avg | map mAP | smooth plan | DS | success | col/km | planner ms | call ms (× full) |\n"
+      "|---|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|---:|\n";
   for (const auto& r : t["rows"]) {
     const auto& ol = r["open_loop"];
     const auto& cl = r["closed_loop"];
@@ -211,7 +288,9 @@ std::string ablationMarkdown(const nlohmann::json& t) {
     md += " " + cell(ol["map_map"]) + " | " + cell(ol["smooth_plan"]) + " |";
     for (const char* k : {"driving_score", "success_rate", "collisions_per_km"})
       md += " " + cell(cl[k]) + " |";
-    md += " " + cell(cl["planner_ms"], "%.1f") + " |\n";
+    md += " " + cell(cl["planner_ms"], "%.1f") + " | " + cell(r["call_ms"], "%.1f");
+    if (r["call_vs_full"].is_number()) md += " (" + cell(r["call_vs_full"], "%.2f") + ")";
+    md += " |\n";
   }
   md += "\nDifference from " + full_label + " (row − full). Closed loop with a " +
         std::to_string(pct) +
@@ -229,6 +308,51 @@ std::string ablationMarkdown(const nlohmann::json& t) {
     md += " " + cell(od.value("l2_avg", nlohmann::json()), "%+.3f") + " | " +
           cell(od.value("col_avg", nlohmann::json()), "%+.4f") + " | " +
           cell(od.value("map_map", nlohmann::json()), "%+.3f") + " |\n";
+  }
+  std::set<std::string> classes;
+  for (const auto& r : t["rows"])
+    for (const auto& [cls, a] :
+         r["closed_loop"].value("by_class", nlohmann::json::object()).items())
+      classes.insert(cls);
+  if (!classes.empty()) {
+    md +=
+        "\nClosed loop by scenario class: driving score / success rate (means over seeds).\n\n| "
+        "row |";
+    for (const auto& cls : classes) md += " " + cls + " |";
+    md += "\n|---|";
+    for (size_t i = 0; i < classes.size(); ++i) md += "---|";
+    md += "\n";
+    for (const auto& r : t["rows"]) {
+      md += "| " + r.value("label", std::string()) + " |";
+      const auto bc = r["closed_loop"].value("by_class", nlohmann::json::object());
+      for (const auto& cls : classes) {
+        const auto a = bc.value(cls, nlohmann::json::object());
+        md += " " + cell(a.value("driving_score", nlohmann::json())) + " / " +
+              cell(a.value("success_rate", nlohmann::json())) + " |";
+      }
+      md += "\n";
+    }
+  }
+  md +=
+      "\nGeometry of the outputs (open loop): mean over training seeds, [min, max] over them. "
+      "Map: mean |turning angle| between segments of confident polylines (rad) and their "
+      "Chamfer distance to the nearest ground-truth element (m); plan and predicted futures "
+      "(most probable mode): RMS jerk (m/s³) and the share of consecutive turns that flip "
+      "sign (zig-zag).\n\n| row |";
+  for (const char* k : kGeometry) md += std::string(" ") + k + " |";
+  md += "\n|---|";
+  for (size_t i = 0; i < std::size(kGeometry); ++i) md += "---|";
+  md += "\n";
+  for (const auto& r : t["rows"]) {
+    md += "| " + r.value("label", std::string()) + " |";
+    const auto range = r.value("open_loop_range", nlohmann::json::object());
+    for (const char* k : kGeometry) {
+      md += " " + cell(r["open_loop"].value(k, nlohmann::json()));
+      const auto rg = range.value(k, nlohmann::json());
+      if (rg.is_array() && rg.size() == 2) md += " [" + cell(rg[0]) + ", " + cell(rg[1]) + "]";
+      md += " |";
+    }
+    md += "\n";
   }
   md +=
       "\nWall time per row, s (sum over its training seeds).\n\n"

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <functional>
+#include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
@@ -185,6 +186,40 @@ AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int t
   std::tie(r.unmasked_ms_mean, r.unmasked_ms_p95) = meanAndP95(tb);
   r.speedup = r.unmasked_ms_mean / std::max(r.masked_ms_mean, 1e-9);
   return r;
+}
+
+std::vector<RowCallTiming> benchRowCalls(
+    const std::vector<std::pair<std::string, InvDriverConfig>>& rows, int threads, int iterations,
+    int warmup) {
+  std::vector<std::unique_ptr<InvDriverPlanner>> planners;
+  std::vector<Observation> observations;
+  for (const auto& [name, config] : rows) {
+    const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);
+    InvDriverPlannerOptions opts;
+    opts.threads = threads;
+    torch::manual_seed(0);
+    planners.push_back(std::make_unique<InvDriverPlanner>(config, rig, opts));
+    observations.push_back(syntheticObservation(rig));
+  }
+  const size_t n = rows.size();
+  for (int w = 0; w < std::max(1, warmup); ++w)
+    for (size_t i = 0; i < n; ++i) planners[i]->plan(observations[i]);
+  std::vector<std::vector<double>> ms(n);
+  for (int it = 0; it < std::max(1, iterations); ++it)
+    for (size_t k = 0; k < n; ++k) {
+      const size_t i = (k + size_t(it)) % n;
+      const auto t0 = Clock::now();
+      planners[i]->plan(observations[i]);
+      ms[i].push_back(std::chrono::duration<double, std::milli>(Clock::now() - t0).count());
+    }
+  std::vector<RowCallTiming> out;
+  for (size_t i = 0; i < n; ++i) {
+    RowCallTiming t;
+    t.name = rows[i].first;
+    std::tie(t.ms_mean, t.ms_p95) = meanAndP95(ms[i]);
+    out.push_back(t);
+  }
+  return out;
 }
 
 BlasCoreBenchResult benchBlasCores(const InvDriverConfig& config, int threads, int iterations,

@@ -62,6 +62,18 @@ struct AttentionModeCallResult {
 AttentionModeCallResult benchAttentionModes(const InvDriverConfig& config, int threads = 2,
                                             int iterations = 10, int warmup = 2);
 
+// A whole planning call of every row of an ablation (each its own architecture with random
+// weights, seeded alike, on the same synthetic observation), the calls round-robin in one run and
+// each round starting one row later, so that the host's drift falls on every row alike (Table 2's
+// speed per row).
+struct RowCallTiming {
+  std::string name;
+  double ms_mean = 0, ms_p95 = 0;
+};
+std::vector<RowCallTiming> benchRowCalls(
+    const std::vector<std::pair<std::string, InvDriverConfig>>& rows, int threads = 2,
+    int iterations = 10, int warmup = 1);
+
 // The planner under the OpenBLAS kernels this process runs (blasCore(), runtime.h) against
 // OpenBLAS's AVX-512 kernels for this CPU (avx512BlasCore()): one planner whose calls alternate
 // between the two, the core switched before each call (so the switch is inside both timings),

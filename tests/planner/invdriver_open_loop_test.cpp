@@ -159,6 +159,51 @@ TEST(OpenLoop, GeometryPieces) {
   EXPECT_NEAR(apNuScenes({{0.9, true}}, 2), (0.9 * 40) / 90 / 0.9, 1e-9);
 }
 
+// Roughness on hand-made trajectories: no jerk on constant speed or acceleration, a known jerk
+// on a cubic, no flips on a line or an arc, a flip at every pair of a zig-zag.
+TEST(OpenLoop, RoughnessOfHandMadeTrajectories) {
+  std::vector<Vec2> steady, accelerating, cubic, arc;
+  const double dt = 0.5;
+  for (int i = 0; i <= 6; ++i) {
+    const double t = i * dt;
+    steady.emplace_back(4 * t, 0);
+    accelerating.emplace_back(2 * t + 1.5 * t * t, 0.5 * t);
+    cubic.emplace_back(t * t * t, 0);  // jerk 6 m/s^3 throughout
+    arc.emplace_back(10 * std::sin(0.2 * i), 10 * (1 - std::cos(0.2 * i)));
+  }
+  const Roughness s = trajectoryRoughness(steady, dt), a = trajectoryRoughness(accelerating, dt);
+  EXPECT_EQ(s.jerk_n, 4);  // seven points: four third differences
+  EXPECT_NEAR(s.jerk_sq_sum, 0, 1e-18);
+  EXPECT_NEAR(a.jerk_sq_sum, 0, 1e-12);
+  const Roughness c = trajectoryRoughness(cubic, dt);
+  EXPECT_NEAR(std::sqrt(c.jerk_sq_sum / c.jerk_n), 6.0, 1e-9);
+  EXPECT_EQ(s.flips, 0);
+  EXPECT_EQ(s.pairs, 0);  // no turn at all
+  const Roughness r = trajectoryRoughness(arc, dt);
+  EXPECT_EQ(r.pairs, 4);  // six segments, five turns of 0.2 rad, four pairs
+  EXPECT_EQ(r.flips, 0);
+  const Roughness z = trajectoryRoughness({{0, 0}, {1, 1}, {2, 0}, {3, 1}, {4, 0}}, dt);
+  EXPECT_EQ(z.pairs, 2);
+  EXPECT_EQ(z.flips, 2);
+
+  // In the evaluator: a zig-zag plan and a straight expert; a map element 0.7 m off its truth.
+  OpenLoopEvaluator ev;
+  DatasetSample gt = straightSample();
+  OpenLoopPrediction p;
+  p.perception = true;
+  for (int t = 1; t <= kFutureSteps; ++t) p.plan.emplace_back(2.0 * t, t % 2 ? 0.5 : -0.5);
+  p.map.push_back({MapClass::divider, line({-30, 2.45}, {30, 2.45}), false});
+  p.map_scores.push_back(0.9);
+  ev.add(gt, p);
+  const auto res = ev.result();
+  EXPECT_DOUBLE_EQ(res["plan_oscillation"].get<double>(), 1.0);
+  EXPECT_TRUE(res["plan_oscillation_gt"].is_null());  // a straight expert has no turn
+  EXPECT_GT(res["plan_jerk"].get<double>(), 10.0);
+  EXPECT_NEAR(res["plan_jerk_gt"].get<double>(), 0.0, 1e-9);
+  EXPECT_NEAR(res["map_chamfer"].get<double>(), 0.7, 1e-9);
+  EXPECT_TRUE(res["motion_jerk"].is_null());  // no agent predicted
+}
+
 OpenLoopPrediction perfectPerception(const DatasetSample& s) {
   OpenLoopPrediction p;
   p.perception = true;

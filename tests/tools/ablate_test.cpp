@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "planner/invdriver/model/config.h"
+#include "planner/invdriver/model/model.h"
+#include "sim/loop/config.h"
 #include "tests/planner/invdriver_synthetic.h"
 #include "tools/ablate_config.h"
 
@@ -91,6 +93,80 @@ TEST(Ablate, DefaultTable2FileHasTheSixRows) {
   EXPECT_EQ(fs::path(c.closed_loop.suite).filename(), "closed-eval.yaml");
 }
 
+const char* const kSwitches[] = {"attention_mode", "perception_intra", "prediction_intra",
+                                 "planning_intra"};
+
+// A row's model as ablate trains it: its file with the recipe's overrides on top.
+nlohmann::json rowModelJson(const AblationRow& row, const nlohmann::json& overrides) {
+  nlohmann::json j = loadYamlAsJson(row.config);
+  for (const auto& [k, v] : overrides.items()) j[k] = v;
+  InvDriverConfig c = fromJson(j);
+  validate(c);
+  return toJson(c);
+}
+
+// The table on the shared camera trunk: six rows at three seeds from the trunk's and the
+// ground-truth model's parts, on one BEV cache; each row is the camera InVDriver
+// (camera-temporal.yaml) but for its intra-instance switches, and the full row is that model.
+TEST(Ablate, TheCameraTableIsTheCameraModelButForTheSwitches) {
+  const AblationConfig c = loadAblation(kSource + "/planner/configs/table2/table2-camera.yaml");
+  ASSERT_EQ(c.rows.size(), 6u);
+  EXPECT_GE(c.seeds.size(), 3u);
+  EXPECT_EQ(c.full, "invdriver");
+  ASSERT_EQ(c.recipe.init_parts.size(), 2u);
+  EXPECT_EQ(fs::path(c.recipe.init_parts[0]).filename(), "trunk.pt");
+  EXPECT_EQ(fs::path(c.recipe.init_parts[1]).filename(), "invdriver-gt.pt");
+  EXPECT_FALSE(c.recipe.bev_cache.empty());
+  EXPECT_EQ(c.recipe.cache_weights, c.recipe.init_parts[0]);
+  EXPECT_EQ(c.recipe.oversample_stopping, 4);
+  EXPECT_EQ(fs::path(c.closed_loop.suite).filename(), "closed-eval.yaml");
+  const nlohmann::json camera =
+      toJson(fromJson(loadYamlAsJson(kSource + "/planner/configs/camera-temporal.yaml")));
+  std::vector<nlohmann::json> seen;
+  for (const AblationRow& row : c.rows) {
+    SCOPED_TRACE(row.name);
+    nlohmann::json j = rowModelJson(row, c.recipe.overrides), m = camera, sw;
+    if (row.name == c.full) {
+      EXPECT_EQ(j, camera);
+    }
+    for (const char* k : kSwitches) {
+      sw[k] = j.at(k);
+      j.erase(k);
+      m.erase(k);
+    }
+    EXPECT_EQ(j, m);
+    for (const auto& other : seen) EXPECT_NE(sw, other) << "two rows with the same switches";
+    seen.push_back(sw);
+  }
+}
+
+// --dry-run lists every row at every seed in the order the steps run: seed by seed, the full row
+// first at each.
+TEST(Ablate, DryRunListsEveryRowAtEverySeedInTheOrderItRuns) {
+  const fs::path dir = synthetic::tempDir("ablate_dry");
+  const std::string file = kSource + "/planner/configs/table2/table2-camera.yaml";
+  ASSERT_EQ(invdrive("ablate " + file + " --out " + (dir / "out").string() + " --dry-run",
+                     dir / "dry.log"),
+            0)
+      << read(dir / "dry.log");
+  const AblationConfig c = loadAblation(file);
+  std::vector<std::string> expected, listed;
+  for (int seed : c.seeds) {
+    expected.push_back("invdriver seed " + std::to_string(seed));
+    for (const AblationRow& row : c.rows)
+      if (row.name != c.full) expected.push_back(row.name + " seed " + std::to_string(seed));
+  }
+  std::istringstream log(read(dir / "dry.log"));
+  for (std::string line; std::getline(log, line);)
+    if (line.find(": train ") != std::string::npos)
+      listed.push_back(line.substr(0, line.find(':')));
+  EXPECT_EQ(listed, expected);
+  EXPECT_EQ(listed.size(), 18u);
+  EXPECT_NE(read(dir / "dry.log").find("BEV cache "), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir / "out/rows")) << "a dry run wrote rows";
+  fs::remove_all(dir);
+}
+
 TEST(Ablate, BadFileNamesTheKey) {
   const Tiny t = makeTiny("ablate_bad");
   write(t.dir / "bad.yaml", read(t.file) + "surprise: 1\n");
@@ -170,6 +246,10 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_EQ(vad["diff"]["driving_score"]["pairs"], 1);
   EXPECT_GT(vad["time_s"]["train"].get<double>(), 0.0);
   EXPECT_TRUE(table["rows"][1]["full"].get<bool>());
+  // Every row's planning call timed round-robin in one run, once.
+  EXPECT_TRUE(fs::exists(t.out / "speed.json"));
+  EXPECT_GT(vad["call_ms"].get<double>(), 0.0);
+  EXPECT_DOUBLE_EQ(table["rows"][1]["call_vs_full"].get<double>(), 1.0);
   EXPECT_NE(read(t.out / "table2.md").find("| masked |"), std::string::npos);
   // The full row trains first, so that every finished row has something to be compared with.
   const std::string first_log = read(t.out / "ablate.log");
@@ -187,7 +267,8 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
                                       full_dir / "open_loop/open_loop.json",
                                       full_dir / "closed_loop/results.json",
                                       vad_dir / "invdriver.pt",
-                                      vad_dir / "open_loop/open_loop.json"};
+                                      vad_dir / "open_loop/open_loop.json",
+                                      t.out / "speed.json"};
   std::vector<fs::file_time_type> before;
   for (const auto& p : kept) before.push_back(mtime(p));
   const std::string log_before = read(t.out / "ablate.log");
@@ -213,6 +294,43 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_NE(read(t.dir / "3.log").find("another config or recipe"), std::string::npos);
   fs::remove_all(t.dir);
   fs::remove_all(other.dir);
+}
+
+// A recipe on the trunk whose BEV cache is missing: ablate writes it once from the trunk's
+// checkpoint before any row trains, the rows train on it, and a second run leaves it as it was.
+TEST(Ablate, AMissingBevCacheIsWrittenFromTheTrunkBeforeAnyRowTrains) {
+  const Tiny t = makeTiny("ablate_cache");
+  InvDriverConfig trunk = synthetic::tinyConfig();
+  trunk.bev_heads = true;
+  trunk.trunk_only = true;
+  torch::manual_seed(0);
+  InvDriverModel model(trunk);
+  saveCheckpoint((t.dir / "trunk.pt").string(), model);
+  std::string text = read(t.file);
+  const std::string recipe = "recipe: {data: train, ";
+  ASSERT_NE(text.find(recipe), std::string::npos);
+  text.replace(text.find(recipe), recipe.size(),
+               recipe + "init_parts: [trunk.pt], bev_cache: features.bevcache, ");
+  write(t.file, text);
+  ASSERT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "1.log"), 0)
+      << read(t.dir / "1.log");
+  const fs::path cache = t.dir / "features.bevcache";
+  ASSERT_TRUE(fs::exists(cache));
+  EXPECT_TRUE(fs::exists(t.out / "cache.done.json"));
+  const std::string log = read(t.out / "ablate.log");
+  ASSERT_NE(log.find("recipe seed 0 cache: running"), std::string::npos) << log;
+  EXPECT_LT(log.find("recipe seed 0 cache: running"), log.find("full seed 0 train: running"));
+  EXPECT_NE(read(t.out / "rows/full/seed-0/train.log").find("BEV features come from"),
+            std::string::npos);
+  const auto written = mtime(cache);
+  fs::remove_all(t.out / "rows/full/seed-0");  // the row again, the cache kept
+  ASSERT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "2.log"), 0)
+      << read(t.dir / "2.log");
+  EXPECT_EQ(mtime(cache), written);
+  const std::string second = read(t.out / "ablate.log").substr(log.size());
+  EXPECT_EQ(second.find("cache: running"), std::string::npos) << second;
+  EXPECT_NE(second.find("full seed 0 train: running"), std::string::npos) << second;
+  fs::remove_all(t.dir);
 }
 
 }  // namespace

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "planner/invdriver/eval/open_loop_ap.h"
 #include "planner/invdriver/eval/open_loop_geometry.h"
@@ -14,7 +15,21 @@ namespace {
 constexpr int kMapClassCount = 3, kAgentClassCount = 6;
 const char* const kMapClassNames[kMapClassCount] = {"divider", "ped_crossing", "boundary"};
 
+constexpr double kStepSeconds = 0.5;  // between future points (dataset.h kFutureSteps)
+
 json meanOrNull(double sum, double n) { return n > 0 ? json(sum / n) : json(nullptr); }
+
+// NAME_jerk (RMS, m/s^3) and NAME_oscillation (share of flips), each with its NAME_..._gt.
+void roughnessFigures(const std::string& name, const Roughness& pred, const Roughness& gt,
+                      json& r) {
+  auto rms = [](const Roughness& x) {
+    return x.jerk_n > 0 ? json(std::sqrt(x.jerk_sq_sum / x.jerk_n)) : json(nullptr);
+  };
+  r[name + "_jerk"] = rms(pred);
+  r[name + "_jerk_gt"] = rms(gt);
+  r[name + "_oscillation"] = meanOrNull(pred.flips, pred.pairs);
+  r[name + "_oscillation_gt"] = meanOrNull(gt.flips, gt.pairs);
+}
 
 // Mean over the first `steps` per-step rates (steps without samples are left out).
 json stepMean(const std::vector<double>& sum, const std::vector<double>& n, size_t steps) {
@@ -118,6 +133,9 @@ void OpenLoopEvaluator::addPlan(const DatasetSample& gt, const OpenLoopPredictio
     const auto hg = headingChanges(withOrigin(expert));
     smooth_plan_gt_[0] += hg.first;
     smooth_plan_gt_[1] += hg.second;
+    rough_plan_ += trajectoryRoughness(
+        withOrigin(std::vector<Vec2>(p.plan.begin(), p.plan.begin() + long(n))), kStepSeconds);
+    rough_plan_gt_ += trajectoryRoughness(withOrigin(expert), kStepSeconds);
   }
 }
 
@@ -156,6 +174,11 @@ void OpenLoopEvaluator::addMap(const DatasetSample& gt, const OpenLoopPrediction
       }
     }
     map_dets_[size_t(c)].insert(map_dets_[size_t(c)].end(), dets.begin(), dets.end());
+    for (size_t i = 0; i < pi.size() && !g.empty(); ++i)
+      if (p.map_scores[pi[i]] >= opt_.score_threshold) {
+        map_chamfer_[0] += *std::min_element(d[i].begin(), d[i].end());
+        map_chamfer_[1] += 1;
+      }
   }
   // Smoothness of the map polylines (confident predictions; every GT element).
   for (size_t i = 0; i < p.map.size(); ++i) {
@@ -214,6 +237,27 @@ void OpenLoopEvaluator::addDetection(const DatasetSample& gt, const OpenLoopPred
 }
 
 void OpenLoopEvaluator::addMotion(const DatasetSample& gt, const OpenLoopPrediction& p) {
+  // Roughness of the confident agents' most probable futures, and of the ground truth's complete
+  // futures.
+  for (size_t i = 0; i < p.agents.size() && i < p.futures.size(); ++i) {
+    if (p.agent_scores[i] < opt_.score_threshold || p.futures[i].empty()) continue;
+    const auto& sc = i < p.future_scores.size() ? p.future_scores[i] : std::vector<double>();
+    const size_t best = sc.size() == p.futures[i].size()
+                            ? size_t(std::max_element(sc.begin(), sc.end()) - sc.begin())
+                            : 0;
+    std::vector<Vec2> path{p.agents[i].box.centre()};
+    path.insert(path.end(), p.futures[i][best].begin(), p.futures[i][best].end());
+    rough_motion_ += trajectoryRoughness(path, kStepSeconds);
+  }
+  for (const auto& a : gt.agents) {
+    bool complete =
+        a.future.size() >= size_t(kFutureSteps) && a.future_valid.size() >= a.future.size();
+    for (size_t t = 0; complete && t < a.future.size(); ++t) complete = a.future_valid[t] != 0;
+    if (!complete) continue;
+    std::vector<Vec2> path{a.box.centre()};
+    path.insert(path.end(), a.future.begin(), a.future.end());
+    rough_motion_gt_ += trajectoryRoughness(path, kStepSeconds);
+  }
   // Motion: GT agents with a future, matched greedily by centre distance to confident
   // predictions; best of the modes.
   struct Pair {
@@ -279,6 +323,7 @@ json OpenLoopEvaluator::result() const {
   r["col_avg"] = meanOfNonNull(col);
   r["smooth_plan"] = meanOrNull(smooth_plan_[0], smooth_plan_[1]);
   r["smooth_plan_gt"] = meanOrNull(smooth_plan_gt_[0], smooth_plan_gt_[1]);
+  roughnessFigures("plan", rough_plan_, rough_plan_gt_, r);
 
   const bool perc = perception_samples_ > 0;
   // One class's AP averaged over the matching thresholds; null without ground truth.
@@ -322,6 +367,8 @@ json OpenLoopEvaluator::result() const {
   r["motion_matched"] = perc ? json(motion_n_) : json(nullptr);
   r["smooth_map"] = perc ? meanOrNull(smooth_map_[0], smooth_map_[1]) : json(nullptr);
   r["smooth_map_gt"] = perc ? meanOrNull(smooth_map_gt_[0], smooth_map_gt_[1]) : json(nullptr);
+  r["map_chamfer"] = perc ? meanOrNull(map_chamfer_[0], map_chamfer_[1]) : json(nullptr);
+  if (perc) roughnessFigures("motion", rough_motion_, rough_motion_gt_, r);
   return r;
 }
 

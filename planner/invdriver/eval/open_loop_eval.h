@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "planner/dataset.h"
+#include "planner/invdriver/eval/open_loop_geometry.h"
 #include "planner/invdriver/eval/prediction.h"
 
 namespace invd {
@@ -30,7 +31,11 @@ class OpenLoopEvaluator {
   // Every figure by its METRICS.md name (null where it cannot be computed), plus "samples",
   // "plan_samples" (samples with a fully valid expert future), "smooth_map_gt",
   // "smooth_plan_gt". L2 in metres, collision rates as fractions, APs in [0, 1], smoothness in
-  // radians per segment.
+  // radians per segment; roughness (trajectoryRoughness): "plan_jerk", "motion_jerk" (the most
+  // probable mode of each confident agent, from its centre) as RMS m/s^3 and "plan_oscillation",
+  // "motion_oscillation" as the share of heading-change pairs that flip sign, each with its
+  // ground truth's "_gt"; "map_chamfer": the mean Chamfer distance (m) from each confident map
+  // prediction to the nearest ground-truth element of its class.
   nlohmann::json result() const;
 
  private:
@@ -52,6 +57,8 @@ class OpenLoopEvaluator {
   size_t motion_n_ = 0, misses_ = 0;
   double smooth_map_[2] = {0, 0}, smooth_map_gt_[2] = {0, 0};
   double smooth_plan_[2] = {0, 0}, smooth_plan_gt_[2] = {0, 0};
+  Roughness rough_plan_, rough_plan_gt_, rough_motion_, rough_motion_gt_;
+  double map_chamfer_[2] = {0, 0};
 };
 
 }  // namespace invd

@@ -19,6 +19,22 @@ constexpr double kMinSegment = 0.1;  // m: shorter segments have no heading
 
 double wrap(double a) { return std::atan2(std::sin(a), std::cos(a)); }
 
+// The signed heading changes between consecutive segments of at least kMinSegment.
+std::vector<double> turnAngles(const std::vector<Vec2>& pts) {
+  std::vector<double> turns;
+  bool have = false;
+  double last = 0;
+  for (size_t i = 1; i < pts.size(); ++i) {
+    const Vec2 d = pts[i] - pts[i - 1];
+    if (d.norm() < kMinSegment) continue;
+    const double h = std::atan2(d.y(), d.x());
+    if (have) turns.push_back(wrap(h - last));
+    last = h;
+    have = true;
+  }
+  return turns;
+}
+
 BgPolygon polygonOf(const Box2& b) {
   BgPolygon poly;
   const auto corners = b.corners();  // counter-clockwise
@@ -71,21 +87,35 @@ std::vector<Box2> egoBoxesAlong(const std::vector<Vec2>& pts, const EgoGeometry&
 }
 
 std::pair<double, double> headingChanges(const std::vector<Vec2>& pts) {
-  double sum = 0, n = 0;
-  bool have = false;
-  double last = 0;
-  for (size_t i = 1; i < pts.size(); ++i) {
-    const Vec2 d = pts[i] - pts[i - 1];
-    if (d.norm() < kMinSegment) continue;
-    const double h = std::atan2(d.y(), d.x());
-    if (have) {
-      sum += std::abs(wrap(h - last));
-      n += 1;
-    }
-    last = h;
-    have = true;
+  double sum = 0;
+  const std::vector<double> turns = turnAngles(pts);
+  for (double t : turns) sum += std::abs(t);
+  return {sum, double(turns.size())};
+}
+
+Roughness& Roughness::operator+=(const Roughness& o) {
+  jerk_sq_sum += o.jerk_sq_sum;
+  jerk_n += o.jerk_n;
+  flips += o.flips;
+  pairs += o.pairs;
+  return *this;
+}
+
+Roughness trajectoryRoughness(const std::vector<Vec2>& pts, double dt) {
+  Roughness r;
+  for (size_t i = 3; i < pts.size(); ++i) {
+    const Vec2 third = pts[i] - 3.0 * pts[i - 1] + 3.0 * pts[i - 2] - pts[i - 3];
+    r.jerk_sq_sum += (third / (dt * dt * dt)).squaredNorm();
+    r.jerk_n += 1;
   }
-  return {sum, n};
+  const std::vector<double> turns = turnAngles(pts);
+  constexpr double kMinTurn = 1e-3;  // rad: below this a segment pair counts as straight
+  for (size_t i = 1; i < turns.size(); ++i) {
+    if (std::abs(turns[i]) < kMinTurn || std::abs(turns[i - 1]) < kMinTurn) continue;
+    r.pairs += 1;
+    if ((turns[i] > 0) != (turns[i - 1] > 0)) r.flips += 1;
+  }
+  return r;
 }
 
 }  // namespace invd

@@ -1,5 +1,6 @@
 // Geometry of the open-loop figures: polylines resampled for the Chamfer distance, oriented-box
-// overlap (Boost.Geometry), the ego box along a plan and heading changes along a polyline.
+// overlap (Boost.Geometry), the ego box along a plan, heading changes along a polyline and the
+// roughness (jerk, zig-zag) of a trajectory.
 #pragma once
 
 #include <utility>
@@ -23,5 +24,17 @@ std::vector<Box2> egoBoxesAlong(const std::vector<Vec2>& rear_axle, const EgoGeo
 // Mean absolute heading change between consecutive segments (skipping segments < 0.1 m):
 // {sum, count}.
 std::pair<double, double> headingChanges(const std::vector<Vec2>& pts);
+
+// Sums over a trajectory sampled every dt seconds (its first point is where it starts):
+// jerk: the squared magnitudes of its third differences / dt^3 ((m/s^3)^2) and their count;
+// oscillation: of consecutive pairs of heading changes larger than 1e-3 rad (segments >= 0.1 m),
+// how many flip sign, and how many pairs. A straight or constant-curvature path has no flips; a
+// zig-zag flips at every pair.
+struct Roughness {
+  double jerk_sq_sum = 0, jerk_n = 0;
+  double flips = 0, pairs = 0;
+  Roughness& operator+=(const Roughness& o);
+};
+Roughness trajectoryRoughness(const std::vector<Vec2>& pts, double dt);
 
 }  // namespace invd

@@ -12,11 +12,18 @@ namespace fs = std::filesystem;
 using nlohmann::json;
 
 const std::vector<std::string>& openLoopFigureNames() {
-  static const std::vector<std::string> names = {
-      "l2_1s",           "l2_2s",     "l2_3s",      "l2_avg",          "col_1s",
-      "col_2s",          "col_3s",    "col_avg",    "map_ap_divider",  "map_ap_ped_crossing",
-      "map_ap_boundary", "map_map",   "det_ap",     "det_ap_agnostic", "min_ade",
-      "min_fde",         "miss_rate", "smooth_map", "smooth_plan"};
+  static const std::vector<std::string> names = {"l2_1s",           "l2_2s",
+                                                 "l2_3s",           "l2_avg",
+                                                 "col_1s",          "col_2s",
+                                                 "col_3s",          "col_avg",
+                                                 "map_ap_divider",  "map_ap_ped_crossing",
+                                                 "map_ap_boundary", "map_map",
+                                                 "det_ap",          "det_ap_agnostic",
+                                                 "min_ade",         "min_fde",
+                                                 "miss_rate",       "smooth_map",
+                                                 "smooth_plan",     "map_chamfer",
+                                                 "plan_jerk",       "plan_oscillation",
+                                                 "motion_jerk",     "motion_oscillation"};
   return names;
 }
 
@@ -38,7 +45,7 @@ std::string openLoopMarkdown(const OpenLoopRows& rows) {
     for (const auto& n : openLoopFigureNames()) {
       const json v = r.value(n, json(nullptr));
       std::string c = cell(v, n.rfind("col_", 0) == 0 ? "%.4f" : "%.3f");
-      if (n == "smooth_map" || n == "smooth_plan") {
+      if (r.contains(n + "_gt")) {
         const json g = r.value(n + "_gt", json(nullptr));
         if (v.is_number() && g.is_number()) c += " (GT " + cell(g, "%.3f") + ")";
       }

@@ -1,22 +1,21 @@
-# The paper's Table 2 on the shared camera trunk (issue: Table 2 in closed loop on the shared
-# camera trunk): `invdrive ablate planner/configs/table2/table2-camera.yaml --out out/table2-camera`.
-# The six rows are the row files beside this one (they differ only in the intra-instance
-# switches); recipe.overrides makes each the camera InVDriver of planner/configs/camera-temporal.yaml
-# (a test checks that every key but the switches is that file's). Every row and seed starts from
-# the same parts — the frozen trunk (planner/weights/trunk/trunk.pt) and the ground-truth model's
-# prediction and planning (gt/invdriver-gt.pt; a row without an intra-instance layer leaves that
-# layer's tensors unread) — and trains on the same cached BEV features of the same data: the
-# camera DAgger aggregate that made planner/weights/invdriver.pt and its last round (every
-# on-policy round of the camera chain, `idm` labels), with the rare cases oversampled as in
-# planner/configs/dagger-camera.yaml. That aggregate is out/dagger-gen2/round-0/train, made by
-# `invdrive dagger --config out/dagger-gen2/dagger.yaml --rounds 1 --out out/dagger-gen2`
-# (planner/weights/README.md, the default's row, says how to rebuild its inputs); the cache is
-# written from the trunk before the first row trains when it is missing (about 40 min on two
-# cores). One fixed schedule for every row: 3000 steps of batch 16 (about 40 min a training on
-# two cores), then open loop on 600 held-out samples and closed-eval (224 runs, about 7 min; the
-# unmasked row plans about 3x slower). The full row trains first at every seed: its first
-# training and closed-eval score are the pilot that says whether the recipe drives (the issue asks
-# for a driving score of at least 0.85 of the InVDriver row).
+# The paper's Table 2 on the shared camera trunk: `tools/table2-camera`, which builds the data and
+# runs `invdrive ablate planner/configs/table2/table2-camera.yaml --out out/table2-camera`. The six
+# rows are the row files beside this one (they differ only in the intra-instance switches);
+# recipe.overrides makes each the camera InVDriver of planner/configs/camera-temporal.yaml (a test
+# checks that every key but the switches is that file's). Every row and seed starts from the same
+# parts — the frozen trunk (planner/weights/trunk/trunk.pt) and the ground-truth model's prediction
+# and planning (gt/invdriver-gt.pt; a row without an intra-instance layer leaves that layer's
+# tensors unread) — and trains on the same cached BEV features of the same data: the camera DAgger
+# aggregate (every on-policy round of the camera chain, the last collected by
+# planner/weights/invdriver.pt on the generated training networks; `idm` labels, 92,586 samples),
+# with the rare cases oversampled as in planner/configs/dagger-camera.yaml. tools/table2-camera
+# builds that aggregate in data/table2-camera from the committed suites and checkpoints; the cache
+# is written from the trunk before the first row trains when it is missing (about 40 min on two
+# cores). One fixed schedule for every row: 3000 steps of batch 16 (about 40 min a training on two
+# cores), then open loop on 600 held-out samples and closed-eval (224 runs, about 7 min; the
+# unmasked row plans about 3x slower). The full row trains first at every seed: its first training
+# and closed-eval score are the pilot that says whether the recipe drives (the issue asks for a
+# driving score of at least 0.85 of the InVDriver row).
 name: table2-camera
 rows:
   - {name: vad, label: "VAD (no intra-instance layers)", config: 1-vad.yaml}
@@ -28,9 +27,9 @@ rows:
 full: invdriver
 seeds: [0, 1, 2]
 recipe:
-  data: ../../../out/dagger-gen2/round-0/train
+  data: ../../../data/table2-camera
   init_parts: [../../weights/trunk/trunk.pt, ../../weights/gt/invdriver-gt.pt]
-  bev_cache: ../../../data/caches/gen2-aggregate.bevcache
+  bev_cache: ../../../data/table2-camera.bevcache
   cache_weights: ../../weights/trunk/trunk.pt
   steps: 3000
   batch: 16

@@ -61,8 +61,13 @@ void writeRowSpeeds(const std::vector<std::pair<std::string, InvDriverConfig>>& 
                    {"iterations", kIterations},
                    {"kernel_isa", kernelIsa()},
                    {"rows", nlohmann::json::object()}};
-  for (const RowCallTiming& t : benchRowCalls(rows, threads, kIterations))
-    j["rows"][t.name] = {{"call_ms", t.ms_mean}, {"call_ms_p95", t.ms_p95}};
+  try {
+    for (const RowCallTiming& t : benchRowCalls(rows, threads, kIterations))
+      j["rows"][t.name] = {{"call_ms", t.ms_mean}, {"call_ms_p95", t.ms_p95}};
+  } catch (const std::exception& e) {  // the table is written without the speeds
+    spdlog::warn("ablate: the row speeds were not measured: {}", e.what());
+    return;
+  }
   writeFileAtomically(path, j.dump(2) + "\n");
 }
 

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <iterator>
 #include <limits>
+#include <numeric>
 #include <set>
 
 #include "sim/metrics/hierarchical_bootstrap.h"
@@ -65,27 +67,33 @@ double seconds(const std::string& marker) {
   return fs::exists(marker) ? val(readJsonFile(marker), "seconds") : kNaN;
 }
 
-// [min, max] of the seeds' values of key in section (those known), or null.
-nlohmann::json rangeOver(const nlohmann::json& seeds, const char* section, const std::string& key) {
-  double lo = kNaN, hi = kNaN;
+// The seeds' known values of key in the part of each seed's JSON that `part` picks.
+std::vector<double> seedValues(const nlohmann::json& seeds,
+                               const std::function<nlohmann::json(const nlohmann::json&)>& part,
+                               const std::string& key) {
+  std::vector<double> v;
   for (const auto& sd : seeds) {
-    const double v = val(sd.value(section, nlohmann::json::object()), key);
-    if (!std::isfinite(v)) continue;
-    lo = std::isfinite(lo) ? std::min(lo, v) : v;
-    hi = std::isfinite(hi) ? std::max(hi, v) : v;
+    const double x = val(part(sd), key);
+    if (std::isfinite(x)) v.push_back(x);
   }
-  return std::isfinite(lo) ? nlohmann::json::array({lo, hi}) : nlohmann::json();
+  return v;
 }
-
+std::function<nlohmann::json(const nlohmann::json&)> section(const char* name) {
+  return [name](const nlohmann::json& sd) { return sd.value(name, nlohmann::json::object()); };
+}
+nlohmann::json meanOf(const std::vector<double>& v) {
+  return v.empty() ? nlohmann::json()
+                   : nlohmann::json(std::accumulate(v.begin(), v.end(), 0.0) / double(v.size()));
+}
+// [min, max], or null.
+nlohmann::json rangeOf(const std::vector<double>& v) {
+  if (v.empty()) return nlohmann::json();
+  const auto [lo, hi] = std::minmax_element(v.begin(), v.end());
+  return nlohmann::json::array({*lo, *hi});
+}
 // Mean of the seeds' values of key in section (those known).
-nlohmann::json meanOver(const nlohmann::json& seeds, const char* section, const std::string& key) {
-  double s = 0;
-  int n = 0;
-  for (const auto& sd : seeds) {
-    const double v = val(sd.value(section, nlohmann::json::object()), key);
-    if (std::isfinite(v)) s += v, ++n;
-  }
-  return n ? nlohmann::json(s / n) : nlohmann::json();
+nlohmann::json meanOver(const nlohmann::json& seeds, const char* name, const std::string& key) {
+  return meanOf(seedValues(seeds, section(name), key));
 }
 
 struct RowRuns {
@@ -127,7 +135,8 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
       f["failed"] = agg.value("scenarios_error", nlohmann::json());
       f["planner_ms"] =
           res.value("timing", nlohmann::json::object()).value("planner_ms_mean", nlohmann::json());
-      for (const auto& [cls, a] : res.value("by_class", nlohmann::json::object()).items())
+      const nlohmann::json classes = res.value("by_class", nlohmann::json::object());
+      for (const auto& [cls, a] : classes.items())  // items() of a named value: no dangling
         for (const char* k : kByClass) f["by_class"][cls][k] = a.value(k, nlohmann::json());
       s["closed_loop"] = f;
       r.runs.push_back(compareEntries(res));
@@ -136,30 +145,30 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
   }
   nlohmann::json ol, ol_range, cl;
   for (const char* k : kOpenLoop) {
-    ol[k] = meanOver(seeds, "open_loop", k);
-    ol_range[k] = rangeOver(seeds, "open_loop", k);
+    const std::vector<double> v = seedValues(seeds, section("open_loop"), k);
+    ol[k] = meanOf(v);
+    ol_range[k] = rangeOf(v);
   }
   for (const char* k : kClosedLoop) cl[k] = meanOver(seeds, "closed_loop", k);
   cl["planner_ms"] = meanOver(seeds, "closed_loop", "planner_ms");
   // Per scenario class: the mean over the seeds that ran the class.
   auto classOf = [](const nlohmann::json& sd) {
-    return sd.value("closed_loop", nlohmann::json::object())
-        .value("by_class", nlohmann::json::object());
+    return section("closed_loop")(sd).value("by_class", nlohmann::json::object());
   };
   std::set<std::string> classes;
-  for (const auto& sd : seeds)
-    for (const auto& [cls, a] : classOf(sd).items()) classes.insert(cls);
+  for (const auto& sd : seeds) {
+    const nlohmann::json of_seed = classOf(sd);
+    for (const auto& [cls, a] : of_seed.items()) classes.insert(cls);
+  }
   nlohmann::json by_class = nlohmann::json::object();
   for (const std::string& cls : classes)
-    for (const char* k : kByClass) {
-      double sum = 0;
-      int n = 0;
-      for (const auto& sd : seeds) {
-        const double v = val(classOf(sd).value(cls, nlohmann::json::object()), k);
-        if (std::isfinite(v)) sum += v, ++n;
-      }
-      by_class[cls][k] = n ? nlohmann::json(sum / n) : nlohmann::json();
-    }
+    for (const char* k : kByClass)
+      by_class[cls][k] = meanOf(seedValues(
+          seeds,
+          [&](const nlohmann::json& sd) {
+            return classOf(sd).value(cls, nlohmann::json::object());
+          },
+          k));
   cl["by_class"] = by_class;
   nlohmann::json switches;
   const std::string spec = (fs::path(out) / "rows" / row.name / "spec.json").string();
@@ -310,10 +319,10 @@ std::string ablationMarkdown(const nlohmann::json& t) {
           cell(od.value("map_map", nlohmann::json()), "%+.3f") + " |\n";
   }
   std::set<std::string> classes;
-  for (const auto& r : t["rows"])
-    for (const auto& [cls, a] :
-         r["closed_loop"].value("by_class", nlohmann::json::object()).items())
-      classes.insert(cls);
+  for (const auto& r : t["rows"]) {
+    const nlohmann::json of_row = r["closed_loop"].value("by_class", nlohmann::json::object());
+    for (const auto& [cls, a] : of_row.items()) classes.insert(cls);
+  }
   if (!classes.empty()) {
     md +=
         "\nClosed loop by scenario class: driving score / success rate (means over seeds).\n\n| "

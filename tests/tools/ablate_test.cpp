@@ -117,7 +117,8 @@ TEST(Ablate, TheCameraTableIsTheCameraModelButForTheSwitches) {
   EXPECT_EQ(fs::path(c.recipe.init_parts[0]).filename(), "trunk.pt");
   EXPECT_EQ(fs::path(c.recipe.init_parts[1]).filename(), "invdriver-gt.pt");
   EXPECT_FALSE(c.recipe.bev_cache.empty());
-  EXPECT_EQ(c.recipe.cache_weights, c.recipe.init_parts[0]);
+  // Cached through the default camera model, whose trunk is trunk.pt's (its features, bit for bit).
+  EXPECT_EQ(fs::path(c.recipe.cache_weights).filename(), "invdriver.pt");
   EXPECT_EQ(c.recipe.oversample_stopping, 4);
   EXPECT_EQ(fs::path(c.closed_loop.suite).filename(), "closed-eval.yaml");
   const nlohmann::json camera =

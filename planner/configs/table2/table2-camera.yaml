@@ -10,12 +10,12 @@
 # planner/weights/invdriver.pt on the generated training networks; `idm` labels, 92,586 samples),
 # with the rare cases oversampled as in planner/configs/dagger-camera.yaml. tools/table2-camera
 # builds that aggregate in data/table2-camera from the committed suites and checkpoints; the cache
-# is written from the trunk before the first row trains when it is missing (about 40 min on two
-# cores). One fixed schedule for every row: 3000 steps of batch 16 (about 40 min a training on two
-# cores), then open loop on 600 held-out samples and closed-eval (224 runs, about 7 min; the
-# unmasked row plans about 3x slower). The full row trains first at every seed: its first training
-# and closed-eval score are the pilot that says whether the recipe drives (the issue asks for a
-# driving score of at least 0.85 of the InVDriver row).
+# is written from the trunk (through invdriver.pt, below) before the first row trains when it is
+# missing (about 40 min on two cores). One fixed schedule for every row: 3000 steps of batch 16
+# (about 40 min a training on two cores), then open loop on 600 held-out samples and closed-eval
+# (224 runs, about 7 min; the unmasked row plans about 3x slower). The full row trains first at
+# every seed: its first training and closed-eval score are the pilot that says whether the recipe
+# drives (the issue asks for a driving score of at least 0.85 of the InVDriver row).
 name: table2-camera
 rows:
   - {name: vad, label: "VAD (no intra-instance layers)", config: 1-vad.yaml}
@@ -30,7 +30,9 @@ recipe:
   data: ../../../data/table2-camera
   init_parts: [../../weights/trunk/trunk.pt, ../../weights/gt/invdriver-gt.pt]
   bev_cache: ../../../data/table2-camera.bevcache
-  cache_weights: ../../weights/trunk/trunk.pt
+  # The default camera model's trunk is the trunk bit for bit (its cached features equal
+  # trunk.pt's); trunk.pt's own config trains depth, which the on-policy shards do not record.
+  cache_weights: ../../weights/invdriver.pt
   steps: 3000
   batch: 16
   lr: 5.0e-4

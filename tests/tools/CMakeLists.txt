@@ -9,6 +9,9 @@ add_test(NAME SlurmIntegration
 set_tests_properties(SlurmIntegration PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 # tools/train-shipped --dry-run: the from-scratch recipe lists its stages and reads files that exist.
 add_test(NAME TrainShippedRecipe COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/train_shipped_test.sh)
+# tools/table2-camera: its stages, keeping finished rows for a commit and restoring them.
+add_test(NAME Table2CameraKeepAndRestore
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/table2_camera_test.sh)
 # Scenarios on generated networks (netgenerate) and the disjoint generator seeds.
 invd_test(test_network_generator network_generator_test.cpp invd_loop)
 target_sources(test_network_generator PRIVATE ${PROJECT_SOURCE_DIR}/tools/network_generator.cpp)

@@ -41,6 +41,12 @@ done
 [ ! -e "$k/closed_loop/traces" ] || fail "the traces were kept"
 [ ! -e "$tmp/k/rows/vad/seed-2" ] || fail "an unfinished row-seed was kept"
 
+# A restored row-seed (its loss curve already gzipped) is kept again.
+mkdir -p "$tmp/restored" && cp -rp "$tmp/k/rows" "$tmp/restored/"
+"$tool" --keep --out "$tmp/restored" --kept "$tmp/k2" | grep -qx "kept rows/vad/seed-1" ||
+  fail "a restored row-seed is not kept again"
+[ -f "$tmp/k2/rows/vad/seed-1/invdriver.loss.csv.gz" ] || fail "its loss curve is lost"
+
 dry="$("$tool" --dry-run --out "$tmp/fresh" --kept "$tmp/k")"
 echo "$dry" | grep -q "^== restore rows/vad/seed-1 from" || fail "the dry run does not name the restore"
 [ ! -e "$tmp/fresh/rows" ] || fail "the dry run restored"

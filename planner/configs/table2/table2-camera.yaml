@@ -7,7 +7,8 @@
 # and planning (gt/invdriver-gt.pt; a row without an intra-instance layer leaves that layer's
 # tensors unread) — and trains on the same cached BEV features of the same data: the camera DAgger
 # aggregate (every on-policy round of the camera chain, the last collected by
-# planner/weights/invdriver.pt on the generated training networks; `idm` labels, 92,586 samples),
+# planner/weights/camera/generated-r0.pt on the generated training networks; `idm` labels, 92,586
+# samples),
 # with the rare cases oversampled as in planner/configs/dagger-camera.yaml. tools/table2-camera
 # builds that aggregate in data/table2-camera from the committed suites and checkpoints; the cache
 # is written from the trunk (through invdriver.pt, below) before the first row trains when it is
@@ -31,7 +32,7 @@ recipe:
   init_parts: [../../weights/trunk/trunk.pt, ../../weights/gt/invdriver-gt.pt]
   bev_cache: ../../../data/table2-camera.bevcache
   # The default camera model's trunk is the trunk bit for bit (its cached features equal
-  # trunk.pt's); trunk.pt's own config trains depth, which the on-policy shards do not record.
+  # trunk.pt's, as camera/generated-r0.pt's do); trunk.pt's own config trains depth, which the on-policy shards do not record.
   cache_weights: ../../weights/invdriver.pt
   steps: 3000
   batch: 16

@@ -27,14 +27,18 @@ stage() {
   if [ "$name" = "$UNTIL" ]; then echo "== stopped after $name (--until)"; exit 0; fi
 }
 
+# link_shards PREFIX AGG DIR: AGG/shards links every shard of DIR, named PREFIX + its name.
+link_shards() {
+  local prefix="$1" agg="$2" f
+  mkdir -p "$agg/shards"
+  for f in "$3"/shards/*.shard; do
+    ln -sf "$(readlink -f "$f")" "$agg/shards/$prefix$(basename "$f")"
+  done
+}
+
 # aggregate AGG DIR...: AGG/shards holds a symbolic link to every shard of every DIR.
 aggregate() {
-  local agg="$1"
+  local agg="$1" d
   shift
-  mkdir -p "$agg/shards"
-  for d in "$@"; do
-    for f in "$d"/shards/*.shard; do
-      ln -sf "$(readlink -f "$f")" "$agg/shards/$(basename "$d")-$(basename "$f")"
-    done
-  done
+  for d in "$@"; do link_shards "$(basename "$d")-" "$agg" "$d"; done
 }

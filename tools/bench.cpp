@@ -202,6 +202,13 @@ void registerPlanner(const InvDriverConfig& config, const InvDriverConfig& gt_co
                                                        {"attention_speedup", r.speedup},
                                                        {"max_abs_diff", r.max_abs_diff}};
   });
+  registerPlannerCase("planner/full_attention_training_100x20", [threads] {
+    const AttentionTrainingBenchResult r = benchFullAttentionTraining(100, 20, 16, threads, 6);
+    return std::vector<std::pair<const char*, double>>{{"own_ms", r.own_ms},
+                                                       {"torch_ms", r.torch_ms},
+                                                       {"training_speedup", r.speedup},
+                                                       {"max_grad_diff", r.max_grad_diff}};
+  });
   registerPlannerCase("planner/inference_cpu_profile", [config, threads] {
     const InferenceBenchResult r = benchInference(config, threads, 30, 3);
     return std::vector<std::pair<const char*, double>>{

@@ -130,6 +130,45 @@ std::pair<std::vector<double>, std::vector<double>> timeAlternately(
 
 }  // namespace
 
+AttentionTrainingBenchResult benchFullAttentionTraining(int groups, int points, int batch,
+                                                        int threads, int iterations) {
+  torch::set_num_threads(std::max(1, threads));
+  torch::manual_seed(0);
+  IntraAttentionOptions o;
+  o.mode = AttentionMode::full;
+  IntraAttention layer(o);
+  layer->train();
+  const auto x = torch::randn({batch, int64_t(groups) * points, o.dim}).requires_grad_();
+  const auto pos = torch::randn_like(x), weight = torch::randn_like(x);
+  auto step = [&](bool own) {
+    layer->setFastKernels(own);
+    layer->attn->setFastKernels(own);
+    layer->zero_grad();
+    x.mutable_grad() = torch::Tensor();
+    (layer(x, points, pos) * weight).sum().backward();
+  };
+  auto gradients = [&](bool own) {
+    step(own);
+    std::vector<torch::Tensor> g{x.grad().clone()};
+    for (const auto& p : layer->parameters()) g.push_back(p.grad().clone());
+    return g;
+  };
+  AttentionTrainingBenchResult r;
+  r.groups = groups;
+  r.points = points;
+  r.batch = batch;
+  r.threads = threads;
+  const auto own = gradients(true), reference = gradients(false);
+  for (size_t i = 0; i < own.size(); ++i)
+    r.max_grad_diff = std::max(r.max_grad_diff, (own[i] - reference[i]).abs().max().item<double>());
+  const auto [ta, tb] = timeAlternately([&] { step(true); }, [&] { step(false); }, iterations);
+  r.iterations = int(ta.size());
+  r.own_ms = mean(ta);
+  r.torch_ms = mean(tb);
+  r.speedup = r.torch_ms / std::max(r.own_ms, 1e-9);
+  return r;
+}
+
 InferenceBenchResult benchInference(const InvDriverConfig& config, int threads, int iterations,
                                     int warmup) {
   const CameraRig rig = CameraRig::nuscenes(config.image_width, config.image_height);

@@ -25,6 +25,20 @@ struct AttentionBenchResult {
 AttentionBenchResult benchIntraAttention(int groups = 100, int points = 20, int dim = 64,
                                          int heads = 4, int threads = 2, int iterations = 20);
 
+struct AttentionTrainingBenchResult {
+  int groups = 0, points = 0, batch = 0, threads = 0, iterations = 0;
+  double own_ms = 0, torch_ms = 0;  // mean forward + backward of the unmasked (full) layer
+  double speedup = 0;               // torch_ms / own_ms
+  double max_grad_diff = 0;         // largest difference of an input or parameter gradient
+};
+
+// One unmasked (full) IntraAttention layer in training, forward and backward on (batch, groups *
+// points, dim): through attentionWithGradients (attention_grad.h) against the module's switch
+// off (LibTorch's products and softmax, every score stored), alternating in one run.
+AttentionTrainingBenchResult benchFullAttentionTraining(int groups = 100, int points = 20,
+                                                        int batch = 16, int threads = 2,
+                                                        int iterations = 6);
+
 struct InferenceBenchResult {
   int threads = 0, iterations = 0;
   int64_t parameters = 0;

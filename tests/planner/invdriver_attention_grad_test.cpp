@@ -7,6 +7,7 @@
 #include <tuple>
 
 #include "planner/invdriver/fast/attention_grad.h"
+#include "planner/invdriver/fast/small_gemm.h"
 #include "planner/invdriver/model/intra_attention.h"
 
 namespace invd {
@@ -40,9 +41,14 @@ Grads run(bool own, const torch::Tensor& q0, const torch::Tensor& k0, const torc
 TEST(AttentionWithGradients, AgreesWithTorchsSoftmaxAndMatmul) {
   torch::manual_seed(4);
   // (matrices, queries, keys, head width, mask rows): the map decoder's inter-instance attention,
-  // a masked cross-attention whose queries cross a 32-row block, one key, a fully masked row.
-  for (const auto& [g, lq, lk, dh, m] :
-       {std::tuple{12, 100, 100, 8, 0}, {6, 33, 50, 16, 3}, {4, 5, 1, 8, 0}, {8, 40, 20, 8, 2}}) {
+  // a masked cross-attention whose queries cross a 32-row block, one key, a fully masked row, and
+  // key sets longer than one pass of the products (the unmasked ablation's), masked and not.
+  for (const auto& [g, lq, lk, dh, m] : {std::tuple{12, 100, 100, 8, 0},
+                                         {6, 33, 50, 16, 3},
+                                         {4, 5, 1, 8, 0},
+                                         {8, 40, 20, 8, 2},
+                                         {4, 300, 300, 16, 0},
+                                         {2, 45, 517, 16, 1}}) {
     const auto q = torch::randn({g, lq, dh}), k = torch::randn({g, lk, dh}),
                v = torch::randn({g, lk, dh}), w = torch::randn({g, lq, dh});
     torch::Tensor mask;
@@ -63,8 +69,10 @@ TEST(AttentionWithGradients, AgreesWithTorchsSoftmaxAndMatmul) {
 }
 
 TEST(AttentionWithGradients, RefusesWhatItDoesNotTake) {
-  const auto q = torch::randn({4, 10, 8}), k = torch::randn({4, 129, 8});
-  EXPECT_FALSE(usesAttentionWithGradients(q, k, k));  // more keys than its block holds
+  const auto q = torch::randn({4, 10, 8}), k = torch::randn({4, kAttentionMaxKeys + 1, 8});
+  EXPECT_FALSE(usesAttentionWithGradients(q, k, k));  // more keys than its scratch holds
+  EXPECT_TRUE(usesAttentionWithGradients(q, k.narrow(1, 0, kAttentionMaxKeys),
+                                         k.narrow(1, 0, kAttentionMaxKeys)));
   const auto k2 = torch::randn({4, 20, 8});
   EXPECT_FALSE(usesAttentionWithGradients(q, k2, k2, torch::zeros({3, 20})));  // 3 rows, 4 matrices
   EXPECT_FALSE(usesAttentionWithGradients(q.to(torch::kDouble), k2, k2));

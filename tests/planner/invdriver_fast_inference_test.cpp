@@ -12,6 +12,7 @@
 #include "planner/invdriver/fast/fast_kernels.h"
 #include "planner/invdriver/fast/fast_sampling.h"
 #include "planner/invdriver/fast/per_isa.h"
+#include "planner/invdriver/fast/small_gemm.h"
 #include "planner/invdriver/model/config.h"
 #include "planner/invdriver/model/model.h"
 #include "planner/invdriver/profile.h"
@@ -119,13 +120,15 @@ TEST(FusedAttention, MatchesPerHeadProductsAndSoftmax) {
   torch::manual_seed(8);
   torch::NoGradGuard no_grad;
   // The map decoder's inter-instance (20 x 100) and intra-instance (100 x 20) shapes, the agent
-  // queries, and sizes that are no multiple of the 16-lane loops; scores up to about +-60.
+  // queries, sizes that are no multiple of the 16-lane loops, and the unmasked ablation's 2,000
+  // map points as keys (longer than one pass of the products); scores up to about +-60.
   for (const auto& [n, lq, lk, d, heads] : {std::tuple{20, 100, 100, 64, 4},
                                             {100, 20, 20, 64, 4},
                                             {1, 50, 50, 64, 4},
                                             {3, 7, 5, 12, 3},
                                             {2, 1, 33, 8, 2},
-                                            {4, 17, 1, 16, 1}}) {
+                                            {4, 17, 1, 16, 1},
+                                            {1, 40, 2000, 64, 4}}) {
     const auto q = torch::randn({n, lq, d}) * 4, k = torch::randn({n, lk, d}) * 4;
     const auto v = torch::randn({n, lk, d});
     ASSERT_TRUE(usesFusedAttention(q, k, v));
@@ -148,9 +151,9 @@ TEST(FusedAttention, OnlyWithoutAutograd) {
   EXPECT_TRUE(usesFusedAttention(x, x, x));
   EXPECT_FALSE(usesFusedAttention(x, x.narrow(1, 0, 4), x)) << "keys and values differ in length";
   EXPECT_FALSE(usesFusedAttention(x.to(torch::kDouble), x, x));
-  const auto one = torch::randn({1, 1, 8}), many = torch::randn({1, 129, 8});
+  const auto one = torch::randn({1, 1, 8}), many = torch::randn({1, kAttentionMaxKeys + 1, 8});
   EXPECT_FALSE(usesFusedAttention(one, many, many)) << "a long key set";
-  const auto most = many.narrow(1, 0, 128);
+  const auto most = many.narrow(1, 0, kAttentionMaxKeys);
   EXPECT_TRUE(usesFusedAttention(one, most, most));
 }
 

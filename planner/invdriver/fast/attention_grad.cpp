@@ -15,7 +15,7 @@ namespace invd {
 namespace {
 
 constexpr int64_t kRows = 32;  // query rows per block
-constexpr int64_t kMaxKeys = kGemmMaxInner;
+constexpr int64_t kMaxKeys = kAttentionMaxKeys;
 
 struct Shape {
   int64_t lq, lk, dh;

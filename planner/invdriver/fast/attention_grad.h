@@ -17,7 +17,8 @@ torch::Tensor attentionWithGradients(const torch::Tensor& q, const torch::Tensor
                                      const torch::Tensor& v, const torch::Tensor& key_mask = {});
 
 // Whether attentionWithGradients takes these operands: float32 CPU, 3-D, matching sizes, 1 to
-// 128 keys, head width at most 128, the mask (M, Lk) with M dividing G.
+// kAttentionMaxKeys keys (small_gemm.h), head width at most 128, the mask (M, Lk) with M dividing
+// G.
 bool usesAttentionWithGradients(const torch::Tensor& q, const torch::Tensor& k,
                                 const torch::Tensor& v, const torch::Tensor& key_mask = {});
 

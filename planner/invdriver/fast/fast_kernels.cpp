@@ -27,9 +27,7 @@ constexpr int64_t kMaxInner = kGemmMaxInner;
 constexpr int64_t kMaxCols = 32;
 
 constexpr int64_t kLanes = 16;
-// gemmRowMajor's inner dimension bounds both the head width and the number of keys; longer key
-// sets (the unmasked ablation's 2,000 map points) go to LibTorch's products.
-constexpr int64_t kMaxFusedKeys = kMaxInner;
+constexpr int64_t kMaxFusedKeys = kAttentionMaxKeys;
 constexpr int64_t kQueryBlock = 32;  // query rows whose scores are in the scratch at once
 
 // Softmax of each of `rows` rows of n floats, in place. Maximum and sum in kLanes partial
@@ -94,11 +92,11 @@ INVD_PER_ISA_DISPATCH(attendHead,
 
 }  // namespace
 
-// c (m x n) = a (m x k) b (k x n), all row-major and dense, k <= kGemmMaxInner. Blocks of 4 rows x
-// 16 columns sit in registers while p runs over k, so that each load of b feeds four
-// multiply-adds. The last columns (n not a multiple of 16) go through a zero-padded copy of b,
-// and missing rows read zeros, so that every block runs the same vectorised loop. Each output
-// sums its k products in order of p.
+// c (m x n) = a (m x k) b (k x n), all row-major and dense. Blocks of 4 rows x 16 columns sit in
+// registers while p runs over up to kGemmMaxInner of k at a time (a longer k resumes each block
+// from what c holds), so that each load of b feeds four multiply-adds. The last columns (n not a
+// multiple of 16) go through a zero-padded copy of b, and missing rows read zeros, so that every
+// block runs the same vectorised loop. Each output sums its k products in order of p.
 INVD_ISA_BODY void gemmRowMajorBody(const float* __restrict a, const float* __restrict b,
                                     float* __restrict c, int64_t m, int64_t k, int64_t n) {
   constexpr int64_t kRows = 4, kCols = 16;
@@ -106,34 +104,40 @@ INVD_ISA_BODY void gemmRowMajorBody(const float* __restrict a, const float* __re
   float panel[kGemmMaxInner * kCols];
   for (int64_t j0 = 0; j0 < n; j0 += kCols) {
     const int64_t cols = std::min(kCols, n - j0);
-    const float* panel_b = b + j0;
-    int64_t stride = n;
-    if (cols < kCols) {
-      for (int64_t p = 0; p < k; ++p) {
-        std::copy(b + p * n + j0, b + p * n + j0 + cols, panel + p * kCols);
-        std::fill(panel + p * kCols + cols, panel + (p + 1) * kCols, 0.0f);
-      }
-      panel_b = panel;
-      stride = kCols;
-    }
-    for (int64_t i = 0; i < m; i += kRows) {
-      const int64_t rows = std::min(kRows, m - i);
-      const float* a0 = a + i * k;
-      const float* a1 = rows > 1 ? a0 + k : zeros;
-      const float* a2 = rows > 2 ? a0 + 2 * k : zeros;
-      const float* a3 = rows > 3 ? a0 + 3 * k : zeros;
-      float acc[kRows][kCols] = {};
-      for (int64_t p = 0; p < k; ++p) {
-        const float* bp = panel_b + p * stride;
-        const float x0 = a0[p], x1 = a1[p], x2 = a2[p], x3 = a3[p];
-        for (int64_t j = 0; j < kCols; ++j) {
-          acc[0][j] += x0 * bp[j];
-          acc[1][j] += x1 * bp[j];
-          acc[2][j] += x2 * bp[j];
-          acc[3][j] += x3 * bp[j];
+    for (int64_t p0 = 0; p0 < k; p0 += kGemmMaxInner) {
+      const int64_t depth = std::min(kGemmMaxInner, k - p0);
+      const float* panel_b = b + p0 * n + j0;
+      int64_t stride = n;
+      if (cols < kCols) {
+        for (int64_t p = 0; p < depth; ++p) {
+          const float* row = b + (p0 + p) * n + j0;
+          std::copy(row, row + cols, panel + p * kCols);
+          std::fill(panel + p * kCols + cols, panel + (p + 1) * kCols, 0.0f);
         }
+        panel_b = panel;
+        stride = kCols;
       }
-      for (int64_t r = 0; r < rows; ++r) std::copy(acc[r], acc[r] + cols, c + (i + r) * n + j0);
+      for (int64_t i = 0; i < m; i += kRows) {
+        const int64_t rows = std::min(kRows, m - i);
+        const float* a0 = a + i * k + p0;
+        const float* a1 = rows > 1 ? a0 + k : zeros;
+        const float* a2 = rows > 2 ? a0 + 2 * k : zeros;
+        const float* a3 = rows > 3 ? a0 + 3 * k : zeros;
+        float acc[kRows][kCols] = {};
+        if (p0 > 0)
+          for (int64_t r = 0; r < rows; ++r) std::copy_n(c + (i + r) * n + j0, cols, acc[r]);
+        for (int64_t p = 0; p < depth; ++p) {
+          const float* bp = panel_b + p * stride;
+          const float x0 = a0[p], x1 = a1[p], x2 = a2[p], x3 = a3[p];
+          for (int64_t j = 0; j < kCols; ++j) {
+            acc[0][j] += x0 * bp[j];
+            acc[1][j] += x1 * bp[j];
+            acc[2][j] += x2 * bp[j];
+            acc[3][j] += x3 * bp[j];
+          }
+        }
+        for (int64_t r = 0; r < rows; ++r) std::copy(acc[r], acc[r] + cols, c + (i + r) * n + j0);
+      }
     }
   }
 }

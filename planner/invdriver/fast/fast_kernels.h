@@ -38,7 +38,7 @@ torch::Tensor fusedAttention(const torch::Tensor& q, const torch::Tensor& k, con
                              int64_t heads, double scale, const torch::Tensor& out = {});
 
 // Whether fusedAttention takes these operands: autograd off, float32 CPU, 3-D, matching sizes,
-// 1 to 128 keys and head width at most 128.
+// 1 to kAttentionMaxKeys keys (small_gemm.h) and head width at most 128.
 bool usesFusedAttention(const torch::Tensor& q, const torch::Tensor& k, const torch::Tensor& v);
 
 // The profiler's name of that path.

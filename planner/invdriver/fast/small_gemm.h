@@ -9,12 +9,17 @@
 
 namespace invd {
 
-// gemmRowMajor's largest inner dimension.
+// The inner dimension gemmRowMajor runs through in one pass over a block of outputs (a longer one
+// takes several), and the longest head width the attention kernels take.
 inline constexpr int64_t kGemmMaxInner = 128;
 
-// c (m x n) = a (m x k) b (k x n), all row-major and dense, k <= kGemmMaxInner; compiled for
-// AVX-512, AVX2 and SSE2 and run on kernelIsa()'s (per_isa.h). Each output sums its k products
-// in order.
+// The longest key set the attention kernels take (fast_kernels.cpp, attention_grad.cpp): their
+// scratch holds a block of 32 query rows' scores, 1 MB at this bound. The unmasked ablation's
+// longest is the map decoder's 2,000 points.
+inline constexpr int64_t kAttentionMaxKeys = 8192;
+
+// c (m x n) = a (m x k) b (k x n), all row-major and dense; compiled for AVX-512, AVX2 and SSE2
+// and run on kernelIsa()'s (per_isa.h). Each output sums its k products in order.
 void gemmRowMajor(const float* __restrict a, const float* __restrict b, float* __restrict c,
                   int64_t m, int64_t k, int64_t n);
 

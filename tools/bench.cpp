@@ -353,6 +353,9 @@ int cmdBench(const BenchArgs& a, const std::string& program) {
       for (const char* k :
            {"grouped_ms", "dense_masked_ms", "full_ms", "attention_speedup", "max_abs_diff"})
         out[k] = get(std::string("planner/intra_attention_100x20/") + k);
+      for (const char* k : {"own_ms", "torch_ms", "training_speedup", "max_grad_diff"})
+        out[std::string("full_training_") + k] =
+            get(std::string("planner/full_attention_training_100x20/") + k);
       for (const char* k : {"planner_ms_mean", "planner_ms_p95", "model_ms_mean", "parameters",
                             "rss_mb", "reference_ms_mean", "reference_ms_p95", "plan_max_abs_diff"})
         out[k] = get(std::string("planner/inference_cpu_profile/") + k);

@@ -190,6 +190,16 @@ TEST(InvDriverBench, GroupedAttentionMatchesDense) {
   EXPECT_LT(r.max_abs_diff, 1e-4);
 }
 
+// The unmasked layer's training benchmark times two paths that give the same gradients: its
+// 200 keys take the own kernel, which must agree with LibTorch's stored scores.
+TEST(InvDriverBench, FullAttentionTrainingPathsAgree) {
+  const auto r = benchFullAttentionTraining(10, 20, 2, 1, 2);
+  EXPECT_LT(r.max_grad_diff, 1e-4);
+  EXPECT_GT(r.own_ms, 0);
+  EXPECT_GT(r.torch_ms, 0);
+  EXPECT_EQ(r.iterations, 2);
+}
+
 // The masked-vs-unmasked call comparison really runs two attention modes: unmasked layers see
 // every instance, so the same weights plan differently. With the intra layers off, the two are
 // the same model.

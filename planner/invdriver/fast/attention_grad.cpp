@@ -49,8 +49,7 @@ INVD_ISA_BODY void attendForwardBody(const float* q, const float* k, const float
     blockScores(q + i0 * n.dh, kt, mask, s, rows, n);
     for (int64_t r = 0; r < rows; ++r) {
       float* row = s + r * n.lk;
-      float top = row[0];
-      for (int64_t j = 1; j < n.lk; ++j) top = std::max(top, row[j]);
+      const float top = maxOf(row, n.lk);
       float sum = 0;
       for (int64_t j = 0; j < n.lk; ++j) sum += (row[j] = expNonPositive(row[j] - top));
       const float inv = 1.0f / sum;
@@ -66,21 +65,25 @@ INVD_PER_ISA_DISPATCH(attendForward,
                        float* out, float* stats, Shape n, float* scratch),
                       (q, k, v, mask, out, stats, n, scratch))
 
-// One matrix's backward: dq written, dk and dv written (zeroed here, then summed over blocks).
+// One matrix's backward: dq written, dk and dv written (summed over blocks, transposed, in the
+// scratch, so that their products are wide: dV^T += dO^T P and dK^T += Q^T dS).
 INVD_ISA_BODY void attendBackwardBody(const float* q, const float* k, const float* v,
                                       const float* mask, const float* out, const float* dout,
                                       const float* stats, float* dq, float* dk, float* dv, Shape n,
                                       float* scratch) {
-  float* kt = scratch;             // dh x lk
-  float* vt = kt + n.dh * n.lk;    // dh x lk
-  float* p = vt + n.dh * n.lk;     // kRows x lk: probabilities
-  float* ds = p + kRows * n.lk;    // kRows x lk: dP, then dS
-  float* t = ds + kRows * n.lk;    // lk x kRows: a transposed block
-  float* part = t + n.lk * kRows;  // lk x dh: one block's share of dk or dv
+  const int64_t wide = n.dh * n.lk;
+  float* kt = scratch;           // dh x lk
+  float* vt = kt + wide;         // dh x lk
+  float* dkt = vt + wide;        // dh x lk: dk^T
+  float* dvt = dkt + wide;       // dh x lk: dv^T
+  float* part = dvt + wide;      // dh x lk: one block's share of dk^T or dv^T
+  float* p = part + wide;        // kRows x lk: probabilities
+  float* ds = p + kRows * n.lk;  // kRows x lk: dP, then dS
+  float* t = ds + kRows * n.lk;  // dh x kRows: the block's dO or q, transposed
   transposeInto(k, kt, n.lk, n.dh);
   transposeInto(v, vt, n.lk, n.dh);
-  std::fill(dk, dk + n.lk * n.dh, 0.0f);
-  std::fill(dv, dv + n.lk * n.dh, 0.0f);
+  std::fill(dkt, dkt + wide, 0.0f);
+  std::fill(dvt, dvt + wide, 0.0f);
   for (int64_t i0 = 0; i0 < n.lq; i0 += kRows) {
     const int64_t rows = std::min(kRows, n.lq - i0);
     const float* qb = q + i0 * n.dh;
@@ -99,13 +102,15 @@ INVD_ISA_BODY void attendBackwardBody(const float* q, const float* k, const floa
       }
     }
     gemmRowMajor(ds, k, dq + i0 * n.dh, rows, n.lk, n.dh);  // dQ = dS K
-    transposeInto(p, t, rows, n.lk);                        // dV += P^T dO
-    gemmRowMajor(t, gb, part, n.lk, rows, n.dh);
-    for (int64_t i = 0; i < n.lk * n.dh; ++i) dv[i] += part[i];
-    transposeInto(ds, t, rows, n.lk);  // dK += dS^T Q
-    gemmRowMajor(t, qb, part, n.lk, rows, n.dh);
-    for (int64_t i = 0; i < n.lk * n.dh; ++i) dk[i] += part[i];
+    transposeInto(gb, t, rows, n.dh);                       // dV^T += dO^T P
+    gemmRowMajor(t, p, part, n.dh, rows, n.lk);
+    for (int64_t i = 0; i < wide; ++i) dvt[i] += part[i];
+    transposeInto(qb, t, rows, n.dh);  // dK^T += Q^T dS
+    gemmRowMajor(t, ds, part, n.dh, rows, n.lk);
+    for (int64_t i = 0; i < wide; ++i) dkt[i] += part[i];
   }
+  transposeInto(dkt, dk, n.dh, n.lk);
+  transposeInto(dvt, dv, n.dh, n.lk);
 }
 INVD_PER_ISA_DISPATCH(attendBackward,
                       (const float* q, const float* k, const float* v, const float* mask,
@@ -165,7 +170,7 @@ struct AttentionFunction : public torch::autograd::Function<AttentionFunction> {
     const Shape n = shapeOf(q, k);
     auto dq = torch::empty_like(q), dk = torch::empty_like(k), dv = torch::empty_like(v);
     at::parallel_for(0, g, grainOf(n), [&](int64_t begin, int64_t end) {
-      std::vector<float> scratch(size_t(2 * n.dh * n.lk + 3 * kRows * n.lk + n.lk * n.dh));
+      std::vector<float> scratch(size_t(5 * n.dh * n.lk + 2 * kRows * n.lk + n.dh * kRows));
       for (int64_t i = begin; i < end; ++i) {
         const int64_t qo = i * n.lq * n.dh, ko = i * n.lk * n.dh;
         attendBackward(q.data_ptr<float>() + qo, k.data_ptr<float>() + ko, v.data_ptr<float>() + ko,

@@ -34,14 +34,10 @@ constexpr int64_t kQueryBlock = 32;  // query rows whose scores are in the scrat
 // results, so that their loops vectorise.
 INVD_ISA_BODY void softmaxRowsBody(float* __restrict s, int64_t rows, int64_t n) {
   for (int64_t r = 0; r < rows; ++r, s += n) {
-    float part[kLanes];
-    std::fill(part, part + kLanes, s[0]);
+    const float top = maxOf(s, n);
     int64_t j = 0;
-    for (; j + kLanes <= n; j += kLanes)
-      for (int64_t l = 0; l < kLanes; ++l) part[l] = std::max(part[l], s[j + l]);
-    float top = *std::max_element(part, part + kLanes);
-    for (; j < n; ++j) top = std::max(top, s[j]);
-    for (j = 0; j < n; ++j) s[j] = expNonPositive(s[j] - top);
+    for (; j < n; ++j) s[j] = expNonPositive(s[j] - top);
+    float part[kLanes];
     std::fill(part, part + kLanes, 0.0f);
     for (j = 0; j + kLanes <= n; j += kLanes)
       for (int64_t l = 0; l < kLanes; ++l) part[l] += s[j + l];
@@ -123,9 +119,21 @@ INVD_ISA_BODY void gemmRowMajorBody(const float* __restrict a, const float* __re
         const float* a1 = rows > 1 ? a0 + k : zeros;
         const float* a2 = rows > 2 ? a0 + 2 * k : zeros;
         const float* a3 = rows > 3 ? a0 + 3 * k : zeros;
+        // acc stays in registers only where every index into it is a constant: a block short of
+        // rows or columns goes through `edge`. (std::copy here became `rep movsq` and kept acc
+        // in memory: a quarter of this function's time at k = 32.)
+        const bool whole = rows == kRows && cols == kCols;
         float acc[kRows][kCols] = {};
-        if (p0 > 0)
-          for (int64_t r = 0; r < rows; ++r) std::copy_n(c + (i + r) * n + j0, cols, acc[r]);
+        if (p0 > 0 && whole) {
+          for (int64_t r = 0; r < kRows; ++r)
+            for (int64_t j = 0; j < kCols; ++j) acc[r][j] = c[(i + r) * n + j0 + j];
+        } else if (p0 > 0) {
+          float edge[kRows][kCols] = {};
+          for (int64_t r = 0; r < rows; ++r)
+            for (int64_t j = 0; j < cols; ++j) edge[r][j] = c[(i + r) * n + j0 + j];
+          for (int64_t r = 0; r < kRows; ++r)
+            for (int64_t j = 0; j < kCols; ++j) acc[r][j] = edge[r][j];
+        }
         for (int64_t p = 0; p < depth; ++p) {
           const float* bp = panel_b + p * stride;
           const float x0 = a0[p], x1 = a1[p], x2 = a2[p], x3 = a3[p];
@@ -136,7 +144,16 @@ INVD_ISA_BODY void gemmRowMajorBody(const float* __restrict a, const float* __re
             acc[3][j] += x3 * bp[j];
           }
         }
-        for (int64_t r = 0; r < rows; ++r) std::copy(acc[r], acc[r] + cols, c + (i + r) * n + j0);
+        if (whole) {
+          for (int64_t r = 0; r < kRows; ++r)
+            for (int64_t j = 0; j < kCols; ++j) c[(i + r) * n + j0 + j] = acc[r][j];
+        } else {
+          float edge[kRows][kCols];
+          for (int64_t r = 0; r < kRows; ++r)
+            for (int64_t j = 0; j < kCols; ++j) edge[r][j] = acc[r][j];
+          for (int64_t r = 0; r < rows; ++r)
+            for (int64_t j = 0; j < cols; ++j) c[(i + r) * n + j0 + j] = edge[r][j];
+        }
       }
     }
   }

@@ -1,5 +1,5 @@
 // The small dense kernels that the planner's attention kernels share (fast_kernels.cpp,
-// attention_grad.cpp): a register-blocked row-major product and e^x for x <= 0.
+// attention_grad.cpp): a register-blocked row-major product, a row's maximum and e^x for x <= 0.
 #pragma once
 
 #include <algorithm>
@@ -22,6 +22,20 @@ inline constexpr int64_t kAttentionMaxKeys = 8192;
 // and run on kernelIsa()'s (per_isa.h). Each output sums its k products in order.
 void gemmRowMajor(const float* __restrict a, const float* __restrict b, float* __restrict c,
                   int64_t m, int64_t k, int64_t n);
+
+// The largest of x[0], ..., x[n - 1] (n >= 1), taken in 16 partial maxima so that the loop
+// vectorises: a maximum does not depend on the order it is taken in.
+__attribute__((always_inline)) inline float maxOf(const float* x, int64_t n) {
+  constexpr int64_t kLanes = 16;
+  float part[kLanes];
+  std::fill(part, part + kLanes, x[0]);
+  int64_t j = 0;
+  for (; j + kLanes <= n; j += kLanes)
+    for (int64_t l = 0; l < kLanes; ++l) part[l] = std::max(part[l], x[j + l]);
+  float top = *std::max_element(part, part + kLanes);
+  for (; j < n; ++j) top = std::max(top, x[j]);
+  return top;
+}
 
 // e^x for x <= 0 (softmax after its maximum is taken off), in plain arithmetic that the
 // compiler vectorises: x = n ln2 + r with |r| <= ln2 / 2, e^r by its degree-6 Taylor polynomial

@@ -1,12 +1,17 @@
 // Training attention without stored scores (fast/attention_grad.h): its outputs and gradients
 // against LibTorch's softmax and matmul, with and without key masks, across block boundaries, and
-// inside MultiHeadAttention's training forward.
+// inside MultiHeadAttention's training forward; and the order of the sums in its products
+// (small_gemm.h).
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
+#include <cmath>
+#include <random>
 #include <tuple>
+#include <vector>
 
 #include "planner/invdriver/fast/attention_grad.h"
+#include "planner/invdriver/fast/per_isa.h"
 #include "planner/invdriver/fast/small_gemm.h"
 #include "planner/invdriver/model/intra_attention.h"
 
@@ -65,6 +70,38 @@ TEST(AttentionWithGradients, AgreesWithTorchsSoftmaxAndMatmul) {
     EXPECT_LT(maxDiff(a.dq, b.dq), 1e-4) << what;
     EXPECT_LT(maxDiff(a.dk, b.dk), 1e-4) << what;
     EXPECT_LT(maxDiff(a.dv, b.dv), 1e-4) << what;
+  }
+}
+
+// Every output of gemmRowMajor is its k products summed in order, one multiply-add at a time
+// (fused where the instruction set has FMA), across passes of 128 and short blocks: what keeps
+// trained weights bit for bit when the kernel's blocking changes.
+TEST(SmallGemm, SumsEachOutputsProductsInOrder) {
+  const bool fused = kernelIsaLevel() >= 3;
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<float> uniform(-1.0f, 1.0f);
+  for (const auto& [m, k, n] : {std::tuple{1, 1, 1},
+                                {4, 16, 16},
+                                {7, 5, 3},
+                                {33, 300, 17},
+                                {5, 129, 50},
+                                {32, 32, 600},
+                                {20, 20, 32}}) {
+    std::vector<float> a(m * k), b(k * n), c(m * n, std::nanf(""));
+    for (float& x : a) x = uniform(rng);
+    for (float& x : b) x = uniform(rng);
+    gemmRowMajor(a.data(), b.data(), c.data(), m, k, n);
+    int differ = 0;
+    for (int i = 0; i < m; ++i)
+      for (int j = 0; j < n; ++j) {
+        float sum = 0.0f;
+        for (int p = 0; p < k; ++p) {
+          const float x = a[i * k + p], y = b[p * n + j];
+          sum = fused ? std::fma(x, y, sum) : sum + x * y;
+        }
+        differ += !(sum == c[i * n + j]);
+      }
+    EXPECT_EQ(differ, 0) << m << "x" << k << "x" << n << " on " << kernelIsa();
   }
 }
 

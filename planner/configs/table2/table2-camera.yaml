@@ -14,8 +14,8 @@
 # is written from the trunk (through invdriver.pt, below) before the first row trains when it is
 # missing (about 40 min on two cores). One fixed schedule for every row: 3000 steps of batch 16
 # (about 40 min a training on two cores), then open loop on 600 held-out samples and closed-eval
-# (224 runs, about 7 min; the unmasked row plans about 3x slower and trains about 4x slower, its
-# attentions over 2,000 map points: about 4 h on two cores). The full row trains first at
+# (224 runs, about 7 min; the unmasked row plans about 2x slower and trains about 2x slower, its
+# attentions over 2,000 map points: under 2 h on two cores). The full row trains first at
 # every seed: its first training and closed-eval score are the pilot that says whether the recipe
 # drives (the issue asks for a driving score of at least 0.85 of the InVDriver row).
 name: table2-camera

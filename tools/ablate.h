@@ -10,7 +10,8 @@
 namespace invd {
 
 // DIR/rows/ROW/seed-S/: the weights, and per step (train, open loop, closed loop) its output
-// and a done marker (JSON with the step's wall seconds) written only when the step finished.
+// and a done marker (JSON with the step's wall seconds, over every leg a stop signal ended, and
+// its exit code) written only when the step finished.
 struct AblationPaths {
   std::string dir;  // DIR/rows/ROW/seed-S
   std::string weights, train_log, train_done;
@@ -18,6 +19,10 @@ struct AblationPaths {
   std::string closed_loop, closed_loop_log, closed_loop_done;  // closed_loop: run's --out folder
 };
 AblationPaths ablationPaths(const std::string& out, const std::string& row, int seed);
+
+// X.done.json -> X.stopped.json: the wall seconds and count of a step's legs that a stop signal
+// ended, kept until the step finishes; its done marker then holds the sum over every leg.
+std::string stoppedLegsPath(const std::string& done);
 
 // The table of every finished step: per row the open-loop figures (mean over its seeds and per
 // seed), the closed-loop figures, the difference from the full row with a hierarchical

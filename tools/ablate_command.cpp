@@ -99,10 +99,20 @@ class Steps {
       return true;
     }
     note(row, seed, name, "running (log " + log + ")");
+    // Legs a stop signal ended count towards the step's time (a training resumes from its
+    // checkpoint); a failed leg does not (its work is done again).
+    const std::string stopped_legs = stoppedLegsPath(done);
+    const nlohmann::json earlier =
+        fs::exists(stopped_legs) ? readJsonFile(stopped_legs) : nlohmann::json::object();
+    const double s_before = earlier.value("seconds", 0.0);
+    const int legs = earlier.value("legs", 0) + 1;
     const auto t0 = std::chrono::steady_clock::now();
     const int rc = runChild(program_, args, log, &stopped_);
-    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double s =
+        s_before + std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     if (stopped_) {
+      writeFileAtomically(stopped_legs,
+                          nlohmann::json{{"seconds", s}, {"legs", legs}}.dump(2) + "\n");
       note(row, seed, name,
            "stopped by signal " + std::to_string(stopped_) + "; run again to go on");
       return false;
@@ -111,8 +121,12 @@ class Steps {
       note(row, seed, name, "failed with exit code " + std::to_string(rc) + "; see " + log);
       return false;
     }
-    writeFileAtomically(done, nlohmann::json{{"seconds", s}, {"exit_code", rc}}.dump(2) + "\n");
-    note(row, seed, name, "finished in " + std::to_string(int(s)) + " s");
+    writeFileAtomically(
+        done, nlohmann::json{{"seconds", s}, {"legs", legs}, {"exit_code", rc}}.dump(2) + "\n");
+    fs::remove(stopped_legs);
+    note(row, seed, name,
+         "finished in " + std::to_string(int(s)) + " s" +
+             (legs > 1 ? " (" + std::to_string(legs) + " legs)" : ""));
     return true;
   }
 
@@ -194,6 +208,13 @@ class Steps {
 };
 
 }  // namespace
+
+std::string stoppedLegsPath(const std::string& done) {
+  const std::string suffix = ".done.json";
+  const bool marker = done.size() > suffix.size() &&
+                      done.compare(done.size() - suffix.size(), suffix.size(), suffix) == 0;
+  return (marker ? done.substr(0, done.size() - suffix.size()) : done) + ".stopped.json";
+}
 
 AblationPaths ablationPaths(const std::string& out, const std::string& row, int seed) {
   AblationPaths p;

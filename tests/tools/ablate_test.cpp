@@ -272,6 +272,8 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
                                       t.out / "speed.json"};
   std::vector<fs::file_time_type> before;
   for (const auto& p : kept) before.push_back(mtime(p));
+  // As if an earlier leg of the vad row's closed loop had been stopped after 1000 s.
+  write(vad_dir / "closed_loop.stopped.json", R"({"seconds": 1000, "legs": 1})");
   const std::string log_before = read(t.out / "ablate.log");
   ASSERT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "2.log"), 0)
       << read(t.dir / "2.log");
@@ -287,6 +289,10 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_TRUE(fs::exists(vad_dir / "closed_loop.done.json"));
   table = nlohmann::json::parse(read(t.out / "table2.json"));
   EXPECT_EQ(table["rows"][0]["seeds_done"]["closed_loop"], 1);
+  // The step's time is the sum over its legs; the stopped legs' file is gone once it finished.
+  EXPECT_GT(table["rows"][0]["time_s"]["closed_loop"].get<double>(), 1000.0);
+  EXPECT_EQ(nlohmann::json::parse(read(vad_dir / "closed_loop.done.json"))["legs"], 2);
+  EXPECT_FALSE(fs::exists(vad_dir / "closed_loop.stopped.json"));
 
   // A changed recipe in the same folder is refused, not mixed into the table.
   const Tiny other = makeTiny("ablate_resume_other", 3);
@@ -295,6 +301,30 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_NE(read(t.dir / "3.log").find("another config or recipe"), std::string::npos);
   fs::remove_all(t.dir);
   fs::remove_all(other.dir);
+}
+
+// A training stopped by SIGINT: ablate keeps the leg's wall seconds beside the checkpoint, and
+// the next leg, stopped again, adds its own to them; no done marker is written meanwhile.
+TEST(Ablate, AStoppedStepKeepsTheTimeOfEachLeg) {
+  const Tiny t = makeTiny("ablate_stopped", 1000000);
+  const fs::path dir = t.out / "rows/full/seed-0";
+  const std::string run = "timeout -s INT -k 120 8 " + kInvdrive + " ablate " + t.file.string() +
+                          " --out " + t.out.string();
+  double before = 0;
+  for (int leg = 1; leg <= 2; ++leg) {
+    const fs::path log = t.dir / ("leg" + std::to_string(leg) + ".log");
+    std::system((run + " >" + log.string() + " 2>&1").c_str());
+    ASSERT_TRUE(fs::exists(dir / "train.stopped.json")) << read(log) << read(t.out / "ablate.log");
+    const auto legs = nlohmann::json::parse(read(dir / "train.stopped.json"));
+    EXPECT_EQ(legs["legs"], leg);
+    EXPECT_GT(legs["seconds"].get<double>(), before);
+    before = legs["seconds"].get<double>();
+    EXPECT_FALSE(fs::exists(dir / "train.done.json"));
+    EXPECT_TRUE(fs::exists(dir / "invdriver.pt.train.pt")) << "no resume state at leg " << leg;
+  }
+  EXPECT_NE(read(t.out / "ablate.log").find("full seed 0 train: stopped by signal 2"),
+            std::string::npos);
+  fs::remove_all(t.dir);
 }
 
 // A recipe on the trunk whose BEV cache is missing: ablate writes it once from the trunk's

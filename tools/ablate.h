@@ -4,7 +4,9 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
+#include "sim/metrics/hierarchical_bootstrap.h"
 #include "tools/ablate_config.h"
 
 namespace invd {
@@ -28,6 +30,15 @@ std::string stoppedLegsPath(const std::string& done);
 // seed), the closed-loop figures, the difference from the full row with a hierarchical
 // bootstrap interval (sim/metrics/hierarchical_bootstrap.h) and the wall time per phase.
 nlohmann::json ablationTable(const AblationConfig& config, const std::string& out);
+
+// Row - full of each open-loop figure that eval wrote per sample (OUT/rows/ROW/seed-S/open_loop/
+// open_loop_samples.json, one file a training seed of each side), with a hierarchical bootstrap
+// interval over training seeds, then evaluation samples shared by both sides: per figure
+// {diff, ci_low, ci_high, full, row, samples, seeds_row, seeds_full}. Empty where a side has no
+// file or the files hold different samples.
+nlohmann::json openLoopDiffs(const std::vector<std::string>& full_files,
+                             const std::vector<std::string>& row_files,
+                             const HierarchicalOptions& options);
 
 // OUT/table2.json, table2.md, table2.png and report.html (file names from config.name).
 void writeAblationOutputs(const nlohmann::json& table, const std::string& out);

@@ -99,6 +99,7 @@ nlohmann::json meanOver(const nlohmann::json& seeds, const char* name, const std
 struct RowRuns {
   nlohmann::json json;
   std::vector<std::vector<RunEntry>> runs;  // per seed with a finished closed loop
+  std::vector<std::string> sample_files;    // per seed with per-sample open-loop figures
 };
 
 RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::string& out) {
@@ -124,6 +125,8 @@ RowRuns rowTable(const AblationConfig& c, const AblationRow& row, const std::str
       f["samples"] = ol.value("samples", nlohmann::json());
       f["ms_per_sample"] = ol.value("invdriver_ms_per_sample", nlohmann::json());
       s["open_loop"] = f;
+      const std::string per_sample = p.open_loop + "/open_loop_samples.json";
+      if (fs::exists(per_sample)) r.sample_files.push_back(per_sample);
     }
     if (std::isfinite(tc)) {
       t_cl += tc, ++n_cl;
@@ -203,10 +206,40 @@ std::string cell(const nlohmann::json& v, const char* f = "%.3f") {
   return b;
 }
 
-std::string diffCell(const nlohmann::json& d) {
+std::string diffCell(const nlohmann::json& d, const char* f = "%+.3f") {
   if (!d.is_object() || !d.value("diff", nlohmann::json()).is_number()) return "–";
-  return cell(d["diff"], "%+.3f") + " [" + cell(d.value("ci_low", nlohmann::json()), "%+.3f") +
-         ", " + cell(d.value("ci_high", nlohmann::json()), "%+.3f") + "]";
+  return cell(d["diff"], f) + " [" + cell(d.value("ci_low", nlohmann::json()), f) + ", " +
+         cell(d.value("ci_high", nlohmann::json()), f) + "]";
+}
+
+// "| row | PREFIX name | ... |" and its separator line.
+template <typename Names>
+std::string tableHeader(const Names& names, const std::string& prefix = "") {
+  std::string head = "| row |", rule = "|---|";
+  for (const auto& k : names) head += " " + prefix + k + " |", rule += "---|";
+  return head + "\n" + rule + "\n";
+}
+
+// The geometric figures' row - full with their intervals over training seeds, then samples;
+// empty when no row has them.
+std::string geometryDiffMarkdown(const nlohmann::json& t, const std::string& full_label, int pct) {
+  const char* const figures[] = {"smooth_map",         "map_chamfer",      "smooth_plan",
+                                 "plan_jerk",          "plan_oscillation", "motion_jerk",
+                                 "motion_oscillation", "min_ade",          "min_fde"};
+  std::string body;
+  for (const auto& r : t["rows"]) {
+    const auto ci = r.value("open_loop_ci", nlohmann::json::object());
+    if (r.value("full", false) || ci.empty()) continue;
+    body += "| " + r.value("label", std::string()) + " |";
+    for (const char* k : figures) body += " " + diffCell(ci.value(k, nlohmann::json())) + " |";
+    body += "\n";
+  }
+  if (body.empty()) return "";
+  std::string md = "\nThe same, row − " + full_label + ", with a " + std::to_string(pct) +
+                   " % interval from a hierarchical bootstrap over training seeds, then the "
+                   "evaluation samples (paired: both sides draw the same samples); RMS jerks "
+                   "pooled over the drawn samples, minADE / minFDE (m) over matched agents.\n\n";
+  return md + tableHeader(figures, "Δ ") + body;
 }
 
 }  // namespace
@@ -249,6 +282,10 @@ nlohmann::json ablationTable(const AblationConfig& c, const std::string& out) {
       }
     row["diff"] = diff;               // row - full, closed loop, hierarchical bootstrap interval
     row["open_loop_diff"] = ol_diff;  // row - full of the seed means (no interval)
+    // row - full over training seeds, then evaluation samples, with an interval (openLoopDiffs)
+    row["open_loop_ci"] = i == full
+                              ? nlohmann::json::object()
+                              : openLoopDiffs(rows[full].sample_files, rows[i].sample_files, o);
     out_rows.push_back(row);
   }
   return {{"name", c.name},
@@ -304,7 +341,12 @@ std::string ablationMarkdown(const nlohmann::json& t) {
   md += "\nDifference from " + full_label + " (row − full). Closed loop with a " +
         std::to_string(pct) +
         " % interval from a hierarchical bootstrap (training seeds, then (scenario, seed) "
-        "pairs); open loop as the difference of the seed means.\n\n"
+        "pairs); open loop L2 and collision rate with one over training seeds, then "
+        "evaluation samples, where the rows' per-sample figures are there (the collision "
+        "rate's pooled over its steps), else as the difference of the seed means; map mAP as "
+        "the difference of the seed means (an AP is not a sum over samples). With one "
+        "training seed a side, an interval holds only the spread of the pairs or samples, not "
+        "training's.\n\n"
         "| row | Δ DS | Δ success | Δ route completion | Δ col/km | Δ L2 avg | Δ col avg | "
         "Δ map mAP |\n|---|---|---|---|---|---:|---:|---:|\n";
   for (const auto& r : t["rows"]) {
@@ -314,9 +356,11 @@ std::string ablationMarkdown(const nlohmann::json& t) {
     for (const char* k : {"driving_score", "success_rate", "route_completion", "collisions_per_km"})
       md += " " + diffCell(d.value(k, nlohmann::json())) + " |";
     const auto& od = r["open_loop_diff"];
-    md += " " + cell(od.value("l2_avg", nlohmann::json()), "%+.3f") + " | " +
-          cell(od.value("col_avg", nlohmann::json()), "%+.4f") + " | " +
-          cell(od.value("map_map", nlohmann::json()), "%+.3f") + " |\n";
+    const auto ci = r.value("open_loop_ci", nlohmann::json::object());
+    for (const auto& [k, f] : {std::pair{"l2_avg", "%+.3f"}, std::pair{"col_avg", "%+.4f"}})
+      md += " " + (ci.contains(k) ? diffCell(ci[k], f) : cell(od.value(k, nlohmann::json()), f)) +
+            " |";
+    md += " " + cell(od.value("map_map", nlohmann::json()), "%+.3f") + " |\n";
   }
   std::set<std::string> classes;
   for (const auto& r : t["rows"]) {
@@ -324,13 +368,8 @@ std::string ablationMarkdown(const nlohmann::json& t) {
     for (const auto& [cls, a] : of_row.items()) classes.insert(cls);
   }
   if (!classes.empty()) {
-    md +=
-        "\nClosed loop by scenario class: driving score / success rate (means over seeds).\n\n| "
-        "row |";
-    for (const auto& cls : classes) md += " " + cls + " |";
-    md += "\n|---|";
-    for (size_t i = 0; i < classes.size(); ++i) md += "---|";
-    md += "\n";
+    md += "\nClosed loop by scenario class: driving score / success rate (means over seeds).\n\n" +
+          tableHeader(classes);
     for (const auto& r : t["rows"]) {
       md += "| " + r.value("label", std::string()) + " |";
       const auto bc = r["closed_loop"].value("by_class", nlohmann::json::object());
@@ -347,11 +386,8 @@ std::string ablationMarkdown(const nlohmann::json& t) {
       "Map: mean |turning angle| between segments of confident polylines (rad) and their "
       "Chamfer distance to the nearest ground-truth element (m); plan and predicted futures "
       "(most probable mode): RMS jerk (m/s³) and the share of consecutive turns that flip "
-      "sign (zig-zag).\n\n| row |";
-  for (const char* k : kGeometry) md += std::string(" ") + k + " |";
-  md += "\n|---|";
-  for (size_t i = 0; i < std::size(kGeometry); ++i) md += "---|";
-  md += "\n";
+      "sign (zig-zag).\n\n" +
+      tableHeader(kGeometry);
   for (const auto& r : t["rows"]) {
     md += "| " + r.value("label", std::string()) + " |";
     const auto range = r.value("open_loop_range", nlohmann::json::object());
@@ -363,6 +399,7 @@ std::string ablationMarkdown(const nlohmann::json& t) {
     }
     md += "\n";
   }
+  md += geometryDiffMarkdown(t, full_label, pct);
   md +=
       "\nWall time per row, s (sum over its training seeds).\n\n"
       "| row | training | open loop | closed loop | total |\n|---|---:|---:|---:|---:|\n";

@@ -15,16 +15,18 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 using Key = std::pair<std::string, long long>;
 
-// Σnum / Σden of one side over the drawn seeds and pairs (NaN when nothing is known).
+// Σnum / Σden of one side over the drawn seeds and pairs, or its square root (NaN when nothing
+// is known).
 double pooled(const std::vector<SeedRuns>& side, const std::vector<size_t>& seeds,
-              const std::vector<size_t>& pairs) {
+              const std::vector<size_t>& pairs, bool root) {
   double num = 0, den = 0;
   for (size_t t : seeds) {
     const SeedRuns& s = side[t];
     for (size_t p : pairs)
       if (std::isfinite(s.num[p]) && std::isfinite(s.den[p])) num += s.num[p], den += s.den[p];
   }
-  return den > 0 ? num / den : kNaN;
+  if (!(den > 0)) return kNaN;
+  return root ? std::sqrt(num / den) : num / den;
 }
 
 std::vector<size_t> all(size_t n) {
@@ -55,8 +57,8 @@ HierarchicalResult hierarchicalBootstrapDiff(const std::vector<SeedRuns>& a,
         throw std::invalid_argument("hierarchical bootstrap: every training seed needs " +
                                     std::to_string(n) + " pairs");
   r.pairs = int(n);
-  r.estimate_a = pooled(a, all(a.size()), all(n));
-  r.estimate_b = pooled(b, all(b.size()), all(n));
+  r.estimate_a = pooled(a, all(a.size()), all(n), o.root);
+  r.estimate_b = pooled(b, all(b.size()), all(n), o.root);
   r.diff = r.estimate_b - r.estimate_a;
   r.ci_low = r.ci_high = kNaN;
   if (a.empty() || b.empty() || n == 0 || o.resamples < 1) return r;
@@ -68,7 +70,7 @@ HierarchicalResult hierarchicalBootstrapDiff(const std::vector<SeedRuns>& a,
     for (size_t& t : ta) t = size_t(uniformIndex(rng, a.size()));
     for (size_t& t : tb) t = size_t(uniformIndex(rng, b.size()));
     for (size_t& p : pairs) p = size_t(uniformIndex(rng, n));
-    const double d = pooled(b, tb, pairs) - pooled(a, ta, pairs);
+    const double d = pooled(b, tb, pairs, o.root) - pooled(a, ta, pairs, o.root);
     if (std::isfinite(d)) diffs.push_back(d);
   }
   if (diffs.empty()) return r;

@@ -23,10 +23,12 @@ struct HierarchicalOptions {
   int resamples = 2000;
   std::uint64_t seed = 20240601;  // the same seed gives the same interval
   double confidence = 0.95;
+  bool root = false;  // each side's statistic is sqrt(Σnum / Σden): an RMS from squares
 };
 
 struct HierarchicalResult {
   double estimate_a = 0, estimate_b = 0;  // pooled ratio Σnum / Σden over all seeds and pairs
+                                          // (its root with HierarchicalOptions::root)
   double diff = 0;                        // estimate_b - estimate_a
   double ci_low = 0, ci_high = 0;         // NaN when there is nothing to resample
   int seeds_a = 0, seeds_b = 0, pairs = 0;

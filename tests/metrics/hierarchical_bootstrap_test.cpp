@@ -90,6 +90,15 @@ TEST(HierarchicalBootstrap, DeterministicForASeedAndPooledRatio) {
   EXPECT_DOUBLE_EQ(ratio.estimate_a, 1.0);
   EXPECT_DOUBLE_EQ(ratio.estimate_b, 0.0);  // the missing value is left out
   EXPECT_THROW(hierarchicalBootstrapDiff({x}, {SeedRuns{{1}, {1}}}), std::invalid_argument);
+  // An RMS from squares: jerks of 3 and 5 over one step each pool to sqrt(34 / 2), not 4.
+  HierarchicalOptions rms;
+  rms.root = true;
+  const auto root =
+      hierarchicalBootstrapDiff({SeedRuns{{9, 25}, {1, 1}}}, {SeedRuns{{16, 16}, {1, 1}}}, rms);
+  EXPECT_DOUBLE_EQ(root.estimate_a, std::sqrt(17.0));
+  EXPECT_DOUBLE_EQ(root.estimate_b, 4.0);
+  EXPECT_LE(root.ci_low, root.diff);
+  EXPECT_GE(root.ci_high, root.diff);
 }
 
 TEST(HierarchicalBootstrap, AlignRunsPairsByNameAndSeed) {

@@ -299,6 +299,49 @@ TEST(OpenLoop, PerfectPerceptionScoresOne) {
   EXPECT_NE(md.find("–"), std::string::npos);
 }
 
+// Each sample's parts of a figure, summed over any set of samples, give that set's figure: over
+// all of them result()'s, and over a subset the figure of an evaluator that saw only it.
+TEST(OpenLoop, PerSamplePartsPoolToTheFiguresOfAnySubset) {
+  std::vector<DatasetSample> samples;
+  std::vector<OpenLoopPrediction> preds;
+  for (int k = 0; k < 4; ++k) {
+    samples.push_back(syntheticSample(k, 16, 16));
+    OpenLoopPrediction p = perfectPerception(samples.back());
+    for (size_t t = 0; t < p.plan.size(); ++t) p.plan[t].y() += 0.3 * k * double(t % 3);
+    for (auto& m : p.map)
+      for (size_t i = 0; i < m.points.size(); ++i) m.points[i].y() += 0.2 * k * double(i % 2);
+    for (auto& f : p.futures)
+      for (size_t i = 0; i < f[0].size(); ++i)
+        f[0][i] += Vec2(0.5 * k, 0.3 * double((i + size_t(k)) % 2));  // a zig-zag
+    preds.push_back(p);
+  }
+  auto pooled = [](const nlohmann::json& parts, const std::vector<size_t>& at) {
+    nlohmann::json out;
+    for (const auto& [name, f] : parts.items()) {
+      double num = 0, den = 0;
+      for (size_t i : at) num += f["num"][i].get<double>(), den += f["den"][i].get<double>();
+      out[name] = f["root"].get<bool>() ? std::sqrt(num / den) : num / den;
+    }
+    return out;
+  };
+  OpenLoopEvaluator all, some;
+  for (size_t k = 0; k < samples.size(); ++k) all.add(samples[k], preds[k]);
+  for (size_t k : {1, 3}) some.add(samples[k], preds[k]);
+  const nlohmann::json parts = all.samplesJson();
+  ASSERT_EQ(parts.size(), sampleFigures().size());
+  for (const auto& [subset, ev] : {std::pair{std::vector<size_t>{0, 1, 2, 3}, &all},
+                                   std::pair{std::vector<size_t>{1, 3}, &some}}) {
+    const nlohmann::json want = ev->result(), got = pooled(parts, subset);
+    for (const SampleFigure& f : sampleFigures()) {
+      ASSERT_EQ(parts[f.name]["num"].size(), samples.size()) << f.name;
+      ASSERT_TRUE(want[f.name].is_number()) << f.name;
+      EXPECT_NEAR(got[f.name].get<double>(), want[f.name].get<double>(), 1e-9) << f.name;
+    }
+  }
+  EXPECT_GT(all.result()["plan_jerk"].get<double>(), 0.0);  // the plans differ in shape
+  EXPECT_GT(all.result()["l2_avg"].get<double>(), 0.0);
+}
+
 TEST(OpenLoop, DecodeAndEvaluateEndToEnd) {
   torch::set_num_threads(1);
   torch::manual_seed(0);

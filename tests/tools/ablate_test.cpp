@@ -252,6 +252,16 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_GT(vad["call_ms"].get<double>(), 0.0);
   EXPECT_DOUBLE_EQ(table["rows"][1]["call_vs_full"].get<double>(), 1.0);
   EXPECT_NE(read(t.out / "table2.md").find("| masked |"), std::string::npos);
+  // Open loop against the full row over the evaluation samples, paired, with intervals.
+  ASSERT_TRUE(fs::exists(t.out / "rows/vad/seed-0/open_loop/open_loop_samples.json"));
+  const auto& ol_ci = vad["open_loop_ci"];
+  ASSERT_TRUE(ol_ci.contains("l2_avg")) << ol_ci.dump();
+  EXPECT_EQ(ol_ci["l2_avg"]["samples"], 2);
+  EXPECT_LE(ol_ci["l2_avg"]["ci_low"].get<double>(), ol_ci["l2_avg"]["diff"].get<double>());
+  EXPECT_GE(ol_ci["l2_avg"]["ci_high"].get<double>(), ol_ci["l2_avg"]["diff"].get<double>());
+  EXPECT_NEAR(ol_ci["l2_avg"]["row"].get<double>(), vad["open_loop"]["l2_avg"].get<double>(), 1e-9);
+  EXPECT_TRUE(table["rows"][1]["open_loop_ci"].empty());  // the full row itself
+  EXPECT_NE(read(t.out / "table2.md").find("Δ plan_jerk"), std::string::npos);
   // The full row trains first, so that every finished row has something to be compared with.
   const std::string first_log = read(t.out / "ablate.log");
   ASSERT_NE(first_log.find("vad seed 0 train: running"), std::string::npos) << first_log;

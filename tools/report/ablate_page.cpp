@@ -77,12 +77,36 @@ std::string writeAblatePage(const nlohmann::json& t, const std::string& out) {
     h << "<tr><td>" << htmlEscape(r.value("label", std::string())) << "</td>";
     for (const char* k : {"driving_score", "success_rate", "route_completion", "collisions_per_km"})
       h << intervalTd(r["diff"].value(k, nlohmann::json()), std::string(k) == "collisions_per_km");
+    const auto ci = r.value("open_loop_ci", nlohmann::json::object());
     for (const char* k : {"l2_avg", "col_avg", "map_map"})
-      h << td(r["open_loop_diff"].value(k, nlohmann::json()));
+      h << (ci.contains(k) ? intervalTd(ci[k], true)
+                           : td(r["open_loop_diff"].value(k, nlohmann::json())));
     h << "</tr>\n";
   }
+  // The open-loop figures with per-sample parts: intervals over training seeds, then samples.
+  const char* geometry[] = {"smooth_map",         "map_chamfer",      "smooth_plan",
+                            "plan_jerk",          "plan_oscillation", "motion_jerk",
+                            "motion_oscillation", "min_ade",          "min_fde"};
+  bool any = false;
+  for (const auto& r : t.value("rows", nlohmann::json::array()))
+    any = any || !r.value("open_loop_ci", nlohmann::json::object()).empty();
+  if (any) {
+    h << "</tbody></table>\n<h2>Geometry and motion, row − full [" << pct
+      << " % CI over training seeds, then evaluation samples]</h2>\n"
+         "<table id=\"geometry\" class=\"sortable\"><thead><tr><th class=\"text\">row</th>";
+    for (const char* k : geometry) h << "<th data-type=\"num\">Δ " << k << "</th>";
+    h << "</tr></thead><tbody>\n";
+    for (const auto& r : t.value("rows", nlohmann::json::array())) {
+      const auto ci = r.value("open_loop_ci", nlohmann::json::object());
+      if (r.value("full", false) || ci.empty()) continue;
+      h << "<tr><td>" << htmlEscape(r.value("label", std::string())) << "</td>";
+      for (const char* k : geometry) h << intervalTd(ci.value(k, nlohmann::json()), true);
+      h << "</tr>\n";
+    }
+  }
   h << "</tbody></table>\n<p class=\"meta\">Green / red: the interval excludes 0 in the "
-       "row's favour / against it (collisions per km: lower is better).</p>\n<h2>Wall time, "
+       "row's favour / against it (collisions per km, L2, collision rate and the geometric "
+       "figures: lower is better).</p>\n<h2>Wall time, "
        "s</h2>\n"
        "<table id=\"times\" class=\"sortable\"><thead><tr><th class=\"text\">row</th>"
        "<th data-type=\"num\">training</th><th data-type=\"num\">open loop</th>"

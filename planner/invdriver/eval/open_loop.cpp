@@ -153,6 +153,7 @@ int evaluate(const EvalOptions& o) {
   std::map<std::string, double> dense_counts;
   OpenLoopEvaluator ev_heatmap(o.metrics);
   LeadDetection lead_model, lead_heatmap;  // camera perception: is the lead vehicle seen?
+  std::vector<std::string> keys;           // per sample, for open_loop_samples.json
   const size_t bs = size_t(std::max(1, o.batch_size));
   const auto t_start = std::chrono::steady_clock::now();
   try {
@@ -200,6 +201,10 @@ int evaluate(const EvalOptions& o) {
         const OpenLoopPrediction cvp = constantVelocity(cv_planner, s);
         ev_cv.add(s, cvp);
         if (planned) ev_model.add(s, inv[j]);
+        char key[160];
+        std::snprintf(key, sizeof key, "%s %d %.2f", refs[j].first->scenario.c_str(),
+                      refs[j].first->seed, s.time);
+        keys.emplace_back(key);
         if (planned && !gt) lead_model.add(s, inv[j]);
         if (dense) ev_heatmap.add(s, heat[j]);
         if (dense) lead_heatmap.add(s, heat[j]);
@@ -248,6 +253,8 @@ int evaluate(const EvalOptions& o) {
     if (mlp) r.by_situation.emplace_back("ego-mlp" + tag, pick(ev_mlp));
   }
   r.invdriver = bool(model);
+  if (planned)
+    r.per_sample = {{"split", o.data_dir}, {"keys", keys}, {"figures", ev_model.all.samplesJson()}};
   if (dense) {
     r.dense = nlohmann::json(denseMetrics(dense_counts));
     r.dense["samples"] = idx.size();

@@ -54,6 +54,14 @@ json meanOfNonNull(const std::vector<json>& v) {
   return k > 0 ? json(acc / k) : json(nullptr);
 }
 
+// Step t's weight in the mean of the 1, 2 and 3 s figures (each the mean of its first 2 s steps).
+double horizonWeight(size_t t) {
+  double w = 0;
+  for (size_t s = 1; s <= 3; ++s)
+    if (t < 2 * s) w += 1.0 / double(2 * s);
+  return w / 3;
+}
+
 // The GT agent boxes at future step t (heading from the motion, else the last heading).
 std::vector<std::vector<Box2>> agentFutureBoxes(const DatasetSample& gt, size_t steps) {
   std::vector<std::vector<Box2>> out(steps);
@@ -85,6 +93,57 @@ std::vector<Vec2> withOrigin(const std::vector<Vec2>& pts) {
 
 }  // namespace
 
+const std::vector<SampleFigure>& sampleFigures() {
+  static const std::vector<SampleFigure> figures = {
+      {"l2_avg", false},      {"col_avg", false},           {"smooth_plan", false},
+      {"plan_jerk", true},    {"plan_oscillation", false},  {"smooth_map", false},
+      {"map_chamfer", false}, {"min_ade", false},           {"min_fde", false},
+      {"motion_jerk", true},  {"motion_oscillation", false}};
+  return figures;
+}
+
+std::vector<double> OpenLoopEvaluator::totals() const {
+  double l2 = 0, l2_n = 0, hit = 0, col_n = 0;
+  for (size_t t = 0; t < l2_sum_.size(); ++t) {
+    const double w = horizonWeight(t);
+    l2 += w * l2_sum_[t], l2_n += w * l2_n_[t], hit += w * col_hit_[t], col_n += w * col_n_[t];
+  }
+  const double motion_n = double(motion_n_);
+  return {l2,
+          l2_n,
+          hit,
+          col_n,
+          smooth_plan_[0],
+          smooth_plan_[1],
+          rough_plan_.jerk_sq_sum,
+          rough_plan_.jerk_n,
+          rough_plan_.flips,
+          rough_plan_.pairs,
+          smooth_map_[0],
+          smooth_map_[1],
+          map_chamfer_[0],
+          map_chamfer_[1],
+          ade_sum_,
+          motion_n,
+          fde_sum_,
+          motion_n,
+          rough_motion_.jerk_sq_sum,
+          rough_motion_.jerk_n,
+          rough_motion_.flips,
+          rough_motion_.pairs};
+}
+
+json OpenLoopEvaluator::samplesJson() const {
+  json out = json::object();
+  const auto& figures = sampleFigures();
+  for (size_t f = 0; f < figures.size(); ++f) {
+    std::vector<double> num, den;
+    for (const auto& s : per_sample_) num.push_back(s[2 * f]), den.push_back(s[2 * f + 1]);
+    out[figures[f].name] = {{"root", figures[f].root}, {"num", num}, {"den", den}};
+  }
+  return out;
+}
+
 OpenLoopEvaluator::OpenLoopEvaluator(const OpenLoopOptions& options)
     : opt_(options),
       l2_sum_(kFutureSteps, 0),
@@ -97,13 +156,18 @@ OpenLoopEvaluator::OpenLoopEvaluator(const OpenLoopOptions& options)
       agent_gts_(kAgentClassCount + 1, 0) {}
 
 void OpenLoopEvaluator::add(const DatasetSample& gt, const OpenLoopPrediction& p) {
+  std::vector<double> added = totals();
   ++samples_;
   addPlan(gt, p);
-  if (!p.perception) return;
-  ++perception_samples_;
-  addMap(gt, p);
-  addDetection(gt, p);
-  addMotion(gt, p);
+  if (p.perception) {
+    ++perception_samples_;
+    addMap(gt, p);
+    addDetection(gt, p);
+    addMotion(gt, p);
+  }
+  const std::vector<double> after = totals();
+  for (size_t i = 0; i < added.size(); ++i) added[i] = after[i] - added[i];
+  per_sample_.push_back(std::move(added));
 }
 
 void OpenLoopEvaluator::addPlan(const DatasetSample& gt, const OpenLoopPrediction& p) {

@@ -23,6 +23,17 @@ struct OpenLoopOptions {
   EgoGeometry ego;               // the ego box placed on plans (VAD's 4.084 x 1.85 m)
 };
 
+// A figure whose per-sample parts the evaluator keeps (OpenLoopEvaluator::samplesJson): over
+// any set of samples it is Σnum / Σden of theirs (the square root of that where `root`: the RMS
+// jerks), so that it can be resampled. Over all samples it is result()'s figure (to rounding),
+// but for col_avg, which pools its steps (VAD's step weights) where result() averages the steps'
+// rates, the steps' counts differing where the expert itself collides.
+struct SampleFigure {
+  const char* name;
+  bool root;
+};
+const std::vector<SampleFigure>& sampleFigures();
+
 class OpenLoopEvaluator {
  public:
   explicit OpenLoopEvaluator(const OpenLoopOptions& options = {});
@@ -37,6 +48,9 @@ class OpenLoopEvaluator {
   // ground truth's "_gt"; "map_chamfer": the mean Chamfer distance (m) from each confident map
   // prediction to the nearest ground-truth element of its class.
   nlohmann::json result() const;
+  // Per figure of sampleFigures(): {"root": bool, "num": [...], "den": [...]}, one entry a
+  // sample in the order they were added (den 0 where the sample has nothing of the figure).
+  nlohmann::json samplesJson() const;
 
  private:
   struct Det {
@@ -47,6 +61,7 @@ class OpenLoopEvaluator {
   void addMap(const DatasetSample& gt, const OpenLoopPrediction& p);
   void addDetection(const DatasetSample& gt, const OpenLoopPrediction& p);
   void addMotion(const DatasetSample& gt, const OpenLoopPrediction& p);
+  std::vector<double> totals() const;  // numerator, denominator per sampleFigures() entry
 
   OpenLoopOptions opt_;
   size_t samples_ = 0, plan_samples_ = 0, perception_samples_ = 0;
@@ -59,6 +74,7 @@ class OpenLoopEvaluator {
   double smooth_plan_[2] = {0, 0}, smooth_plan_gt_[2] = {0, 0};
   Roughness rough_plan_, rough_plan_gt_, rough_motion_, rough_motion_gt_;
   double map_chamfer_[2] = {0, 0};
+  std::vector<std::vector<double>> per_sample_;  // totals() added by each sample
 };
 
 }  // namespace invd

@@ -146,6 +146,8 @@ void writeOpenLoopReport(const OpenLoopReport& r, const std::string& dir) {
   if (!r.dense.is_null()) j["dense"] = r.dense;
   j["seconds"] = r.seconds;
   std::ofstream(fs::path(dir) / "open_loop.json") << j.dump(2) << "\n";
+  if (!r.per_sample.is_null())
+    std::ofstream(fs::path(dir) / "open_loop_samples.json") << r.per_sample.dump() << "\n";
   std::ofstream md(fs::path(dir) / "open_loop.md");
   md << "# Open-loop evaluation\n\n"
      << "Split `" << r.split << "`, " << r.samples << " samples"

@@ -36,9 +36,13 @@ struct OpenLoopReport {
   // heatmap_det_ap_agnostic (the centre heatmap's peaks as detections); null without.
   nlohmann::json dense;
   double seconds = 0;  // the whole evaluation
+  // InVDriver's per-sample figures: {"split", "keys": ["SCENARIO SEED TIME", ...], "figures":
+  // OpenLoopEvaluator::samplesJson()}, for intervals over samples (`ablate`); null: none.
+  nlohmann::json per_sample;
 };
 
-// Writes DIR/open_loop.json and DIR/open_loop.md.
+// Writes DIR/open_loop.json, DIR/open_loop.md and, with per-sample figures,
+// DIR/open_loop_samples.json.
 void writeOpenLoopReport(const OpenLoopReport& report, const std::string& dir);
 
 }  // namespace invd

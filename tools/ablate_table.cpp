@@ -415,7 +415,7 @@ std::string ablationMarkdown(const nlohmann::json& t) {
 void writeAblationOutputs(const nlohmann::json& t, const std::string& out) {
   writeFileAtomically(out + "/table2.json", t.dump(2) + "\n");
   writeFileAtomically(out + "/table2.md", ablationMarkdown(t));
-  std::vector<ChartItem> ds, diff, l2;
+  std::vector<ChartItem> ds, diff, l2, l2_diff;
   for (const auto& r : t["rows"]) {
     const std::string label = r.value("label", std::string());
     const bool full = r.value("full", false);
@@ -433,12 +433,21 @@ void writeAblationOutputs(const nlohmann::json& t, const std::string& out) {
                     full ? kNaN : val(d, "ci_high"),
                     {},
                     full});
+    const auto dl =
+        r.value("open_loop_ci", nlohmann::json::object()).value("l2_avg", nlohmann::json::object());
+    l2_diff.push_back({label,
+                       full ? 0.0 : val(dl, "diff"),
+                       full ? kNaN : val(dl, "ci_low"),
+                       full ? kNaN : val(dl, "ci_high"),
+                       {},
+                       full});
   }
   const int pct = int(std::lround(100 * t["bootstrap"].value("confidence", 0.95)));
   if (!writePanels(
           {intervalPanel("closed-loop driving score (dots: seeds)", ds, false),
            intervalPanel("driving score - full, " + std::to_string(pct) + " % CI", diff, true),
-           intervalPanel("open-loop L2 avg, m (dots: seeds)", l2, false)},
+           intervalPanel("open-loop L2 avg, m (dots: seeds)", l2, false),
+           intervalPanel("L2 avg - full, m, " + std::to_string(pct) + " % CI", l2_diff, true)},
           out + "/table2.png"))
     spdlog::warn("{}/table2.png: not written", out);
   try {

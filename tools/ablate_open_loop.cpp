@@ -13,13 +13,10 @@ namespace {
 
 nlohmann::json num(double v) { return std::isfinite(v) ? nlohmann::json(v) : nullptr; }
 
-}  // namespace
-
-nlohmann::json openLoopDiffs(const std::vector<std::string>& full_files,
-                             const std::vector<std::string>& row_files,
-                             const HierarchicalOptions& options) {
+nlohmann::json diffsOf(const std::vector<std::string>& full_files,
+                       const std::vector<std::string>& row_files,
+                       const HierarchicalOptions& options) {
   nlohmann::json out = nlohmann::json::object();
-  if (full_files.empty() || row_files.empty()) return out;
   std::vector<nlohmann::json> full, row;
   for (const auto& f : full_files) full.push_back(readJsonFile(f));
   for (const auto& f : row_files) row.push_back(readJsonFile(f));
@@ -40,12 +37,13 @@ nlohmann::json openLoopDiffs(const std::vector<std::string>& full_files,
     bool everywhere = true;
     for (const auto& [side, runs] : {std::pair{&full, &a}, std::pair{&row, &b}})
       for (const auto& s : *side) {
-        const auto f = s["figures"].value(name, nlohmann::json());
+        const auto f = s.value("figures", nlohmann::json::object()).value(name, nlohmann::json());
         if (!f.is_object()) {
           everywhere = false;
           continue;
         }
-        runs->push_back({f["num"].get<std::vector<double>>(), f["den"].get<std::vector<double>>()});
+        runs->push_back(
+            {f.at("num").get<std::vector<double>>(), f.at("den").get<std::vector<double>>()});
       }
     if (!everywhere) continue;
     HierarchicalOptions o = options;
@@ -57,6 +55,20 @@ nlohmann::json openLoopDiffs(const std::vector<std::string>& full_files,
                  {"seeds_row", h.seeds_b},    {"seeds_full", h.seeds_a}};
   }
   return out;
+}
+
+}  // namespace
+
+nlohmann::json openLoopDiffs(const std::vector<std::string>& full_files,
+                             const std::vector<std::string>& row_files,
+                             const HierarchicalOptions& options) {
+  if (full_files.empty() || row_files.empty()) return nlohmann::json::object();
+  try {
+    return diffsOf(full_files, row_files, options);
+  } catch (const std::exception& e) {  // a bad file costs the intervals, not the table
+    spdlog::warn("ablate: open loop of {} without intervals: {}", row_files.front(), e.what());
+    return nlohmann::json::object();
+  }
 }
 
 }  // namespace invd

@@ -303,6 +303,16 @@ TEST(Ablate, ResumesAHalfFinishedTableWithoutRedoingFinishedSteps) {
   EXPECT_GT(table["rows"][0]["time_s"]["closed_loop"].get<double>(), 1000.0);
   EXPECT_EQ(nlohmann::json::parse(read(vad_dir / "closed_loop.done.json"))["legs"], 2);
   EXPECT_FALSE(fs::exists(vad_dir / "closed_loop.stopped.json"));
+  EXPECT_TRUE(table["rows"][0]["open_loop_ci"].contains("l2_avg"));
+
+  // A damaged per-sample file costs the open-loop intervals, not the table.
+  write(vad_dir / "open_loop/open_loop_samples.json", "{\"keys\": [");
+  ASSERT_EQ(invdrive("ablate " + t.file.string() + " --out " + t.out.string(), t.dir / "4.log"), 0)
+      << read(t.dir / "4.log");
+  table = nlohmann::json::parse(read(t.out / "table2.json"));
+  EXPECT_TRUE(table["rows"][0]["open_loop_ci"].empty());
+  EXPECT_TRUE(table["rows"][0]["open_loop"]["l2_avg"].is_number());
+  EXPECT_NE(read(t.dir / "4.log").find("without intervals"), std::string::npos);
 
   // A changed recipe in the same folder is refused, not mixed into the table.
   const Tiny other = makeTiny("ablate_resume_other", 3);

@@ -1,11 +1,13 @@
 // The BEV feature cache: the cached features are the trunk's output on the same samples (fp16
 // tolerance), a cache of another split or model shape is refused by name, and training on the
 // cache leaves the trunk's weights as loaded while the decoders learn; a stopped run leaves the
-// earlier cache as it was.
+// earlier cache as it was, and the next run resumes it.
 #include <gtest/gtest.h>
 #include <torch/torch.h>
 
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "invdriver_synthetic.h"
 #include "planner/invdriver/model/model.h"
@@ -108,15 +110,21 @@ TEST(BevCache, ACacheOfAnotherSplitOrShapeIsRefusedByName) {
   fs::remove_all(dir);
 }
 
-// A stop signal between batches ends the run with 128 + signal, and the cache written before
-// is left as it was (no temporary beside it).
-TEST(BevCache, AStoppedRunLeavesTheEarlierCacheAsItWas) {
+std::string fileBytes(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// A stop signal between batches ends the run with 128 + signal and leaves the cache written
+// before as it was; the samples done wait in OUT.partial, and the next run goes on from them to
+// the uninterrupted run's cache, byte for byte, even after a kill cut the last batch short.
+TEST(BevCache, AStoppedRunLeavesTheEarlierCacheAndTheNextRunResumes) {
   torch::set_num_threads(1);
   const std::string dir = tempDir("bevcache-stop");
-  writeSyntheticShard(dir + "/data", "a", 0, 4, 64, 36);
+  writeSyntheticShard(dir + "/data", "a", 0, 6, 64, 36);
   InvDriverModel model(trunkConfig());
   const std::string path = writeCache(dir, model);
-  const auto before = fs::file_size(path);
+  const std::string whole = fileBytes(path);
   const auto written = fs::last_write_time(path);
   BevCacheOptions o;
   o.weights = dir + "/trunk.pt";
@@ -126,14 +134,48 @@ TEST(BevCache, AStoppedRunLeavesTheEarlierCacheAsItWas) {
   o.batch_size = 2;
   o.quiet = true;
   int polls = 0;
-  o.stop_signal = [&polls] { return ++polls == 2 ? 15 : 0; };  // after the first batch
+  o.stop_signal = [&polls] { return ++polls == 3 ? 15 : 0; };  // after two batches
   EXPECT_EQ(writeBevCache(o), 143);
-  EXPECT_EQ(polls, 2);
-  EXPECT_EQ(fs::file_size(path), before);
+  EXPECT_EQ(polls, 3);
+  EXPECT_EQ(fileBytes(path), whole);
   EXPECT_EQ(fs::last_write_time(path), written);
+  const std::string partial = path + ".partial";
+  ASSERT_TRUE(fs::exists(partial));
+  const size_t per_sample = (whole.size() - fs::file_size(partial)) / 2;  // one batch left
+  EXPECT_EQ(fileBytes(partial), whole.substr(0, whole.size() - 2 * per_sample));
+
+  // A kill in the middle of the third batch: half a sample more on disk, dropped on resume.
+  {
+    std::ofstream f(partial, std::ios::binary | std::ios::app);
+    f << std::string(per_sample / 2, '\x7f');
+  }
+  fs::remove(path);
+  polls = 0;
+  o.stop_signal = [&polls] { return ++polls, 0; };
+  EXPECT_EQ(writeBevCache(o), 0);
+  EXPECT_EQ(polls, 1) << "the one batch the first run did not reach";
+  EXPECT_EQ(fileBytes(path), whole);
+  EXPECT_FALSE(fs::exists(partial));
+
+  // A partial file of another checkpoint is not resumed: the run starts over.
+  InvDriverModel other(trunkConfig());
+  saveCheckpoint(dir + "/other.pt", other);
+  o.weights = dir + "/other.pt";
+  o.out = dir + "/other.cache";
+  polls = 0;
+  o.stop_signal = [&polls] { return ++polls == 3 ? 15 : 0; };
+  EXPECT_EQ(writeBevCache(o), 143);
+  fs::rename(dir + "/other.cache.partial", partial);
+  o.weights = dir + "/trunk.pt";
+  o.out = path;
+  polls = 0;
+  o.stop_signal = [&polls] { return ++polls, 0; };
+  EXPECT_EQ(writeBevCache(o), 0);
+  EXPECT_EQ(polls, 3) << "every batch again";
+  EXPECT_EQ(fileBytes(path), whole);
   size_t files = 0;
   for ([[maybe_unused]] const auto& e : fs::directory_iterator(dir)) ++files;
-  EXPECT_EQ(files, 3u) << "data, trunk.pt and bev.cache only";
+  EXPECT_EQ(files, 4u) << "data, trunk.pt, other.pt and bev.cache only";
   fs::remove_all(dir);
 }
 

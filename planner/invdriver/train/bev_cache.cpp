@@ -45,6 +45,20 @@ uint64_t fileFingerprint(const std::string& path) {
   return h;
 }
 
+// The samples a stopped run left in `partial` that this run may keep: none unless its header is
+// this run's (same split, checkpoint and shape), else the whole batches it holds, so that a
+// resumed cache is the uninterrupted one byte for byte at the same batch size.
+size_t resumablePrefix(const std::string& partial, const Header& want, uint64_t sample_bytes,
+                       size_t batch) {
+  std::ifstream f(partial, std::ios::binary);
+  Header head{};
+  if (!f || !f.read(reinterpret_cast<char*>(&head), sizeof head) ||
+      std::memcmp(&head, &want, sizeof head) != 0)
+    return 0;
+  const uint64_t samples = (fs::file_size(partial) - sizeof head) / sample_bytes;
+  return size_t(std::min<uint64_t>(samples, want.samples) / batch * batch);
+}
+
 }  // namespace
 
 uint64_t splitFingerprint(const ShardDataset& data) {
@@ -90,37 +104,56 @@ int writeBevCache(const BevCacheOptions& o) {
   head.samples = data.size();
   head.split_fingerprint = splitFingerprint(data);
   const size_t bs = size_t(std::max(1, o.batch_size));
+  const uint64_t sample_bytes = uint64_t(head.d) * head.h * head.w * 2;
+  const std::string partial = o.out + ".partial";
+  const size_t first = resumablePrefix(partial, head, sample_bytes, bs);
+  if (first > 0 && !o.quiet)
+    std::fprintf(stderr, "[cache] resuming %s at %zu/%zu samples\n", partial.c_str(), first,
+                 data.size());
   const auto t0 = std::chrono::steady_clock::now();
   int stopped_by = 0;  // the signal that stopped the run
   try {
-    replaceFileAtomically(o.out, [&](const std::string& tmp) {
-      std::ofstream f(tmp, std::ios::binary);
+    std::fstream f;
+    if (first > 0) {
+      fs::resize_file(partial, sizeof head + first * sample_bytes);
+      f.open(partial, std::ios::binary | std::ios::in | std::ios::out);
+      f.seekp(0, std::ios::end);
+    } else {
+      f.open(partial, std::ios::binary | std::ios::out | std::ios::trunc);
       f.write(reinterpret_cast<const char*>(&head), sizeof head);
-      torch::NoGradGuard no_grad;
-      for (size_t i = 0; i < data.size(); i += bs) {
-        if (o.stop_signal && (stopped_by = o.stop_signal()) != 0)
-          throw std::runtime_error("stopped by signal " + std::to_string(stopped_by) + " after " +
-                                   std::to_string(i) + " samples; nothing written");
-        std::vector<SampleHandle> handles;
-        std::vector<SampleRef> refs;
-        for (size_t j = i; j < std::min(data.size(), i + bs); ++j) {
-          handles.push_back(data.get(j));
-          refs.push_back(handles.back().ref());
-        }
-        const auto bev =
-            model->forward(makeBatch(refs, cfg).input).bev.to(torch::kHalf).contiguous();
-        f.write(reinterpret_cast<const char*>(bev.data_ptr()), std::streamsize(bev.nbytes()));
-        if (!f) throw std::runtime_error(tmp + ": write failed");
-        const size_t done = std::min(data.size(), i + bs);
-        if (o.quiet || (done % 400 >= bs && done != data.size())) continue;
-        const double secs =
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        const double rate = double(done) / std::max(1e-9, secs);
-        std::fprintf(stderr, "[cache] %zu/%zu samples | %.1f samples/s | ETA %.0f s\n", done,
-                     data.size(), rate, double(data.size() - done) / rate);
+    }
+    if (!f) throw std::runtime_error(partial + ": cannot write");
+    torch::NoGradGuard no_grad;
+    for (size_t i = first; i < data.size(); i += bs) {
+      if (o.stop_signal && (stopped_by = o.stop_signal()) != 0) {
+        f.flush();
+        throw std::runtime_error("stopped by signal " + std::to_string(stopped_by) + " after " +
+                                 std::to_string(i) + " samples; " + partial +
+                                 " keeps them for the next run");
       }
-    });
+      std::vector<SampleHandle> handles;
+      std::vector<SampleRef> refs;
+      for (size_t j = i; j < std::min(data.size(), i + bs); ++j) {
+        handles.push_back(data.get(j));
+        refs.push_back(handles.back().ref());
+      }
+      const auto bev = model->forward(makeBatch(refs, cfg).input).bev.to(torch::kHalf).contiguous();
+      f.write(reinterpret_cast<const char*>(bev.data_ptr()), std::streamsize(bev.nbytes()));
+      if (!f) throw std::runtime_error(partial + ": write failed");
+      const size_t done = std::min(data.size(), i + bs);
+      if (o.quiet || (done % 400 >= bs && done != data.size())) continue;
+      const double secs =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      const double rate = double(done - first) / std::max(1e-9, secs);
+      std::fprintf(stderr, "[cache] %zu/%zu samples | %.1f samples/s | ETA %.0f s\n", done,
+                   data.size(), rate, double(data.size() - done) / std::max(1e-9, rate));
+    }
+    f.close();
+    if (!f) throw std::runtime_error(partial + ": write failed");
+    // Whole: flushed and renamed over the cache in one step.
+    replaceFileAtomically(o.out, [&](const std::string& tmp) { fs::rename(partial, tmp); });
   } catch (const std::exception& e) {
+    if (!stopped_by) fs::remove(partial);  // a failed write may have left it short of a batch
     const int rc = fail(e.what());
     return stopped_by ? 128 + stopped_by : rc;
   }

@@ -22,13 +22,16 @@ struct BevCacheOptions {
   int threads = 2;
   int batch_size = 4;
   bool quiet = false;  // no progress lines
-  // Polled before every batch: a nonzero value (a signal number) stops the run and leaves any
-  // earlier cache file as it was. Unset: never.
+  // Polled before every batch: a nonzero value (a signal number) stops the run, leaves any
+  // earlier cache file as it was and keeps the samples done in OUT.partial. Unset: never.
   std::function<int()> stop_signal;
 };
 
 // Runs the checkpoint's camera perception up to the BEV on every sample of the split and
-// writes the cache atomically (a failed or stopped run leaves an earlier file as it was).
+// writes the cache atomically (a failed or stopped run leaves an earlier file as it was). A run
+// goes on from the whole batches a stopped or killed one left in OUT.partial when that file is
+// of the same split, checkpoint and shape; at the same batch size the cache is then the
+// uninterrupted run's, byte for byte.
 // Returns 0, 1 on bad inputs (message on stderr naming the file), or 128 + the signal that
 // stop_signal returned.
 int writeBevCache(const BevCacheOptions& options);
